@@ -1,0 +1,9 @@
+/* inflatable design — not built yet: the issue that delivers it replaces this file. */
+#include "cli.h"
+
+int infl_cmd_design(int argc, char **argv) {
+    (void)argc;
+    (void)argv;
+    fprintf(stderr, "inflatable design: not available in this version yet (see README, Status)\n");
+    return INFL_CLI_ERROR;
+}

@@ -1,0 +1,1 @@
+/* db — public part. Included by inflatable.h; do not include directly. */

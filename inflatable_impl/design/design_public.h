@@ -1,0 +1,1 @@
+/* design — public part. Included by inflatable.h; do not include directly. */

@@ -1,0 +1,2 @@
+/* fab — every file of the module (one translation unit per module). */
+#include "fab.h"

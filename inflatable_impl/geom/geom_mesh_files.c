@@ -1,0 +1,1 @@
+/* geom — mesh part: list of files */

@@ -1,0 +1,1 @@
+/* geom — planar part: list of files */

@@ -1,0 +1,2 @@
+/* homog — every file of the module (one translation unit per module). */
+#include "homog.h"

@@ -1,0 +1,1 @@
+/* homog — public part. Included by inflatable.h; do not include directly. */

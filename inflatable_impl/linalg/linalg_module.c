@@ -1,0 +1,2 @@
+/* linalg — every file of the module (one translation unit per module). */
+#include "linalg.h"

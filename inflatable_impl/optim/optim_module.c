@@ -1,0 +1,2 @@
+/* optim — every file of the module (one translation unit per module). */
+#include "optim.h"

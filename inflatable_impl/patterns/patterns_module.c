@@ -1,0 +1,2 @@
+/* patterns — every file of the module (one translation unit per module). */
+#include "patterns.h"

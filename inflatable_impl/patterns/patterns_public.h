@@ -1,0 +1,1 @@
+/* patterns — public part. Included by inflatable.h; do not include directly. */

@@ -1,0 +1,2 @@
+/* sim — every file of the module (one translation unit per module). */
+#include "sim.h"

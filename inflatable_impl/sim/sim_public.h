@@ -1,0 +1,1 @@
+/* sim — public part. Included by inflatable.h; do not include directly. */
