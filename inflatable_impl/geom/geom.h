@@ -4,4 +4,5 @@
 #include "../core/core.h"
 #include "geom_mesh.h"   /* meshes, adjacency, file formats, BVH */
 #include "geom_plane.h"  /* predicates, CDT, refinement, polylines, SVG sheets */
+#include "geom_image.h"  /* raster images, PNG */
 #endif

@@ -2,3 +2,4 @@
 #include "geom.h"
 #include "geom_mesh_files.c"   /* meshes, file formats, BVH */
 #include "geom_plane_files.c"  /* planar meshing, polylines, SVG */
+#include "geom_image_files.c"  /* raster images, PNG */

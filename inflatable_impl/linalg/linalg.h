@@ -2,4 +2,5 @@
 #ifndef INFL_LINALG_H
 #define INFL_LINALG_H
 #include "../core/core.h"
+#include "small_dense.h"
 #endif

@@ -1,0 +1,1 @@
+/* geom — image part: list of files */

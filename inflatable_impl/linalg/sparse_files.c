@@ -1,0 +1,1 @@
+/* linalg — sparse part: list of files */
