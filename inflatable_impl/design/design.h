@@ -1,5 +1,57 @@
-/* design — internal interface other modules may use. */
+/* design — internal interface other modules may use: the halfedge topology the
+   design stage builds for a target mesh, triangle frames and helpers shared by
+   the flattening, overlap and stripe files. */
 #ifndef INFL_DESIGN_H
 #define INFL_DESIGN_H
 #include "../core/core.h"
+#include "../linalg/linalg.h"
+#include <math.h>
+#include <string.h>
+
+/* Halfedge h = 3 f + k of triangle f runs from corner k to corner (k+1) % 3.
+   twin[h] is the opposite halfedge or -1 on the boundary. */
+typedef struct infl__design_topology {
+    int32_t num_vertices, num_triangles, num_edges;
+    int32_t *twin;          /* 3 T */
+    int32_t *edge_of;       /* 3 T: edge index of each halfedge */
+    int32_t *edge_vertices; /* 2 E: (a, b) with a < b */
+    int32_t *edge_halfedge; /* 2 E: the (one or two) halfedges; -1 when missing */
+    int32_t *vertex_halfedge; /* V: an outgoing halfedge; for boundary vertices the clockwise-most one
+                                 (its twin is -1), -1 for unused vertices */
+    uint8_t *vertex_on_boundary; /* V */
+    int32_t num_boundary_loops;
+    int32_t *loop_start;    /* num_boundary_loops + 1: offsets into loop_halfedges */
+    int32_t *loop_halfedges; /* boundary halfedges in loop order (the loop runs along them) */
+    int32_t num_components;
+    int32_t *triangle_component; /* T */
+} infl__design_topology;
+
+/* Builds the topology; fails with INFL_ERR_INVALID_ARGUMENT naming the element when the
+   mesh is not an oriented 2-manifold (with or without boundary). */
+infl_status infl__design_topology_build(infl_ctx *ctx, const infl_mesh *mesh, infl__design_topology *topo);
+void infl__design_topology_free(infl_ctx *ctx, infl__design_topology *topo);
+
+static inline int32_t infl__design_next(int32_t h) { return (h % 3 == 2) ? h - 2 : h + 1; }
+static inline int32_t infl__design_prev(int32_t h) { return (h % 3 == 0) ? h + 2 : h - 1; }
+static inline int32_t infl__design_tail(const int32_t *tri, int32_t h) { return tri[h]; }
+static inline int32_t infl__design_head(const int32_t *tri, int32_t h) { return tri[infl__design_next(h)]; }
+
+/* Orthonormal tangent basis of triangle t: b0 along edge 01, b1 = n x b0 (n the
+   right-hand normal). Local 2D corner coordinates p2d (3 x 2) and the gradients of
+   the barycentric functions in that basis, grad (2 x 3 row-major: grad[0..2] the
+   x-components, grad[3..5] the y-components). Returns the area (0 if degenerate). */
+double infl__design_triangle_frame(const double *vertices, const int32_t *tri, int32_t t,
+                                   double basis[6], double grad[6]);
+
+/* Jacobian (2x2 row-major) of the flat map uv restricted to triangle t, in the
+   triangle's tangent basis: J = [grad u ; grad v]. */
+void infl__design_triangle_jacobian(const double *uv, const int32_t *tri, int32_t t,
+                                    const double grad[6], double jac[4]);
+
+/* Cholesky helper: factor a symmetric lower-stored matrix (analyze + factor). */
+infl_status infl__design_factor(infl_ctx *ctx, const infl_sparse *a, double shift, infl_cholesky **out);
+
+/* Hull projection (flatten_local_global.c): closest point of a convex polygon. */
+void infl__design_hull_project(const double *points, int32_t n, const double p[2], double out[2]);
+
 #endif
