@@ -1,5 +1,118 @@
-/* sim — internal interface other modules may use. */
+/* sim — internal interface other modules may use: the membrane energy density,
+   the sheet model (top/bottom variable map with shared fused vertices), the
+   assembled inflation energy with gradient and fixed-pattern Hessian, and the
+   Newton equilibrium driver. Units: mm, MPa (N/mm^2), N. */
 #ifndef INFL_SIM_H
 #define INFL_SIM_H
 #include "../core/core.h"
+#include "../linalg/linalg.h"
+
+/* tension states (per triangle and sheet) */
+enum { INFL_SIM_SLACK = 0, INFL_SIM_WRINKLED = 1, INFL_SIM_TAUT = 2 };
+
+/* ---- membrane energy density (membrane_energy.c) */
+typedef struct infl__sim_psi {
+    double lambda[2];  /* eigenvalues of C, lambda[0] >= lambda[1] */
+    double q[4];       /* eigenvectors as columns */
+    double gap, det, k, eps;
+    int state;
+    double psi;
+    double dpsi[3];    /* d psi / dC (xx, xy, yy) of the symmetric matrix */
+} infl__sim_psi;
+void infl__sim_psi_eval(const double c[3], double k, double eps, int tension_field, infl__sim_psi *out);
+void infl__sim_psi_hessian_apply(const infl__sim_psi *p, const double c[3], const double dc[3], double out[3]);
+double infl__sim_membrane_triangle(const double x[9], const double g[6], double area, double k, double eps,
+                                   int tension_field, double grad[9], double *hess, int *state,
+                                   double *strain);
+double infl__sim_rest_gradients(const double p0[2], const double p1[2], const double p2[2], double g[6]);
+
+/* ---- signed tetrahedron volume det(x0, x1, x2) / 6 with gradient and Hessian (volume.c) */
+double infl__sim_tet_volume(const double x[9], double grad[9], double *hess /* 81 or NULL */);
+
+/* ---- sheet model (sheet_model.c) */
+typedef struct infl__sim_sheet {
+    int32_t num_vertices, num_triangles;
+    double *rest;            /* 2 per vertex */
+    int32_t *triangles;      /* 3 per triangle, CCW */
+    uint8_t *fused;          /* per vertex (fused, hole rim, or on the mesh boundary) */
+    uint8_t *boundary;       /* per vertex: on a boundary edge of the rest mesh */
+    uint8_t *wall;           /* per triangle: all three vertices fused (no air) */
+    int32_t *reduced[2];     /* [sheet][vertex] -> reduced vertex (sheet 0 top, 1 bottom) */
+    int32_t num_reduced;     /* variables = 3 * num_reduced */
+    double *grad_lambda;     /* 6 per triangle */
+    double *area;            /* rest area per triangle */
+    double total_area;
+} infl__sim_sheet;
+/* fused: per vertex flags or NULL (then only the boundary is fused). */
+infl_status infl__sim_sheet_create(infl_ctx *ctx, int32_t num_vertices, const double *xyz, int32_t num_triangles,
+                                   const int32_t *triangles, const uint8_t *fused, infl__sim_sheet *out);
+void infl__sim_sheet_free(infl_ctx *ctx, infl__sim_sheet *sheet);
+/* Fused flags of a mesh: attributes "fused" or "hole_rim" (vertex domain, non-zero). NULL if none. */
+uint8_t *infl__sim_mesh_fused_flags(infl_ctx *ctx, const infl_mesh *mesh, int *found);
+/* x (3 * num_reduced) from per-sheet positions and back. */
+void infl__sim_sheet_gather(const infl__sim_sheet *s, const double *top, const double *bottom, double *x);
+void infl__sim_sheet_scatter(const infl__sim_sheet *s, const double *x, double *top, double *bottom);
+
+/* ---- assembled energy (sheet_energy.c) */
+typedef struct infl__sim_params {
+    double k;              /* E t / 6, N/mm */
+    double eps;            /* relaxed stiffness, default 1e-8 */
+    int tension_field;     /* default 1 */
+    double pressure;       /* MPa */
+    double gravity[3];     /* weight per rest sheet area (both sheets together), N/mm^2, as a vector */
+} infl__sim_params;
+
+typedef struct infl__sim_energy {
+    infl_ctx *ctx;
+    const infl__sim_sheet *sheet;
+    infl__sim_params params;
+    int64_t num_elements;      /* 2 * triangles (sheet-triangles) */
+    /* per element scratch */
+    double *elem_energy, *elem_volume, *elem_grad; /* 1, 1, 9 per element */
+    double *elem_hess;          /* 45 per element (lower triangle of 9x9, row-major p >= q) */
+    int8_t *elem_state;
+    double *elem_strain;
+    /* gradient gather: for each variable the list of (element * 9 + local) */
+    int64_t *grad_ptr;
+    int64_t *grad_src;
+    /* Hessian on free variables */
+    int32_t num_free;
+    int32_t *free_index;       /* variable -> free index or -1 */
+    infl_sparse hessian;       /* symmetric lower pattern over free variables */
+    int64_t *hess_ptr;         /* per stored nonzero, list of element*45+local */
+    int64_t *hess_src;
+    int have_pattern;
+    /* last evaluation */
+    double elastic_energy, volume, gravity_work;
+} infl__sim_energy;
+
+infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl__sim_sheet *sheet,
+                                  const infl__sim_params *params, const uint8_t *fixed /* per variable or NULL */);
+void infl__sim_energy_free(infl__sim_energy *e);
+/* Total potential E = sum A psi - p V - gravity work; grad (3 * num_reduced) may be NULL. */
+double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad);
+/* Hessian over the free variables into e->hessian (values; pattern built on the first call). */
+infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x);
+/* Enclosed volume of x (air triangles of both sheets). */
+double infl__sim_volume(const infl__sim_sheet *s, const double *x);
+
+/* ---- equilibrium (equilibrium.c) */
+typedef struct infl__sim_newton_opts {
+    int max_iter;
+    double tolerance;          /* ||g_free|| <= tol * ||pressure + gravity force|| */
+    int verbose;
+} infl__sim_newton_opts;
+typedef struct infl__sim_newton_stats {
+    int iterations, converged;
+    double gradient_rel, energy;
+    double assembly_seconds, factor_seconds, solve_seconds;
+    int64_t nnz_l;
+} infl__sim_newton_stats;
+infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
+                             infl__sim_newton_stats *stats);
+/* A start: top +z, bottom -z bump shaped like circular tubes of the local channel width. */
+infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, double *x);
+/* Rigid-motion pins (6 variables) into fixed (per variable). */
+void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fixed);
+
 #endif

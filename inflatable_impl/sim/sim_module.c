@@ -1,2 +1,6 @@
 /* sim — every file of the module (one translation unit per module). */
 #include "sim.h"
+#include "membrane_energy.c" /* tension-field neo-Hookean density and triangle element */
+#include "volume.c"          /* signed tetrahedron volume, gradient, Hessian */
+#include "sheet_model.c"     /* top/bottom variable map, fused vertices, walls */
+#include "sheet_energy.c"    /* assembled potential, gradient, fixed-pattern Hessian */

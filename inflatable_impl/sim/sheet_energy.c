@@ -1,0 +1,263 @@
+/* sim — the inflation potential of a sheet (paper eq. (1)):
+     E(x) = sum_sheets sum_T A_T psi(C_T) - p V(x) - sum_i f_i . x_i
+   with V the enclosed volume (signed tetrahedra of the air triangles of both
+   sheets, volume.c) and f the optional weight (per rest area, split evenly
+   between the sheets). Elements are (triangle, sheet) pairs evaluated in
+   parallel; gradients and Hessian entries are gathered per variable / per
+   stored nonzero from fixed source lists (deterministic, no atomics), with
+   Neumaier sums for the energy and the gradient. */
+#include "sim.h"
+#include <math.h>
+#include <string.h>
+
+typedef struct infl__sim_elem_job {
+    infl__sim_energy *e;
+    const double *x;
+    int want_grad, want_hess;
+} infl__sim_elem_job;
+
+static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int worker) {
+    (void)worker;
+    infl__sim_elem_job *job = (infl__sim_elem_job *)user;
+    infl__sim_energy *e = job->e;
+    const infl__sim_sheet *s = e->sheet;
+    const infl__sim_params *par = &e->params;
+    for (int64_t el = begin; el < end; el++) {
+        int64_t t = el >> 1;
+        int sheet = (int)(el & 1);
+        const int32_t *tri = s->triangles + 3 * t;
+        double xl[9];
+        for (int a = 0; a < 3; a++)
+            for (int c = 0; c < 3; c++) xl[3 * a + c] = job->x[3 * (int64_t)s->reduced[sheet][tri[a]] + c];
+        double grad[9], hess[81], vgrad[9], vhess[81];
+        int state;
+        double strain;
+        double area = s->area[t];
+        double energy = infl__sim_membrane_triangle(xl, s->grad_lambda + 6 * t, area, par->k, par->eps,
+                                                    par->tension_field, job->want_grad ? grad : NULL,
+                                                    job->want_hess ? hess : NULL, &state, &strain);
+        e->elem_state[el] = (int8_t)state;
+        e->elem_strain[el] = strain;
+        double vol = 0;
+        double sign = sheet == 0 ? 1.0 : -1.0;
+        int air = !s->wall[t];
+        if (air) vol = sign * infl__sim_tet_volume(xl, job->want_grad ? vgrad : NULL, job->want_hess ? vhess : NULL);
+        double wscale = area / 6.0; /* A/3 per vertex, half per sheet */
+        double gw = wscale * (par->gravity[0] * (xl[0] + xl[3] + xl[6]) + par->gravity[1] * (xl[1] + xl[4] + xl[7]) +
+                              par->gravity[2] * (xl[2] + xl[5] + xl[8]));
+        e->elem_energy[el] = energy - par->pressure * vol - gw;
+        e->elem_volume[el] = vol;
+        if (job->want_grad) {
+            double *g = e->elem_grad + 9 * el;
+            for (int i = 0; i < 9; i++) {
+                g[i] = grad[i] - wscale * par->gravity[i % 3];
+                if (air) g[i] -= par->pressure * sign * vgrad[i];
+            }
+        }
+        if (job->want_hess) {
+            double *h = e->elem_hess + 45 * el;
+            int n = 0;
+            for (int p = 0; p < 9; p++)
+                for (int q = 0; q <= p; q++) {
+                    double v = hess[9 * p + q];
+                    if (air) v -= par->pressure * sign * vhess[9 * p + q];
+                    h[n++] = v;
+                }
+        }
+    }
+}
+
+typedef struct infl__sim_gather_job {
+    const int64_t *ptr, *src;
+    const double *values;
+    double *out;
+} infl__sim_gather_job;
+
+static void infl__sim_gather_range(void *user, int64_t begin, int64_t end, int worker) {
+    (void)worker;
+    infl__sim_gather_job *job = (infl__sim_gather_job *)user;
+    for (int64_t i = begin; i < end; i++) {
+        infl__sd_ksum sum = { 0, 0 };
+        for (int64_t k = job->ptr[i]; k < job->ptr[i + 1]; k++) infl__sd_ksum_add(&sum, job->values[job->src[k]]);
+        job->out[i] = infl__sd_ksum_value(&sum);
+    }
+}
+
+void infl__sim_energy_free(infl__sim_energy *e) {
+    if (!e->ctx) return;
+    infl_ctx *ctx = e->ctx;
+    infl__free(ctx, e->elem_energy);
+    infl__free(ctx, e->elem_volume);
+    infl__free(ctx, e->elem_grad);
+    infl__free(ctx, e->elem_hess);
+    infl__free(ctx, e->elem_state);
+    infl__free(ctx, e->elem_strain);
+    infl__free(ctx, e->grad_ptr);
+    infl__free(ctx, e->grad_src);
+    infl__free(ctx, e->free_index);
+    infl__free(ctx, e->hess_ptr);
+    infl__free(ctx, e->hess_src);
+    if (e->have_pattern) infl_sparse_free(ctx, &e->hessian);
+    memset(e, 0, sizeof *e);
+}
+
+/* variable of element el, local dof p (vertex p/3, component p%3) */
+static inline int64_t infl__sim_elem_var(const infl__sim_sheet *s, int64_t el, int p) {
+    int64_t t = el >> 1;
+    int sheet = (int)(el & 1);
+    return 3 * (int64_t)s->reduced[sheet][s->triangles[3 * t + p / 3]] + p % 3;
+}
+
+static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
+    infl_ctx *ctx = e->ctx;
+    const infl__sim_sheet *s = e->sheet;
+    int64_t ne = e->num_elements;
+    int64_t count = 0;
+    for (int64_t el = 0; el < ne; el++)
+        for (int p = 0; p < 9; p++)
+            for (int q = 0; q <= p; q++)
+                if (e->free_index[infl__sim_elem_var(s, el, p)] >= 0 && e->free_index[infl__sim_elem_var(s, el, q)] >= 0)
+                    count++;
+    count += e->num_free; /* every free variable has a diagonal entry */
+    int32_t *rows = INFL__NEW(ctx, int32_t, (size_t)count);
+    int32_t *cols = INFL__NEW(ctx, int32_t, (size_t)count);
+    int64_t *slot = INFL__NEW(ctx, int64_t, (size_t)count);
+    int64_t *origin = INFL__NEW(ctx, int64_t, (size_t)count);
+    infl_status st = INFL_OK;
+    if (!rows || !cols || !slot || !origin) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    int64_t n = 0;
+    for (int64_t el = 0; el < ne; el++) {
+        int32_t fi[9];
+        for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(s, el, p)];
+        int local = 0;
+        for (int p = 0; p < 9; p++)
+            for (int q = 0; q <= p; q++, local++)
+                if (fi[p] >= 0 && fi[q] >= 0) {
+                    rows[n] = fi[p];
+                    cols[n] = fi[q];
+                    origin[n] = el * 45 + local;
+                    n++;
+                }
+    }
+    for (int32_t i = 0; i < e->num_free; i++) {
+        rows[n] = cols[n] = i;
+        origin[n] = -1;
+        n++;
+    }
+    st = infl_sparse_pattern_from_triplets(ctx, e->num_free, e->num_free, count, rows, cols, 1, &e->hessian, slot);
+    if (st != INFL_OK) goto done;
+    e->have_pattern = 1;
+    int64_t nnz = e->hessian.col_ptr[e->num_free];
+    e->hess_ptr = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
+    if (!e->hess_ptr) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    int64_t sources = 0;
+    for (int64_t k = 0; k < count; k++)
+        if (origin[k] >= 0) { e->hess_ptr[slot[k] + 1]++; sources++; }
+    for (int64_t i = 0; i < nnz; i++) e->hess_ptr[i + 1] += e->hess_ptr[i];
+    e->hess_src = INFL__NEW(ctx, int64_t, (size_t)(sources > 0 ? sources : 1));
+    if (!e->hess_src) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    /* fill in slot order (reuse rows as a cursor would need 64 bits: use slot array order) */
+    {
+        int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
+        if (!cursor) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+        memcpy(cursor, e->hess_ptr, sizeof(int64_t) * (size_t)(nnz + 1));
+        for (int64_t k = 0; k < count; k++)
+            if (origin[k] >= 0) e->hess_src[cursor[slot[k]]++] = origin[k];
+        infl__free(ctx, cursor);
+    }
+done:
+    infl__free(ctx, rows);
+    infl__free(ctx, cols);
+    infl__free(ctx, slot);
+    infl__free(ctx, origin);
+    return st;
+}
+
+infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl__sim_sheet *s,
+                                  const infl__sim_params *params, const uint8_t *fixed) {
+    memset(e, 0, sizeof *e);
+    e->ctx = ctx;
+    e->sheet = s;
+    e->params = *params;
+    e->num_elements = 2 * (int64_t)s->num_triangles;
+    int64_t ne = e->num_elements, nvar = 3 * (int64_t)s->num_reduced;
+    e->elem_energy = INFL__NEW(ctx, double, (size_t)ne);
+    e->elem_volume = INFL__NEW(ctx, double, (size_t)ne);
+    e->elem_grad = INFL__NEW(ctx, double, 9 * (size_t)ne);
+    e->elem_state = INFL__NEW(ctx, int8_t, (size_t)ne);
+    e->elem_strain = INFL__NEW(ctx, double, (size_t)ne);
+    e->grad_ptr = INFL__NEW(ctx, int64_t, (size_t)nvar + 1);
+    e->grad_src = INFL__NEW(ctx, int64_t, 9 * (size_t)ne);
+    e->free_index = INFL__NEW(ctx, int32_t, (size_t)nvar);
+    if (!e->elem_energy || !e->elem_volume || !e->elem_grad || !e->elem_state || !e->elem_strain || !e->grad_ptr ||
+        !e->grad_src || !e->free_index) {
+        infl__sim_energy_free(e);
+        return infl__no_memory(ctx, "sheet energy");
+    }
+    for (int64_t el = 0; el < ne; el++)
+        for (int p = 0; p < 9; p++) e->grad_ptr[infl__sim_elem_var(s, el, p) + 1]++;
+    for (int64_t i = 0; i < nvar; i++) e->grad_ptr[i + 1] += e->grad_ptr[i];
+    {
+        int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nvar);
+        if (!cursor) { infl__sim_energy_free(e); return infl__no_memory(ctx, "sheet energy"); }
+        memcpy(cursor, e->grad_ptr, sizeof(int64_t) * (size_t)nvar);
+        for (int64_t el = 0; el < ne; el++)
+            for (int p = 0; p < 9; p++) e->grad_src[cursor[infl__sim_elem_var(s, el, p)]++] = 9 * el + p;
+        infl__free(ctx, cursor);
+    }
+    int32_t nf = 0;
+    for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) ? -1 : nf++;
+    e->num_free = nf;
+    return INFL_OK;
+}
+
+static infl_status infl__sim_ensure_hessian(infl__sim_energy *e) {
+    if (e->have_pattern) return INFL_OK;
+    if (!e->elem_hess) {
+        e->elem_hess = INFL__NEW(e->ctx, double, 45 * (size_t)e->num_elements);
+        if (!e->elem_hess) return infl__no_memory(e->ctx, "element Hessians");
+    }
+    return infl__sim_build_hessian_pattern(e);
+}
+
+double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad) {
+    infl__sim_elem_job job = { e, x, grad != NULL, 0 };
+    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+    infl__sd_ksum total = { 0, 0 }, vol = { 0, 0 };
+    for (int64_t el = 0; el < e->num_elements; el++) {
+        infl__sd_ksum_add(&total, e->elem_energy[el]);
+        infl__sd_ksum_add(&vol, e->elem_volume[el]);
+    }
+    e->volume = infl__sd_ksum_value(&vol);
+    if (grad) {
+        infl__sim_gather_job g = { e->grad_ptr, e->grad_src, e->elem_grad, grad };
+        infl__parallel_for(e->ctx, 3 * (int64_t)e->sheet->num_reduced, 1024, infl__sim_gather_range, &g);
+    }
+    double value = infl__sd_ksum_value(&total);
+    return isfinite(value) ? value : INFINITY;
+}
+
+/* Hessian values (free variables) at x; returns non-OK only on allocation failure */
+infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
+    infl_status st = infl__sim_ensure_hessian(e);
+    if (st != INFL_OK) return st;
+    infl__sim_elem_job job = { e, x, 1, 1 };
+    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+    infl__sim_gather_job g = { e->hess_ptr, e->hess_src, e->elem_hess, e->hessian.values };
+    infl__parallel_for(e->ctx, e->hessian.col_ptr[e->num_free], 4096, infl__sim_gather_range, &g);
+    return INFL_OK;
+}
+
+double infl__sim_volume(const infl__sim_sheet *s, const double *x) {
+    infl__sd_ksum vol = { 0, 0 };
+    for (int32_t t = 0; t < s->num_triangles; t++) {
+        if (s->wall[t]) continue;
+        for (int sheet = 0; sheet < 2; sheet++) {
+            double xl[9];
+            for (int a = 0; a < 3; a++)
+                for (int c = 0; c < 3; c++) xl[3 * a + c] = x[3 * (int64_t)s->reduced[sheet][s->triangles[3 * t + a]] + c];
+            infl__sd_ksum_add(&vol, (sheet == 0 ? 1.0 : -1.0) * infl__sim_tet_volume(xl, NULL, NULL));
+        }
+    }
+    return infl__sd_ksum_value(&vol);
+}
