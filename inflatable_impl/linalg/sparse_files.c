@@ -1,1 +1,10 @@
 /* linalg — sparse part: list of files */
+#include "sparse.h"
+#include "sparse_matrix.c"  /* CSC, triplets, fixed-pattern assembly, mat-vec, graph */
+#include "sparse_mtx.c"     /* Matrix Market read/write */
+#include "order_amd.c"      /* approximate minimum degree */
+#include "chol_symbolic.c"  /* etree, postorder, column counts */
+#include "chol_analyze.c"   /* ordering choice, supernodes, structure, plan */
+#include "dense_kernels.c"  /* potrf / trsm / syrk / gemm */
+#include "chol_numeric.c"   /* multifrontal supernodal factorization */
+#include "chol_solve.c"     /* solves, partial solves, Schur complement */

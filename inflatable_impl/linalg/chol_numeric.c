@@ -1,0 +1,174 @@
+/* linalg — numeric supernodal Cholesky, multifrontal: each supernode's front
+   is its block of L (assembled from A and the children's update matrices by
+   extend-add) plus its own update matrix U = -L21 L21^T kept on a stack until
+   the parent consumes it. Independent subtrees run as tasks on the context's
+   threads, each with its own stack; the top of the tree runs after them.
+   Why multifrontal (doc/cholesky.md): one dense syrk per supernode instead of one
+   small gemm per (descendant, ancestor) pair, which matters for the 5-8 column
+   supernodes of 2D meshes. */
+#include "sparse.h"
+#include <string.h>
+
+typedef struct infl__chol_run {
+    infl_cholesky *c;
+    double **stacks;        /* ntasks + 1 */
+    int32_t **relpos;       /* per worker: n */
+    int32_t **loc;          /* per worker: max_nu */
+    int64_t *top;           /* per stack */
+    int32_t *task_fail;     /* per task: first failing step or -1 */
+} infl__chol_run;
+
+static double *infl__chol_update_of(infl__chol_run *r, int32_t s) {
+    const infl_cholesky *c = r->c;
+    int32_t t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
+    return r->stacks[t] + c->uoffset[s];
+}
+
+/* Factor supernode s on stack t; returns -1 or the failing step. */
+static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
+    infl_cholesky *c = r->c;
+    int32_t t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
+    int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
+    int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
+    const int32_t *rows = c->rows + c->super_rowptr[s];
+    double *ls = c->values + c->super_valptr[s];
+    double *stack = r->stacks[t];
+    int64_t top = r->top[t], base = top;
+    double *u = stack + top;
+    int32_t *relpos = r->relpos[worker], *loc = r->loc[worker];
+    int32_t k, q, fail;
+    for (k = 0; k < nr; k++) relpos[rows[k]] = k;
+    for (k = 0; k < nu; k++) memset(u + (size_t)k * nu + k, 0, sizeof(double) * (size_t)(nu - k));
+    /* extend-add the children's update matrices */
+    for (q = c->child_ptr[s]; q < c->child_ptr[s + 1]; q++) {
+        int32_t ch = c->child_list[q];
+        int32_t cf = c->super_first[ch], cnc = c->super_first[ch + 1] - cf;
+        int32_t cnr = (int32_t)(c->super_rowptr[ch + 1] - c->super_rowptr[ch]), cnu = cnr - cnc;
+        const int32_t *crows = c->rows + c->super_rowptr[ch] + cnc;
+        const double *cu = infl__chol_update_of(r, ch);
+        int32_t jj, ii;
+        int32_t tc = c->task_of[ch] < 0 ? c->ntasks : c->task_of[ch];
+        if (tc == t && c->uoffset[ch] < base) base = c->uoffset[ch];
+        for (ii = 0; ii < cnu; ii++) loc[ii] = relpos[crows[ii]];
+        for (jj = 0; jj < cnu; jj++) {
+            const double *src = cu + (size_t)jj * cnu;
+            int32_t tj = loc[jj];
+            if (tj < nc) {
+                double *dst = ls + (size_t)tj * nr;
+                for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
+            } else {
+                double *dst = u + (size_t)(tj - nc) * nu - nc;
+                for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
+            }
+        }
+    }
+    fail = infl__dense_potrf(nc, ls, nr);
+    if (fail >= 0) return f + fail;
+    if (nu > 0) {
+        infl__dense_trsm_rlt(nu, nc, ls, nr, ls + nc, nr);
+        infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, nu);
+        if (base != top) memmove(stack + base, u, sizeof(double) * (size_t)nu * (size_t)nu);
+    }
+    r->top[t] = base + (int64_t)nu * nu;
+    return -1;
+}
+
+static void infl__chol_task(void *user, int64_t index, int worker) {
+    infl__chol_run *r = (infl__chol_run *)user;
+    infl_cholesky *c = r->c;
+    int32_t root = c->task_root[index], s, lo = root;
+    while (c->child_ptr[lo + 1] > c->child_ptr[lo]) lo = c->child_list[c->child_ptr[lo]];
+    r->task_fail[index] = -1;
+    for (s = lo; s <= root; s++) {
+        int32_t fail = infl__chol_front(r, s, worker);
+        if (fail >= 0) {
+            r->task_fail[index] = fail;
+            return;
+        }
+    }
+}
+
+infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_sparse *a, double shift) {
+    infl__chol_run run;
+    int32_t n, s, t, w, nworkers, fail = -1;
+    int64_t p, nv;
+    infl_status st = INFL_OK;
+    double t0 = infl__seconds();
+    if (!c || !a) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky_factor: no analysis or matrix");
+    n = c->n;
+    if (a->num_cols != n || a->num_rows != n || !a->col_ptr || a->col_ptr[n] != c->nnz_a)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                           "cholesky_factor: matrix (%d x %d, %lld entries) does not have the analysed pattern (%d, %lld)",
+                           (int)a->num_rows, (int)a->num_cols, a->col_ptr ? (long long)a->col_ptr[a->num_cols] : -1LL,
+                           (int)n, (long long)c->nnz_a);
+    c->factored = 0;
+    c->stats.failed_column = -1;
+    c->stats.failed_step = -1;
+    /* scatter A (+ shift on the diagonal) into the supernode blocks */
+    nv = c->super_valptr[c->nsuper];
+    memset(c->values, 0, sizeof(double) * (size_t)(nv > 0 ? nv : 0));
+    for (p = 0; p < c->nnz_a; p++)
+        if (c->amap[p] >= 0) c->values[c->amap[p]] += a->values[p];
+    if (shift != 0.0)
+        for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
+    memset(&run, 0, sizeof run);
+    run.c = c;
+    nworkers = c->ntasks > 0 ? infl__num_threads(ctx) : 1;
+    if (nworkers < 1) nworkers = 1;
+    run.stacks = INFL__NEW(ctx, double *, (size_t)c->ntasks + 1);
+    run.top = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
+    run.task_fail = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 1);
+    run.relpos = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
+    run.loc = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
+    if (!run.stacks || !run.top || !run.task_fail || !run.relpos || !run.loc) { st = infl__no_memory(ctx, "cholesky"); goto done; }
+    for (t = 0; t <= c->ntasks; t++) {
+        run.stacks[t] = INFL__NEW(ctx, double, c->stack_size[t] > 0 ? c->stack_size[t] : 1);
+        if (!run.stacks[t]) { st = infl__no_memory(ctx, "cholesky update stack"); goto done; }
+    }
+    for (w = 0; w < nworkers; w++) {
+        run.relpos[w] = INFL__NEW(ctx, int32_t, (size_t)n + 1);
+        run.loc[w] = INFL__NEW(ctx, int32_t, (size_t)c->max_nu + 1);
+        if (!run.relpos[w] || !run.loc[w]) { st = infl__no_memory(ctx, "cholesky workspace"); goto done; }
+    }
+    if (c->ntasks > 0) {
+        infl__parallel_tasks(ctx, c->ntasks, infl__chol_task, &run);
+        for (t = 0; t < c->ntasks; t++)
+            if (run.task_fail[t] >= 0 && (fail < 0 || run.task_fail[t] < fail)) fail = run.task_fail[t];
+    }
+    /* the serial top (everything when there are no tasks); stop at a failure
+       so that the reported step is the first one in elimination order */
+    for (s = 0; s < c->nsuper; s++) {
+        int32_t f;
+        if (c->task_of[s] >= 0) continue;
+        if (fail >= 0 && c->super_first[s] >= fail) break;
+        f = infl__chol_front(&run, s, 0);
+        if (f >= 0) {
+            if (fail < 0 || f < fail) fail = f;
+            break;
+        }
+    }
+    if (fail >= 0) {
+        c->stats.failed_step = fail;
+        c->stats.failed_column = c->perm[fail];
+        st = infl__error(ctx, INFL_ERR_NOT_POSITIVE_DEFINITE,
+                         "cholesky: matrix is not positive definite: pivot of column %d (elimination step %d of %d) is not positive",
+                         (int)c->perm[fail], (int)fail, (int)n);
+        goto done;
+    }
+    c->factored = 1;
+    c->shift = shift;
+done:
+    if (run.stacks)
+        for (t = 0; t <= c->ntasks; t++) infl__free(ctx, run.stacks[t]);
+    if (run.relpos)
+        for (w = 0; w < nworkers; w++) infl__free(ctx, run.relpos[w]);
+    if (run.loc)
+        for (w = 0; w < nworkers; w++) infl__free(ctx, run.loc[w]);
+    infl__free(ctx, run.stacks);
+    infl__free(ctx, run.top);
+    infl__free(ctx, run.task_fail);
+    infl__free(ctx, run.relpos);
+    infl__free(ctx, run.loc);
+    c->stats.factor_seconds = infl__seconds() - t0;
+    return st;
+}

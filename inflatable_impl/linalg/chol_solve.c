@@ -1,0 +1,127 @@
+/* linalg — triangular solves with the supernodal factor (one or many
+   right-hand sides), partial solves with L and L^T, and the Schur complement
+   of a few dense columns. A + shift I = P^T L L^T P. */
+#include "sparse.h"
+#include <string.h>
+
+/* y := L^-1 y in the elimination order, nrhs columns of length n (ldy = n). */
+static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y) {
+    int32_t s, n = c->n;
+    for (s = 0; s < c->nsuper; s++) {
+        int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
+        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
+        const int32_t *rows = c->rows + c->super_rowptr[s];
+        const double *l = c->values + c->super_valptr[s];
+        int32_t r, j, i;
+        for (r = 0; r < nrhs; r++) {
+            double *x = y + (size_t)r * n, *xs = x + f;
+            for (j = 0; j < nc; j++) {
+                const double *lj = l + (size_t)j * nr;
+                double v = xs[j] / lj[j];
+                xs[j] = v;
+                for (i = j + 1; i < nc; i++) xs[i] -= lj[i] * v;
+                for (i = nc; i < nr; i++) x[rows[i]] -= lj[i] * v;
+            }
+        }
+    }
+}
+
+/* y := L^-T y */
+static void infl__chol_backward(const infl_cholesky *c, int32_t nrhs, double *y) {
+    int32_t s, n = c->n;
+    for (s = c->nsuper - 1; s >= 0; s--) {
+        int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
+        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
+        const int32_t *rows = c->rows + c->super_rowptr[s];
+        const double *l = c->values + c->super_valptr[s];
+        int32_t r, j, i;
+        for (r = 0; r < nrhs; r++) {
+            double *x = y + (size_t)r * n, *xs = x + f;
+            for (j = nc - 1; j >= 0; j--) {
+                const double *lj = l + (size_t)j * nr;
+                double v = xs[j];
+                for (i = j + 1; i < nc; i++) v -= lj[i] * xs[i];
+                for (i = nc; i < nr; i++) v -= lj[i] * x[rows[i]];
+                xs[j] = v / lj[j];
+            }
+        }
+    }
+}
+
+static infl_status infl__chol_solve_check(infl_ctx *ctx, const infl_cholesky *c, int32_t nrhs, const void *b,
+                                          const void *x) {
+    if (!c || !b || !x || nrhs < 0) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky_solve: bad arguments");
+    if (!c->factored) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky_solve: no successful factorization");
+    return INFL_OK;
+}
+
+/* mode 0: full solve, 1: L only, 2: L^T only */
+static infl_status infl__chol_solve_mode(infl_ctx *ctx, const infl_cholesky *c, int32_t nrhs, const double *b,
+                                         double *x, int mode) {
+    int32_t n, r, k;
+    double *y;
+    infl_status st = infl__chol_solve_check(ctx, c, nrhs, b, x);
+    if (st != INFL_OK) return st;
+    n = c->n;
+    if (n == 0 || nrhs == 0) return INFL_OK;
+    y = INFL__NEW(ctx, double, (size_t)n * (size_t)nrhs);
+    if (!y) return infl__no_memory(ctx, "cholesky solve");
+    for (r = 0; r < nrhs; r++) {
+        const double *br = b + (size_t)r * n;
+        double *yr = y + (size_t)r * n;
+        if (mode == 2) memcpy(yr, br, sizeof(double) * (size_t)n);
+        else
+            for (k = 0; k < n; k++) yr[k] = br[c->perm[k]];
+    }
+    if (mode != 2) infl__chol_forward(c, nrhs, y);
+    if (mode != 1) infl__chol_backward(c, nrhs, y);
+    for (r = 0; r < nrhs; r++) {
+        double *xr = x + (size_t)r * n;
+        const double *yr = y + (size_t)r * n;
+        if (mode == 1) memcpy(xr, yr, sizeof(double) * (size_t)n);
+        else
+            for (k = 0; k < n; k++) xr[c->perm[k]] = yr[k];
+    }
+    infl__free(ctx, y);
+    return INFL_OK;
+}
+
+infl_status infl_cholesky_solve(infl_ctx *ctx, const infl_cholesky *chol, int32_t nrhs, const double *b, double *x) {
+    return infl__chol_solve_mode(ctx, chol, nrhs, b, x, 0);
+}
+infl_status infl_cholesky_solve_L(infl_ctx *ctx, const infl_cholesky *chol, int32_t nrhs, const double *b, double *y) {
+    return infl__chol_solve_mode(ctx, chol, nrhs, b, y, 1);
+}
+infl_status infl_cholesky_solve_Lt(infl_ctx *ctx, const infl_cholesky *chol, int32_t nrhs, const double *y,
+                                   double *x) {
+    return infl__chol_solve_mode(ctx, chol, nrhs, y, x, 2);
+}
+
+infl_status infl_cholesky_schur(infl_ctx *ctx, const infl_cholesky *chol, int32_t k, const double *a_ub,
+                                const double *a_bb, double *s) {
+    int32_t n, i, j;
+    int64_t p;
+    double *w;
+    infl_status st;
+    if (!chol || k < 0 || (k > 0 && (!a_bb || !s)) || (k > 0 && chol->n > 0 && !a_ub))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky_schur: bad arguments");
+    if (k == 0) return INFL_OK;
+    n = chol->n;
+    w = INFL__NEW(ctx, double, (size_t)n * (size_t)k + 1);
+    if (!w) return infl__no_memory(ctx, "cholesky schur");
+    st = infl_cholesky_solve_L(ctx, chol, k, a_ub, w);
+    if (st != INFL_OK) {
+        infl__free(ctx, w);
+        return st;
+    }
+    for (j = 0; j < k; j++)
+        for (i = j; i < k; i++) {
+            double d = 0.0;
+            for (p = 0; p < n; p++) d += w[(size_t)i * n + p] * w[(size_t)j * n + p];
+            /* symmetrize A_bb from both triangles */
+            s[(size_t)j * k + i] = 0.5 * (a_bb[(size_t)j * k + i] + a_bb[(size_t)i * k + j]) - d;
+            s[(size_t)i * k + j] = s[(size_t)j * k + i];
+        }
+    infl__free(ctx, w);
+    return INFL_OK;
+}

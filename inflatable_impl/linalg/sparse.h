@@ -1,0 +1,80 @@
+/* linalg — sparse part: internal interface (orderings, symbolic analysis, dense
+   kernels) used by the Cholesky files and by the tests. */
+#ifndef INFL_LINALG_SPARSE_H
+#define INFL_LINALG_SPARSE_H
+#include "../core/core.h"
+
+/* Symmetric adjacency graph without self-loops, CSR-like (xadj has n+1 entries). */
+typedef struct infl__graph {
+    int32_t n;
+    int64_t *xadj;
+    int32_t *adj;
+} infl__graph;
+void infl__graph_free(infl_ctx *ctx, infl__graph *g);
+/* Graph of A + A^T minus the diagonal (A lower symmetric or general square). */
+infl_status infl__graph_from_sparse(infl_ctx *ctx, const infl_sparse *a, infl__graph *g);
+
+/* Fill-reducing orderings: perm[k] = vertex eliminated k-th. */
+infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
+infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
+
+/* Symbolic kernels on the permuted pattern C = P A P^T, given as the upper
+   pattern by columns (column k holds rows i < k; cptr/crow). */
+void infl__chol_etree(int32_t n, const int64_t *cptr, const int32_t *crow, int32_t *parent,
+                      int32_t *ancestor_work);
+/* post[k] = k-th node of a depth-first postorder of the forest (children in
+   increasing order). work: 3n ints. */
+void infl__chol_postorder(int32_t n, const int32_t *parent, int32_t *post, int32_t *work);
+/* Column counts of L (diagonal included) for a postordered etree (parent[j] > j),
+   Gilbert–Ng–Peyton via the skeleton and least common ancestors. Needs the
+   lower pattern by columns (column j holds rows i > j; lptr/lrow). work: 5n+1 ints. */
+void infl__chol_colcounts(int32_t n, const int64_t *lptr, const int32_t *lrow, const int32_t *parent,
+                          int32_t *count, int32_t *work);
+
+/* Dense kernels (column-major). All "lower": only i >= j of the square parts. */
+/* Cholesky of the n x n lower block a (lda); returns -1 or the failing column. */
+int infl__dense_potrf(int n, double *a, int lda);
+/* b (m x n, ldb) := b * L^-T with L = lower n x n (lda). */
+void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb);
+/* c (n x n lower, ldc) -= a a^T, a n x k (lda). */
+void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc);
+/* c (m x n, ldc) -= a b^T, a m x k (lda), b n x k (ldb). */
+void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
+                         double *c, int ldc);
+
+/* The analysis and factor (opaque in the public header). Columns are in the
+   elimination order (fill-reducing ordering composed with the etree postorder);
+   supernode s holds columns super_first[s] .. super_first[s+1]-1 and rows
+   rows[super_rowptr[s] .. super_rowptr[s+1]) (its own columns first, all sorted);
+   its values are a column-major nrows x ncols block at values + super_valptr[s]. */
+struct infl_cholesky {
+    int32_t n;
+    int64_t nnz_a;          /* col_ptr[n] of the analysed matrix */
+    int32_t a_symmetric;
+    int32_t *perm, *pinv;   /* perm[k] = column of A eliminated k-th */
+    int32_t *parent;        /* etree of the permuted matrix (parent[k] > k or -1) */
+    int32_t *colcount;      /* nnz of column k of L, diagonal included */
+    int32_t nsuper;
+    int32_t *super_first;   /* nsuper + 1 */
+    int32_t *super_of_col;  /* n */
+    int32_t *super_parent;  /* nsuper */
+    int32_t *child_ptr, *child_list; /* children of each supernode, increasing */
+    int64_t *super_rowptr;  /* nsuper + 1 */
+    int32_t *rows;
+    int64_t *super_valptr;  /* nsuper + 1 */
+    double *values;
+    int64_t *amap;          /* A entry -> position in values, -1 when unused (upper entry) */
+    int64_t *diag_pos;      /* position of L(k,k) in values */
+    int32_t max_nu;         /* largest update (nrows - ncols) */
+    /* parallel plan: task_of[s] = subtree index or -1 for the serial top */
+    int32_t ntasks;
+    int32_t *task_of;
+    int32_t *task_root;     /* ntasks, sorted by decreasing work */
+    int64_t *stack_size;    /* ntasks + 1 (last: the top part) */
+    int64_t *uoffset;       /* per supernode: offset of its update matrix in its stack */
+    int num_threads;
+    int factored;
+    double shift;
+    infl_cholesky_stats stats;
+};
+#endif

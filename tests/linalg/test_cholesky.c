@@ -1,0 +1,423 @@
+/* tests of the sparse Cholesky: dense comparisons on random SPD matrices,
+   symbolic analysis against brute force, failures at the right column,
+   refactorization, many right-hand sides, partial solves, Schur complement. */
+#include "../harness.h"
+#include "linalg/linalg.h"
+#include "linalg/sparse.h"
+
+static infl_ctx *test_ctx(int threads) {
+    infl_ctx *ctx = NULL;
+    infl_ctx_config cfg;
+    memset(&cfg, 0, sizeof cfg);
+    if (infl_ctx_create(&ctx, NULL) != INFL_OK) return NULL;
+    (void)threads;
+    return ctx;
+}
+
+/* Random symmetric pattern with density d, values making it SPD (diagonally
+   dominant) unless dominance = 0. Fills a dense n x n copy too. */
+typedef struct test_mat {
+    infl_sparse a;
+    double *dense;
+    int32_t n;
+} test_mat;
+
+static void test_mat_free(infl_ctx *ctx, test_mat *m) {
+    infl_sparse_free(ctx, &m->a);
+    free(m->dense);
+}
+
+static void random_spd(infl_ctx *ctx, infl__rng *rng, int32_t n, double density, int blocks, int empty_col,
+                       test_mat *m) {
+    int32_t i, j, cnt = 0;
+    int64_t cap = (int64_t)n * (n + 1) / 2 + 1;
+    int32_t *ri = malloc(sizeof(int32_t) * (size_t)cap), *ci = malloc(sizeof(int32_t) * (size_t)cap);
+    double *v = malloc(sizeof(double) * (size_t)cap);
+    m->n = n;
+    m->dense = calloc((size_t)n * (size_t)n + 1, sizeof(double));
+    for (j = 0; j < n; j++)
+        for (i = j + 1; i < n; i++) {
+            if (blocks > 1 && (i * blocks / n) != (j * blocks / n)) continue;
+            if (i == empty_col || j == empty_col) continue;
+            if (infl__rng_uniform(rng) < density) {
+                double x = infl__rng_uniform(rng) * 2.0 - 1.0;
+                ri[cnt] = i;
+                ci[cnt] = j;
+                v[cnt] = x;
+                cnt++;
+                m->dense[(size_t)j * n + i] += x;
+                m->dense[(size_t)i * n + j] += x;
+            }
+        }
+    for (j = 0; j < n; j++) {
+        double rowsum = 0.0;
+        for (i = 0; i < n; i++)
+            if (i != j) rowsum += fabs(m->dense[(size_t)j * n + i]);
+        if (j == empty_col) rowsum = 0.0;
+        ri[cnt] = j;
+        ci[cnt] = j;
+        v[cnt] = rowsum + 0.5 + infl__rng_uniform(rng);
+        m->dense[(size_t)j * n + j] = v[cnt];
+        cnt++;
+    }
+    if (infl_sparse_from_triplets(ctx, n, n, cnt, ri, ci, v, 1, &m->a) != INFL_OK) memset(&m->a, 0, sizeof m->a);
+    free(ri);
+    free(ci);
+    free(v);
+}
+
+/* dense Cholesky solve (for the oracle) */
+static int dense_solve(int32_t n, const double *a, const double *b, double *x) {
+    double *l = malloc(sizeof(double) * (size_t)n * (size_t)n + 8);
+    int32_t i, j, k;
+    memcpy(l, a, sizeof(double) * (size_t)n * (size_t)n);
+    for (j = 0; j < n; j++) {
+        double d = l[(size_t)j * n + j];
+        for (k = 0; k < j; k++) d -= l[(size_t)k * n + j] * l[(size_t)k * n + j];
+        if (!(d > 0)) { free(l); return j; }
+        d = sqrt(d);
+        l[(size_t)j * n + j] = d;
+        for (i = j + 1; i < n; i++) {
+            double s = l[(size_t)j * n + i];
+            for (k = 0; k < j; k++) s -= l[(size_t)k * n + i] * l[(size_t)k * n + j];
+            l[(size_t)j * n + i] = s / d;
+        }
+    }
+    for (i = 0; i < n; i++) {
+        double s = b[i];
+        for (k = 0; k < i; k++) s -= l[(size_t)k * n + i] * x[k];
+        x[i] = s / l[(size_t)i * n + i];
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double s = x[i];
+        for (k = i + 1; k < n; k++) s -= l[(size_t)i * n + k] * x[k];
+        x[i] = s / l[(size_t)i * n + i];
+    }
+    free(l);
+    return -1;
+}
+
+/* brute-force symbolic factorization of the permuted pattern: column counts
+   and etree must match the analysis */
+static void check_symbolic(const infl_cholesky *c, const test_mat *m) {
+    int32_t n = m->n, i, j, k;
+    unsigned char *p = calloc((size_t)n * (size_t)n + 1, 1);
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++)
+            if (m->dense[(size_t)c->perm[j] * n + c->perm[i]] != 0.0 || i == j) p[(size_t)j * n + i] = 1;
+    for (k = 0; k < n; k++)
+        for (j = k + 1; j < n; j++)
+            if (p[(size_t)k * n + j])
+                for (i = j; i < n; i++)
+                    if (p[(size_t)k * n + i]) p[(size_t)j * n + i] = 1;
+    for (j = 0; j < n; j++) {
+        int32_t cnt = 0, par = -1;
+        for (i = j; i < n; i++)
+            if (p[(size_t)j * n + i]) {
+                cnt++;
+                if (i > j && par < 0) par = i;
+            }
+        CHECK_MSG(cnt == c->colcount[j], "colcount[%d] = %d, brute force %d (n %d)", (int)j, (int)c->colcount[j], (int)cnt, (int)n);
+        CHECK_MSG(par == c->parent[j], "parent[%d] = %d, brute force %d", (int)j, (int)c->parent[j], (int)par);
+    }
+    free(p);
+}
+
+static void check_perm(const infl_cholesky *c) {
+    int32_t n = c->n, k;
+    char *seen = calloc((size_t)n + 1, 1);
+    for (k = 0; k < n; k++) {
+        CHECK(c->perm[k] >= 0 && c->perm[k] < n);
+        if (c->perm[k] >= 0 && c->perm[k] < n) {
+            CHECK(!seen[c->perm[k]]);
+            seen[c->perm[k]] = 1;
+        }
+    }
+    free(seen);
+}
+
+static void run_dense_comparison(int ordering) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    int32_t n;
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 12345u + (uint64_t)ordering);
+    for (n = 1; n <= 300; n += (n < 20 ? 1 : 37)) {
+        int variant;
+        for (variant = 0; variant < 4; variant++) {
+            test_mat m;
+            infl_cholesky *c = NULL;
+            infl_cholesky_opts o;
+            double density = variant == 0 ? 3.0 / n : variant == 1 ? 0.3 : variant == 2 ? 1.0 : 5.0 / n;
+            int32_t i, nrhs = variant == 3 ? 3 : 1, r;
+            double *b, *x, *xd;
+            random_spd(ctx, &rng, n, density, variant == 3 ? 3 : 1, variant == 1 && n > 3 ? n / 2 : -1, &m);
+            REQUIRE(m.a.col_ptr);
+            infl_cholesky_defaults(&o);
+            o.ordering = ordering;
+            CHECK_OK(infl_cholesky_analyze(ctx, &m.a, &o, &c));
+            REQUIRE(c);
+            check_perm(c);
+            check_symbolic(c, &m);
+            CHECK_OK(infl_cholesky_factor(ctx, c, &m.a, 0.0));
+            b = malloc(sizeof(double) * (size_t)n * (size_t)nrhs);
+            x = malloc(sizeof(double) * (size_t)n * (size_t)nrhs);
+            xd = malloc(sizeof(double) * (size_t)n);
+            for (i = 0; i < n * nrhs; i++) b[i] = infl__rng_uniform(&rng) - 0.5;
+            CHECK_OK(infl_cholesky_solve(ctx, c, nrhs, b, x));
+            for (r = 0; r < nrhs; r++) {
+                double err = 0.0, nx = 0.0;
+                CHECK(dense_solve(n, m.dense, b + (size_t)r * n, xd) == -1);
+                for (i = 0; i < n; i++) {
+                    err = fmax(err, fabs(xd[i] - x[(size_t)r * n + i]));
+                    nx = fmax(nx, fabs(xd[i]));
+                }
+                CHECK_MSG(err <= 1e-12 * (nx + 1.0), "n %d variant %d rhs %d: |x - x_dense| = %g", (int)n, variant, (int)r, err);
+            }
+            free(b);
+            free(x);
+            free(xd);
+            infl_cholesky_free(ctx, c);
+            test_mat_free(ctx, &m);
+        }
+    }
+    infl_ctx_destroy(ctx);
+}
+
+static void test_dense_comparison_auto(void) { run_dense_comparison(INFL_ORDER_AUTO); }
+static void test_dense_comparison_natural(void) { run_dense_comparison(INFL_ORDER_NATURAL); }
+static void test_dense_comparison_amd(void) { run_dense_comparison(INFL_ORDER_AMD); }
+static void test_dense_comparison_nd(void) { run_dense_comparison(INFL_ORDER_NESTED_DISSECTION); }
+
+/* 1D Laplacian-like tridiagonal with one bad pivot: natural ordering fails at it */
+static void test_not_positive_definite_column(void) {
+    infl_ctx *ctx = test_ctx(1);
+    int32_t n = 50, k, cnt = 0, bad;
+    int32_t ri[200], ci[200];
+    double v[200];
+    infl_sparse a;
+    infl_cholesky *c = NULL;
+    infl_cholesky_opts o;
+    infl_cholesky_stats st;
+    REQUIRE(ctx);
+    for (bad = 0; bad < n; bad += 7) {
+        cnt = 0;
+        for (k = 0; k < n; k++) {
+            ri[cnt] = k; ci[cnt] = k; v[cnt] = k == bad ? 0.5 : 2.0; cnt++;
+            if (k + 1 < n) { ri[cnt] = k + 1; ci[cnt] = k; v[cnt] = -1.0; cnt++; }
+        }
+        CHECK_OK(infl_sparse_from_triplets(ctx, n, n, cnt, ri, ci, v, 1, &a));
+        infl_cholesky_defaults(&o);
+        o.ordering = INFL_ORDER_NATURAL;
+        CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
+        {
+            /* pivots d_0 = 2, d_k = 2 - 1/d_(k-1) = (k+2)/(k+1); d_bad = 0.5 - bad/(bad+1) < 0
+               for bad >= 1; for bad = 0, d_0 = 0.5 and d_1 = 2 - 2 = 0 */
+            int32_t expect = bad == 0 ? 1 : bad;
+            CHECK_STATUS(infl_cholesky_factor(ctx, c, &a, 0.0), INFL_ERR_NOT_POSITIVE_DEFINITE);
+            infl_cholesky_get_stats(c, &st);
+            CHECK_MSG(st.failed_column == expect, "failed column %d, expected %d", (int)st.failed_column, (int)expect);
+            /* a shift makes it definite again without a new analysis */
+            CHECK_OK(infl_cholesky_factor(ctx, c, &a, 2.0));
+            infl_cholesky_get_stats(c, &st);
+            CHECK(st.failed_column == -1);
+        }
+        infl_cholesky_free(ctx, c);
+        infl_sparse_free(ctx, &a);
+    }
+    infl_ctx_destroy(ctx);
+}
+
+/* singular (zero row/column) and indefinite under a fill-reducing ordering:
+   the failed column is the zero column */
+static void test_singular_fails_at_zero_column(void) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    test_mat m;
+    infl_cholesky *c = NULL;
+    infl_cholesky_stats st;
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 7);
+    random_spd(ctx, &rng, 80, 0.05, 1, 33, &m);
+    /* zero the diagonal of the empty column 33: it is then exactly singular */
+    {
+        int64_t p;
+        for (p = m.a.col_ptr[33]; p < m.a.col_ptr[34]; p++)
+            if (m.a.row_index[p] == 33) m.a.values[p] = 0.0;
+    }
+    CHECK_OK(infl_cholesky_analyze(ctx, &m.a, NULL, &c));
+    CHECK_STATUS(infl_cholesky_factor(ctx, c, &m.a, 0.0), INFL_ERR_NOT_POSITIVE_DEFINITE);
+    infl_cholesky_get_stats(c, &st);
+    CHECK(st.failed_column == 33);
+    CHECK(st.failed_step >= 0 && c->perm[st.failed_step] == 33);
+    CHECK(strstr(infl_ctx_message(ctx), "33") != NULL);
+    infl_cholesky_free(ctx, c);
+    test_mat_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
+/* value change in the same pattern, via the slot map; many RHS; partial solves */
+static void test_refactor_and_partial_solves(void) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    test_mat m;
+    infl_cholesky *c = NULL;
+    int32_t n = 120, i, pass;
+    double *b, *x, *y, *ax;
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 99);
+    random_spd(ctx, &rng, n, 0.04, 1, -1, &m);
+    CHECK_OK(infl_cholesky_analyze(ctx, &m.a, NULL, &c));
+    b = malloc(sizeof(double) * (size_t)n * 5);
+    x = malloc(sizeof(double) * (size_t)n * 5);
+    y = malloc(sizeof(double) * (size_t)n * 5);
+    ax = malloc(sizeof(double) * (size_t)n);
+    for (pass = 0; pass < 3; pass++) {
+        int64_t p;
+        double shift = pass == 2 ? 0.75 : 0.0;
+        int32_t r;
+        if (pass > 0)
+            for (p = 0; p < m.a.col_ptr[n]; p++) m.a.values[p] *= (m.a.row_index[p] == 0 ? 1.0 : 1.0) * 1.5;
+        CHECK_OK(infl_cholesky_factor(ctx, c, &m.a, shift));
+        for (i = 0; i < 5 * n; i++) b[i] = infl__rng_normal(&rng);
+        CHECK_OK(infl_cholesky_solve(ctx, c, 5, b, x));
+        for (r = 0; r < 5; r++) {
+            double res = 0.0, nb = 0.0;
+            infl_sparse_matvec(&m.a, x + (size_t)r * n, ax);
+            for (i = 0; i < n; i++) {
+                double e = ax[i] + shift * x[(size_t)r * n + i] - b[(size_t)r * n + i];
+                res += e * e;
+                nb += b[(size_t)r * n + i] * b[(size_t)r * n + i];
+            }
+            CHECK_MSG(sqrt(res / nb) < 1e-13, "pass %d rhs %d residual %g", pass, (int)r, sqrt(res / nb));
+        }
+        /* solve_Lt(solve_L(b)) == solve(b), in place */
+        memcpy(y, b, sizeof(double) * (size_t)n * 5);
+        CHECK_OK(infl_cholesky_solve_L(ctx, c, 5, y, y));
+        CHECK_OK(infl_cholesky_solve_Lt(ctx, c, 5, y, y));
+        for (i = 0; i < 5 * n; i++) CHECK_NEAR(y[i], x[i], 1e-12 * (1 + fabs(x[i])));
+    }
+    free(b);
+    free(x);
+    free(y);
+    free(ax);
+    infl_cholesky_free(ctx, c);
+    test_mat_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
+static void test_schur_complement(void) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    test_mat m;
+    infl_cholesky *c = NULL;
+    int32_t n = 90, k = 3, i, j;
+    double aub[90 * 3], abb[9], s[9], z[90];
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 5);
+    random_spd(ctx, &rng, n, 0.05, 1, -1, &m);
+    for (i = 0; i < n * k; i++) aub[i] = infl__rng_normal(&rng);
+    for (i = 0; i < 9; i++) abb[i] = 0.0;
+    for (i = 0; i < k; i++) abb[i * k + i] = 100.0;
+    abb[1] = abb[3] = 2.0;
+    CHECK_OK(infl_cholesky_analyze(ctx, &m.a, NULL, &c));
+    CHECK_OK(infl_cholesky_factor(ctx, c, &m.a, 0.0));
+    CHECK_OK(infl_cholesky_schur(ctx, c, k, aub, abb, s));
+    for (j = 0; j < k; j++) {
+        CHECK(dense_solve(n, m.dense, aub + (size_t)j * n, z) == -1);
+        for (i = 0; i < k; i++) {
+            double d = abb[j * k + i];
+            int32_t p;
+            for (p = 0; p < n; p++) d -= aub[(size_t)i * n + p] * z[p];
+            CHECK_NEAR(s[j * k + i], d, 1e-11 * (1 + fabs(d)));
+        }
+    }
+    CHECK(s[1] == s[3]);
+    infl_cholesky_free(ctx, c);
+    test_mat_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
+/* 2D P1 Laplacian + mass on a grid with randomly permuted vertices */
+static void test_fem_grid_residual(void) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    int32_t k = 60, nv = k * k, i, j, t, cnt = 0;
+    int32_t *ri, *ci, *lab;
+    double *v, *b, *x, *ax;
+    infl_sparse a;
+    infl_cholesky *c = NULL;
+    infl_cholesky_stats st;
+    int ord;
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 3);
+    lab = malloc(sizeof(int32_t) * (size_t)nv);
+    for (i = 0; i < nv; i++) lab[i] = i;
+    for (i = nv - 1; i > 0; i--) {
+        int32_t r = (int32_t)(infl__rng_next(&rng) % (uint64_t)(i + 1)), tmp = lab[i];
+        lab[i] = lab[r];
+        lab[r] = tmp;
+    }
+    ri = malloc(sizeof(int32_t) * (size_t)nv * 20);
+    ci = malloc(sizeof(int32_t) * (size_t)nv * 20);
+    v = malloc(sizeof(double) * (size_t)nv * 20);
+    for (j = 0; j + 1 < k; j++)
+        for (i = 0; i + 1 < k; i++) {
+            int32_t q[4] = {lab[j * k + i], lab[j * k + i + 1], lab[(j + 1) * k + i + 1], lab[(j + 1) * k + i]};
+            int32_t tri[2][3] = {{q[0], q[1], q[2]}, {q[0], q[2], q[3]}};
+            for (t = 0; t < 2; t++) {
+                /* right isoceles triangle: cotan weights 1/2 on legs, 0 on the hypotenuse */
+                int32_t e;
+                for (e = 0; e < 3; e++) {
+                    int32_t a0 = tri[t][e], a1 = tri[t][(e + 1) % 3];
+                    double w = (e == 1 && t == 0) || (e == 2 && t == 1) ? 0.0 : 0.5;
+                    if (t == 0 && e == 2) w = 0.0, w = 0.0;
+                    w = (e == 2) ? 0.0 : 0.5;
+                    ri[cnt] = a0; ci[cnt] = a1; v[cnt] = -w; cnt++;
+                    ri[cnt] = a0; ci[cnt] = a0; v[cnt] = w + 1e-3; cnt++;
+                    ri[cnt] = a1; ci[cnt] = a1; v[cnt] = w; cnt++;
+                }
+            }
+        }
+    CHECK_OK(infl_sparse_from_triplets(ctx, nv, nv, cnt, ri, ci, v, 1, &a));
+    b = malloc(sizeof(double) * (size_t)nv);
+    x = malloc(sizeof(double) * (size_t)nv);
+    ax = malloc(sizeof(double) * (size_t)nv);
+    for (ord = INFL_ORDER_AUTO; ord <= INFL_ORDER_NATURAL; ord++) {
+        infl_cholesky_opts o;
+        double res = 0.0, nb = 0.0;
+        infl_cholesky_defaults(&o);
+        o.ordering = ord;
+        CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
+        CHECK_OK(infl_cholesky_factor(ctx, c, &a, 0.0));
+        for (i = 0; i < nv; i++) b[i] = 1.0;
+        CHECK_OK(infl_cholesky_solve(ctx, c, 1, b, x));
+        infl_sparse_matvec(&a, x, ax);
+        for (i = 0; i < nv; i++) {
+            res += (ax[i] - b[i]) * (ax[i] - b[i]);
+            nb += b[i] * b[i];
+        }
+        infl_cholesky_get_stats(c, &st);
+        CHECK_MSG(sqrt(res / nb) < 1e-12, "ordering %d residual %g", ord, sqrt(res / nb));
+        if (ord == INFL_ORDER_AMD || ord == INFL_ORDER_NESTED_DISSECTION)
+            CHECK_MSG(st.nnz_l < 30 * nv, "ordering %d: nnz(L) = %lld for %d vertices", ord, (long long)st.nnz_l, (int)nv);
+        infl_cholesky_free(ctx, c);
+    }
+    free(lab); free(ri); free(ci); free(v); free(b); free(x); free(ax);
+    infl_sparse_free(ctx, &a);
+    infl_ctx_destroy(ctx);
+}
+
+static const infl_test TESTS[] = {
+    TEST(test_dense_comparison_natural),
+    TEST(test_dense_comparison_amd),
+    TEST(test_dense_comparison_nd),
+    TEST(test_dense_comparison_auto),
+    TEST(test_not_positive_definite_column),
+    TEST(test_singular_fails_at_zero_column),
+    TEST(test_refactor_and_partial_solves),
+    TEST(test_schur_complement),
+    TEST(test_fem_grid_residual),
+};
+
+int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
