@@ -203,7 +203,7 @@ static void test_not_positive_definite_column(void) {
     for (bad = 0; bad < n; bad += 7) {
         cnt = 0;
         for (k = 0; k < n; k++) {
-            ri[cnt] = k; ci[cnt] = k; v[cnt] = k == bad ? 0.5 : 2.0; cnt++;
+            ri[cnt] = k; ci[cnt] = k; v[cnt] = k == bad ? 0.4 : 2.0; cnt++;
             if (k + 1 < n) { ri[cnt] = k + 1; ci[cnt] = k; v[cnt] = -1.0; cnt++; }
         }
         CHECK_OK(infl_sparse_from_triplets(ctx, n, n, cnt, ri, ci, v, 1, &a));
@@ -211,8 +211,8 @@ static void test_not_positive_definite_column(void) {
         o.ordering = INFL_ORDER_NATURAL;
         CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
         {
-            /* pivots d_0 = 2, d_k = 2 - 1/d_(k-1) = (k+2)/(k+1); d_bad = 0.5 - bad/(bad+1) < 0
-               for bad >= 1; for bad = 0, d_0 = 0.5 and d_1 = 2 - 2 = 0 */
+            /* pivots d_0 = 2, d_k = 2 - 1/d_(k-1) = (k+2)/(k+1); d_bad = 0.4 - bad/(bad+1) < 0
+               for bad >= 1; for bad = 0, d_0 = 0.4 and d_1 = 2 - 2.5 < 0 */
             int32_t expect = bad == 0 ? 1 : bad;
             CHECK_STATUS(infl_cholesky_factor(ctx, c, &a, 0.0), INFL_ERR_NOT_POSITIVE_DEFINITE);
             infl_cholesky_get_stats(c, &st);
