@@ -1,5 +1,110 @@
-/* homog — internal interface other modules may use. */
+/* homog — internal interface other modules may use (and the tests).
+
+   Nondimensional units inside: lengths in h (the pattern's cell size), energies
+   in k = E t / 6 per unit area; the pressure is p~ = p h / k = 6 Pi.
+   Variables of a cell: x = [u (3 per fluctuation node) | s1 s2 s3 kappa alpha]. */
 #ifndef INFL_HOMOG_H
 #define INFL_HOMOG_H
 #include "../core/core.h"
+#include "../linalg/linalg.h"
+
+#define INFL__HOMOG_NM 5        /* macro variables */
+#define INFL__HOMOG_S1 0
+#define INFL__HOMOG_S2 1
+#define INFL__HOMOG_S3 2
+#define INFL__HOMOG_KAPPA 3
+#define INFL__HOMOG_ALPHA 4
+
+/* ---- membrane element (tension-field neo-Hookean, k = 1; notes §1) */
+/* psi(C) for C = [c00 c01; c01 c11]; dpsi = dpsi/dC (symmetric, 3 values c00 c01 c11),
+   state 0 slack, 1 wrinkled, 2 taut. */
+double infl__homog_psi(const double c[3], double dpsi_dc[3], int *state);
+/* Energy of one triangle: area * psi(F^T F), F = [x1-x0, x2-x0] Dinv. x: 9 values.
+   grad (9) and hess (81, row-major) may be NULL. */
+double infl__homog_triangle_energy(const double x[9], const double dinv[4], double area, double *grad,
+                                   double *hess);
+
+/* ---- bending map (paper eq. 3-4 in closed form, stable for small kappa t)
+   v = (x, y, h, kappa, alpha): xhat = (x, y, 0) + D d + Q e_z with d = (cos a, sin a)
+   the principal curvature direction, t = d . (x, y). jac 3x5 row-major, hess 3 x (5x5). */
+void infl__homog_bend(const double v[5], double xhat[3], double *jac, double *hess);
+
+/* ---- the cell */
+typedef struct infl__homog_cell {
+    int32_t nv;              /* mesh vertices */
+    int32_t nt;              /* mesh triangles */
+    int32_t nu;              /* fluctuation nodes */
+    int32_t nvars;           /* 3 nu + 5 */
+    double *rest;            /* 2 nv, rest positions in h units, centred on the cell centre */
+    int32_t *tris;           /* 3 nt */
+    double *tri_dinv;        /* 4 nt */
+    double *tri_area;        /* nt */
+    uint8_t *fused;          /* nv, OR over periodic classes */
+    int32_t *node_of;        /* 2 nv: fluctuation node of sheet vertex (top i, bottom nv + i) */
+    int32_t num_caps;        /* periodic end-cap triangles (sheet vertex indices) */
+    int32_t *caps;           /* 3 num_caps */
+    int32_t pin_node;        /* pinned fluctuation node */
+    double area0;            /* rest cell area (h^2) */
+    double size[2];          /* rest cell sides (h units) */
+    double h_mm;             /* unit length */
+    double pressure;         /* p~ = p h / k */
+    /* Hessian layout */
+    infl_sparse huu;         /* lower, 3 nu */
+    int64_t num_trip;
+    int64_t *slot;           /* per triplet */
+    int64_t *elem_trip;      /* per element (nt sheet-top, nt sheet-bottom, caps, nodes): first triplet */
+    /* scratch per sheet vertex */
+    double *xhat;            /* 3 * 2nv */
+    double *jac;             /* 24 * 2nv: d xhat / d (u3, s1 s2 s3 kappa alpha) */
+    double *bhess;           /* 75 * 2nv */
+    double *vgrad;           /* 3 * 2nv: dE / d xhat */
+    double *trip_val;        /* num_trip */
+} infl__homog_cell;
+
+/* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
+infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *cell, const infl_cell_mesh *mesh,
+                                  double h_mm, double pressure_nd);
+void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *cell);
+/* Identity start: s = (1,1,0), u = 0, kappa = alpha = 0. */
+void infl__homog_cell_start(const infl__homog_cell *cell, double *x);
+
+/* Dense part of the cell Hessian. */
+typedef struct infl__homog_hess {
+    double *hum;             /* 3nu x 5, column-major (column m holds d2E/du dm_m) */
+    double hmm[25];
+} infl__homog_hess;
+
+/* Energy per unit rest area (nondimensional) at x; grad (nvars) and, when hess != NULL,
+   the Hessian (cell->huu values + hess). Returns NaN outside the domain. */
+double infl__homog_cell_energy(infl__homog_cell *cell, const double *x, double *grad, infl__homog_hess *hess);
+/* Enclosed volume (h^3) and membrane energy / pressure work parts. */
+double infl__homog_cell_volume(infl__homog_cell *cell, const double *x);
+/* Full dense Hessian (tests only; nvars^2). */
+infl_status infl__homog_cell_dense_hessian(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double *h);
+
+/* ---- solver and stiffness */
+typedef struct infl__homog_solve_opts {
+    uint8_t fixed_macro[INFL__HOMOG_NM];
+    double grad_tol;
+    int max_iterations;
+} infl__homog_solve_opts;
+typedef struct infl__homog_solve_info {
+    int iterations;
+    int converged;
+    double grad_norm;
+    double energy;
+} infl__homog_solve_info;
+/* Newton on the cell (pin node and fixed macro variables held). */
+infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *cell, double *x, const infl__homog_solve_opts *opts,
+                              infl__homog_solve_info *info);
+
+/* Stretching tensor (eq. 7, u relaxed; kappa, alpha fixed), d2E* / dS2 per unit inflated area,
+   in the (s1, s2, s3) variables (no Voigt halving). Bending k_b(alpha_i) for the given angles
+   (eq. 7 with S and u relaxed). At a planar equilibrium. */
+infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double c[9]);
+infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *cell, const double *x, int count,
+                                        const double *alphas, double *kb);
+/* q from k_b at alpha_i = i pi / 5 + shift (exact 5x5 solve, eq. 8). */
+int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]);
+
 #endif
