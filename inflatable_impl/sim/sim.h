@@ -7,6 +7,8 @@
 #include "../core/core.h"
 #include "../linalg/linalg.h"
 
+#define INFL__SIM_PI 3.14159265358979323846
+
 /* tension states (per triangle and sheet) */
 enum { INFL_SIM_SLACK = 0, INFL_SIM_WRINKLED = 1, INFL_SIM_TAUT = 2 };
 

@@ -4,3 +4,5 @@
 #include "volume.c"          /* signed tetrahedron volume, gradient, Hessian */
 #include "sheet_model.c"     /* top/bottom variable map, fused vertices, walls */
 #include "sheet_energy.c"    /* assembled potential, gradient, fixed-pattern Hessian */
+#include "equilibrium.c"     /* Newton, automatic start, rigid-motion pins */
+#include "sim_api.c"         /* public API, result, inflated OBJ */

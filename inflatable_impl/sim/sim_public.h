@@ -1,1 +1,62 @@
-/* sim — public part. Included by inflatable.h; do not include directly. */
+/* sim — public part: inflation of a sheet with fusing curves (paper §4).
+   Included by inflatable.h; do not include directly. See doc/simulation.md.
+
+   The sheet is a planar rest mesh (z = 0, mm, counter-clockwise triangles) with a
+   per-vertex attribute "fused" (non-zero: the top and bottom sheets are welded
+   there; "hole_rim" counts as fused too; every mesh-boundary vertex is fused).
+   Triangles with three fused vertices are fused regions (no air). Two copies of the
+   mesh (top, bottom) share the variables of fused vertices; the equilibrium
+   minimizes  sum A psi(C) - p V - (weight work)  with the tension-field relaxed
+   incompressible neo-Hookean membrane psi = k (tr C + 1/det C - 3), k = E t / 6. */
+
+typedef struct infl_sim_opts {
+    double pressure_kpa;        /* default 50 */
+    double young_mpa;           /* default 300 */
+    double thickness_mm;        /* default 0.075 */
+    double gravity;             /* weight per rest sheet area (both sheets), N/mm^2; default 0 */
+    double gravity_direction[3];/* default (0, 0, -1); normalized internally */
+    int fix_outline;            /* 1: mesh-boundary vertices held at their rest position
+                                   (default 0: six rigid-motion pins) */
+    int max_iter;               /* Newton iterations, default 200 */
+    double tolerance;           /* converged when ||g_free||_2 <= tolerance * ||pressure + weight
+                                   forces||_2 (at the start); default 1e-9 */
+    /* optional */
+    const double *start_top;    /* 3 per rest vertex: initial top positions (NULL: automatic start) */
+    const double *start_bottom; /* 3 per rest vertex (needed with start_top; fused vertices use top's) */
+    const uint8_t *fixed_vertices; /* per rest vertex, non-zero = held at its start position (both sheets) */
+    int tension_field;          /* default 1 (0: plain neo-Hookean, compression resisted) */
+    double relaxed_stiffness_eps; /* default 1e-8 (Hessian-only regularization, times k) */
+    double start_bump;          /* automatic start: height of the tube-shaped bump relative to a
+                                   circular cross-section of the local channel width; default 0.5 */
+} infl_sim_opts;
+
+typedef struct infl_sim_result {
+    int32_t num_vertices, num_triangles;
+    double *top, *bottom;       /* deformed positions, 3 per rest vertex, rest vertex order */
+    double energy;              /* total potential at equilibrium (N mm): elastic - p V - weight work */
+    double elastic_energy;      /* N mm */
+    double volume;              /* enclosed volume, mm^3 */
+    int iterations;             /* Newton iterations */
+    int converged;              /* 1: gradient test held */
+    double gradient_rel;        /* ||g_free|| / ||pressure + weight forces|| at the end */
+    double max_strain;          /* max over triangles and sheets of sqrt(lambda1) - 1 */
+    double seconds;             /* wall time of infl_sheet_simulate */
+    double assembly_seconds, factor_seconds, solve_seconds; /* Newton split */
+    double *strain_top, *strain_bottom;   /* per triangle, sqrt(lambda1) - 1 */
+    int8_t *tension_top, *tension_bottom; /* per triangle: 0 slack, 1 wrinkled, 2 taut */
+    int32_t num_variables;      /* 3 * (vertices + non-fused vertices) */
+} infl_sim_result;
+
+void infl_sim_defaults(infl_sim_opts *opts);
+/* Inflate the sheet. On INFL_ERR_NOT_CONVERGED the result is still filled (last iterate,
+   converged = 0). Other failures leave the result empty. */
+infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl_sim_opts *opts,
+                                infl_sim_result *result);
+void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *result);
+/* OBJ with groups `g top` and `g bottom`, each with the rest mesh's vertex count and
+   order (top vertices 1..n, bottom n+1..2n; bottom faces reversed so normals point out). */
+infl_status infl_sim_write_obj(infl_ctx *ctx, const char *path, const infl_mesh *rest,
+                               const infl_sim_result *result);
+/* Volume enclosed by given top/bottom positions of a rest mesh (same conventions). */
+infl_status infl_sheet_volume(infl_ctx *ctx, const infl_mesh *rest, const double *top,
+                              const double *bottom, double *volume);

@@ -1,0 +1,318 @@
+/* sim — equilibrium of the inflation potential: Newton's method with a shifted
+   Cholesky for indefinite Hessians (inverse-design-reference §1.5: tau <- max(4 tau,
+   beta), beta persisting and decaying), Armijo backtracking, a gradient fallback;
+   plus the automatic start (tube-shaped bump) and the rigid-motion pins. */
+#include "sim.h"
+#include <math.h>
+#include <string.h>
+
+/* ---- automatic start: top +z, bottom -z, shaped like the circular tube of the local
+   channel half-width D (flat distance to the nearest fused vertex d, D the largest d
+   reached by steepest ascent): z = bump * R sin(pi d / (2 D)), R = 2 D / pi. */
+typedef struct infl__sim_heap { int32_t *node; double *key; int32_t *pos; int32_t size; } infl__sim_heap;
+
+static void infl__sim_heap_swap(infl__sim_heap *h, int32_t i, int32_t j) {
+    int32_t a = h->node[i], b = h->node[j];
+    h->node[i] = b; h->node[j] = a;
+    h->pos[b] = i; h->pos[a] = j;
+}
+static void infl__sim_heap_up(infl__sim_heap *h, int32_t i) {
+    while (i > 0) {
+        int32_t p = (i - 1) / 2;
+        if (h->key[h->node[p]] <= h->key[h->node[i]]) break;
+        infl__sim_heap_swap(h, i, p);
+        i = p;
+    }
+}
+static void infl__sim_heap_down(infl__sim_heap *h, int32_t i) {
+    for (;;) {
+        int32_t l = 2 * i + 1, r = l + 1, m = i;
+        if (l < h->size && h->key[h->node[l]] < h->key[h->node[m]]) m = l;
+        if (r < h->size && h->key[h->node[r]] < h->key[h->node[m]]) m = r;
+        if (m == i) break;
+        infl__sim_heap_swap(h, i, m);
+        i = m;
+    }
+}
+
+static int infl__sim_desc_cmp_key(const double *key, int32_t a, int32_t b) {
+    return (key[a] < key[b]) - (key[a] > key[b]);
+}
+
+infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, double *x) {
+    int32_t nv = s->num_vertices, nt = s->num_triangles;
+    int64_t *adj_ptr = INFL__NEW(ctx, int64_t, (size_t)nv + 1);
+    int32_t *adj = INFL__NEW(ctx, int32_t, 6 * (size_t)nt);
+    double *dist = INFL__NEW(ctx, double, nv);
+    double *half = INFL__NEW(ctx, double, nv);
+    int32_t *node = INFL__NEW(ctx, int32_t, nv), *pos = INFL__NEW(ctx, int32_t, nv);
+    infl_status st = INFL_OK;
+    if (!adj_ptr || !adj || !dist || !half || !node || !pos) { st = infl__no_memory(ctx, "initial state"); goto done; }
+    for (int32_t t = 0; t < nt; t++)
+        for (int i = 0; i < 3; i++) adj_ptr[s->triangles[3 * t + i] + 1] += 2;
+    for (int32_t v = 0; v < nv; v++) adj_ptr[v + 1] += adj_ptr[v];
+    for (int32_t v = 0; v < nv; v++) pos[v] = (int32_t)adj_ptr[v]; /* cursor */
+    for (int32_t t = 0; t < nt; t++)
+        for (int i = 0; i < 3; i++) {
+            int32_t a = s->triangles[3 * t + i];
+            adj[pos[a]++] = s->triangles[3 * t + (i + 1) % 3];
+            adj[pos[a]++] = s->triangles[3 * t + (i + 2) % 3];
+        }
+    /* Dijkstra from the fused vertices over rest edge lengths */
+    infl__sim_heap h = { node, dist, pos, 0 };
+    for (int32_t v = 0; v < nv; v++) {
+        dist[v] = s->fused[v] ? 0 : INFINITY;
+        pos[v] = -1;
+    }
+    for (int32_t v = 0; v < nv; v++) {
+        node[h.size] = v;
+        pos[v] = h.size++;
+        infl__sim_heap_up(&h, pos[v]);
+    }
+    while (h.size > 0) {
+        int32_t v = node[0];
+        infl__sim_heap_swap(&h, 0, h.size - 1);
+        h.size--;
+        pos[v] = -2;
+        if (h.size > 0) infl__sim_heap_down(&h, 0);
+        if (!isfinite(dist[v])) continue;
+        for (int64_t k = adj_ptr[v]; k < adj_ptr[v + 1]; k++) {
+            int32_t w = adj[k];
+            if (pos[w] < 0) continue;
+            double dx = s->rest[2 * w] - s->rest[2 * v], dy = s->rest[2 * w + 1] - s->rest[2 * v + 1];
+            double nd = dist[v] + sqrt(dx * dx + dy * dy);
+            if (nd < dist[w]) {
+                dist[w] = nd;
+                infl__sim_heap_up(&h, pos[w]);
+            }
+        }
+    }
+    /* half-width by steepest ascent, vertices in decreasing distance (simple insertion
+       into a sorted index list via a heap-free sort) */
+    for (int32_t v = 0; v < nv; v++) node[v] = v;
+    /* heapsort node[] by decreasing dist */
+    {
+        int32_t n = nv;
+        for (int32_t i = n / 2 - 1; i >= 0; i--) {
+            int32_t r = i;
+            for (;;) {
+                int32_t c = 2 * r + 1;
+                if (c >= n) break;
+                if (c + 1 < n && infl__sim_desc_cmp_key(dist, node[c + 1], node[c]) > 0) c++;
+                if (infl__sim_desc_cmp_key(dist, node[c], node[r]) <= 0) break;
+                int32_t tmp = node[c]; node[c] = node[r]; node[r] = tmp;
+                r = c;
+            }
+        }
+        for (int32_t end = n - 1; end > 0; end--) {
+            int32_t tmp = node[0]; node[0] = node[end]; node[end] = tmp;
+            int32_t r = 0;
+            for (;;) {
+                int32_t c = 2 * r + 1;
+                if (c >= end) break;
+                if (c + 1 < end && infl__sim_desc_cmp_key(dist, node[c + 1], node[c]) > 0) c++;
+                if (infl__sim_desc_cmp_key(dist, node[c], node[r]) <= 0) break;
+                tmp = node[c]; node[c] = node[r]; node[r] = tmp;
+                r = c;
+            }
+        }
+    }
+    /* node[] is now in increasing "desc order" = decreasing distance */
+    for (int32_t i = 0; i < nv; i++) {
+        int32_t v = node[i];
+        double best = dist[v];
+        int32_t up = -1;
+        for (int64_t k = adj_ptr[v]; k < adj_ptr[v + 1]; k++)
+            if (dist[adj[k]] > best) { best = dist[adj[k]]; up = adj[k]; }
+        half[v] = up >= 0 ? half[up] : dist[v];
+        if (!isfinite(half[v])) half[v] = 0;
+    }
+    for (int32_t v = 0; v < nv; v++) {
+        double z = 0;
+        if (!s->fused[v] && half[v] > 0 && isfinite(dist[v])) {
+            double r = 2 * half[v] / INFL__SIM_PI;
+            z = scale * r * sin(0.5 * INFL__SIM_PI * fmin(dist[v] / half[v], 1.0));
+        }
+        for (int sheet = 0; sheet < 2; sheet++) {
+            double *p = x + 3 * (int64_t)s->reduced[sheet][v];
+            p[0] = s->rest[2 * v];
+            p[1] = s->rest[2 * v + 1];
+            p[2] = s->fused[v] ? 0 : (sheet == 0 ? z : -z);
+        }
+    }
+done:
+    infl__free(ctx, adj_ptr);
+    infl__free(ctx, adj);
+    infl__free(ctx, dist);
+    infl__free(ctx, half);
+    infl__free(ctx, node);
+    infl__free(ctx, pos);
+    return st;
+}
+
+/* Six pins removing rigid motions: c (closest to the centroid) in x, y, z; p (far from c
+   along x) in y and z; q (farthest from the line cp) in z. All on the top sheet. */
+void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fixed) {
+    (void)x;
+    int32_t nv = s->num_vertices;
+    double cx = 0, cy = 0;
+    for (int32_t v = 0; v < nv; v++) { cx += s->rest[2 * v]; cy += s->rest[2 * v + 1]; }
+    cx /= nv;
+    cy /= nv;
+    int32_t c = 0, p = -1, q = -1;
+    double best = INFINITY;
+    for (int32_t v = 0; v < nv; v++) {
+        double d = hypot(s->rest[2 * v] - cx, s->rest[2 * v + 1] - cy);
+        if (d < best) { best = d; c = v; }
+    }
+    double X0 = s->rest[2 * c], Y0 = s->rest[2 * c + 1];
+    best = -INFINITY;
+    for (int32_t v = 0; v < nv; v++) {
+        double score = fabs(s->rest[2 * v] - X0) - 2 * fabs(s->rest[2 * v + 1] - Y0);
+        if (v != c && fabs(s->rest[2 * v] - X0) > 0 && score > best) { best = score; p = v; }
+    }
+    if (p < 0) p = c == 0 ? 1 : 0;
+    double ex = s->rest[2 * p] - X0, ey = s->rest[2 * p + 1] - Y0;
+    best = -1;
+    for (int32_t v = 0; v < nv; v++) {
+        double area = fabs(ex * (s->rest[2 * v + 1] - Y0) - ey * (s->rest[2 * v] - X0));
+        if (area > best) { best = area; q = v; }
+    }
+    int64_t rc = 3 * (int64_t)s->reduced[0][c], rp = 3 * (int64_t)s->reduced[0][p], rq = 3 * (int64_t)s->reduced[0][q];
+    fixed[rc] = fixed[rc + 1] = fixed[rc + 2] = 1;
+    fixed[rp + 1] = fixed[rp + 2] = 1;
+    fixed[rq + 2] = 1;
+}
+
+/* ---- Newton */
+static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, const double *b, int64_t nvar) {
+    infl__sd_ksum s = { 0, 0 };
+    for (int64_t i = 0; i < nvar; i++)
+        if (e->free_index[i] >= 0) infl__sd_ksum_add(&s, a[i] * b[i]);
+    return infl__sd_ksum_value(&s);
+}
+
+infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
+                             infl__sim_newton_stats *stats) {
+    infl_ctx *ctx = e->ctx;
+    int64_t nvar = 3 * (int64_t)e->sheet->num_reduced;
+    int32_t nf = e->num_free;
+    memset(stats, 0, sizeof *stats);
+    double *g = INFL__NEW(ctx, double, (size_t)nvar);
+    double *gext = INFL__NEW(ctx, double, (size_t)nvar);
+    double *xt = INFL__NEW(ctx, double, (size_t)nvar);
+    double *step = INFL__NEW(ctx, double, (size_t)nvar);
+    double *rhs = INFL__NEW(ctx, double, (size_t)(nf > 0 ? nf : 1));
+    infl_cholesky *chol = NULL;
+    infl_status st = INFL_OK;
+    if (!g || !gext || !xt || !step || !rhs) { st = infl__no_memory(ctx, "Newton"); goto done; }
+    if (nf == 0) { stats->converged = 1; stats->energy = infl__sim_energy_eval(e, x, NULL); goto done; }
+    /* force scale: pressure and weight forces at the start */
+    {
+        infl__sim_energy ext = *e;
+        ext.params.k = 0;
+        (void)infl__sim_energy_eval(&ext, x, gext);
+    }
+    double force_scale = sqrt(infl__sim_free_dot(e, gext, gext, nvar));
+    if (!(force_scale > 0)) force_scale = 1;
+    double gtol = opts->tolerance * force_scale;
+    double beta = 1e-4, beta_min = 1e-10, tau = 0;
+    int gd_fallbacks = 0;
+    double energy = infl__sim_energy_eval(e, x, g);
+    if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
+    for (int it = 0;; it++) {
+        double gnorm = sqrt(infl__sim_free_dot(e, g, g, nvar));
+        stats->gradient_rel = gnorm / force_scale;
+        stats->energy = energy;
+        stats->iterations = it;
+        if (opts->verbose)
+            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e\n", it, energy, gnorm / force_scale, tau);
+        if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
+        if (gnorm <= gtol) { stats->converged = 1; break; }
+        if (it >= opts->max_iter) break;
+        st = infl__progress(ctx, "simulate", fmin(1.0, -log10(fmax(gnorm / force_scale, 1e-300)) / -log10(opts->tolerance)));
+        if (st != INFL_OK) goto done;
+        double t0 = infl__seconds();
+        st = infl__sim_energy_hessian(e, x);
+        if (st != INFL_OK) goto done;
+        stats->assembly_seconds += infl__seconds() - t0;
+        t0 = infl__seconds();
+        if (!chol) {
+            st = infl_cholesky_analyze(ctx, &e->hessian, NULL, &chol);
+            if (st != INFL_OK) goto done;
+        }
+        /* diagonal scale */
+        double dscale = 0;
+        for (int32_t j = 0; j < nf; j++) dscale += fabs(e->hessian.values[e->hessian.col_ptr[j]]);
+        dscale = dscale > 0 ? dscale / nf : 1;
+        tau = 0;
+        for (;;) {
+            st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
+            if (st == INFL_OK) break;
+            if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
+            tau = fmax(4 * tau, beta);
+            beta = fmax(tau / 2, beta_min);
+            if (tau > 1e80) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: Hessian shift overflow"); goto done; }
+        }
+        if (tau == 0) beta = fmax(beta / 2, beta_min);
+        stats->factor_seconds += infl__seconds() - t0;
+        t0 = infl__seconds();
+        for (int64_t i = 0; i < nvar; i++)
+            if (e->free_index[i] >= 0) rhs[e->free_index[i]] = -g[i];
+        st = infl_cholesky_solve(ctx, chol, 1, rhs, rhs);
+        if (st != INFL_OK) goto done;
+        for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? rhs[e->free_index[i]] : 0;
+        stats->solve_seconds += infl__seconds() - t0;
+        double slope = infl__sim_free_dot(e, g, step, nvar);
+        if (!(slope < 0)) {
+            /* not a descent direction: steepest descent scaled like the Newton step */
+            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
+            for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? -g[i] * (sn / gnorm) : 0;
+            slope = -sn * gnorm;
+        }
+        /* backtracking Armijo */
+        double alpha = 1, new_energy = energy;
+        int accepted = 0;
+        for (int bt = 0; bt < 40; bt++, alpha *= 0.5) {
+            for (int64_t i = 0; i < nvar; i++) xt[i] = x[i] + alpha * step[i];
+            new_energy = infl__sim_energy_eval(e, xt, NULL);
+            if (!isfinite(new_energy)) continue;
+            if (new_energy <= energy + 1e-2 * alpha * slope) { accepted = 1; break; }
+            if (fabs(1e-2 * alpha * slope) < 1e-12 * fabs(energy) && new_energy - energy < 1e-11 * fabs(energy)) {
+                accepted = 1;
+                break;
+            }
+        }
+        if (!accepted) {
+            if (++gd_fallbacks > 3) break;
+            /* gradient step with the length of the Newton step */
+            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
+            alpha = sn / gnorm;
+            for (int bt = 0; bt < 40 && !accepted; bt++, alpha *= 0.5) {
+                for (int64_t i = 0; i < nvar; i++) xt[i] = e->free_index[i] >= 0 ? x[i] - alpha * g[i] : x[i];
+                new_energy = infl__sim_energy_eval(e, xt, NULL);
+                if (isfinite(new_energy) && new_energy < energy) accepted = 1;
+            }
+            if (!accepted) break;
+        } else {
+            gd_fallbacks = 0;
+        }
+        memcpy(x, xt, sizeof(double) * (size_t)nvar);
+        energy = infl__sim_energy_eval(e, x, g);
+    }
+    if (chol) {
+        infl_cholesky_stats cs;
+        infl_cholesky_get_stats(chol, &cs);
+        stats->nnz_l = cs.nnz_l;
+    }
+    /* leave the element data (states, strains) at the returned x */
+    (void)infl__sim_energy_eval(e, x, g);
+done:
+    if (chol) infl_cholesky_free(ctx, chol);
+    infl__free(ctx, g);
+    infl__free(ctx, gext);
+    infl__free(ctx, xt);
+    infl__free(ctx, step);
+    infl__free(ctx, rhs);
+    return st;
+}

@@ -1,0 +1,226 @@
+/* sim — public API: options, infl_sheet_simulate, results, the inflated OBJ. */
+#include "sim.h"
+#include <math.h>
+#include <string.h>
+
+void infl_sim_defaults(infl_sim_opts *o) {
+    memset(o, 0, sizeof *o);
+    o->pressure_kpa = 50;
+    o->young_mpa = 300;
+    o->thickness_mm = 0.075;
+    o->gravity = 0;
+    o->gravity_direction[2] = -1;
+    o->fix_outline = 0;
+    o->max_iter = 200;
+    o->tolerance = 1e-9;
+    o->tension_field = 1;
+    o->relaxed_stiffness_eps = 1e-8;
+    o->start_bump = 0.5;
+}
+
+void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
+    if (!r) return;
+    infl__free(ctx, r->top);
+    infl__free(ctx, r->bottom);
+    infl__free(ctx, r->strain_top);
+    infl__free(ctx, r->strain_bottom);
+    infl__free(ctx, r->tension_top);
+    infl__free(ctx, r->tension_bottom);
+    memset(r, 0, sizeof *r);
+}
+
+static infl_status infl__sim_check_opts(infl_ctx *ctx, const infl_sim_opts *o) {
+    if (!isfinite(o->pressure_kpa) || o->pressure_kpa < 0)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: pressure %g kPa must be finite and >= 0", o->pressure_kpa);
+    if (!isfinite(o->young_mpa) || !(o->young_mpa > 0))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: Young's modulus %g MPa must be > 0", o->young_mpa);
+    if (!isfinite(o->thickness_mm) || !(o->thickness_mm > 0))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: thickness %g mm must be > 0", o->thickness_mm);
+    if (!isfinite(o->gravity))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: gravity %g N/mm^2 is not finite", o->gravity);
+    double gd = sqrt(o->gravity_direction[0] * o->gravity_direction[0] + o->gravity_direction[1] * o->gravity_direction[1] +
+                     o->gravity_direction[2] * o->gravity_direction[2]);
+    if (o->gravity != 0 && !(gd > 0 && isfinite(gd)))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: gravity direction is zero or not finite");
+    if (o->max_iter < 0 || !(o->tolerance > 0))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: max_iter %d / tolerance %g invalid", o->max_iter, o->tolerance);
+    if (!(o->relaxed_stiffness_eps >= 0) || !isfinite(o->start_bump))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: relaxed_stiffness_eps / start_bump invalid");
+    if (o->start_top && !o->start_bottom)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start_top given without start_bottom");
+    return INFL_OK;
+}
+
+static infl_status infl__sim_sheet_from_mesh(infl_ctx *ctx, const infl_mesh *rest, infl__sim_sheet *sheet) {
+    if (!rest || rest->num_vertices < 3 || rest->num_triangles < 1 || !rest->vertices || !rest->triangles)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: empty rest mesh");
+    int found = 0;
+    uint8_t *fused = infl__sim_mesh_fused_flags(ctx, rest, &found);
+    if (found && !fused) return infl__no_memory(ctx, "fused flags");
+    infl_status st = infl__sim_sheet_create(ctx, rest->num_vertices, rest->vertices, rest->num_triangles,
+                                            rest->triangles, fused, sheet);
+    infl__free(ctx, fused);
+    return st;
+}
+
+infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl_sim_opts *opts_in,
+                                infl_sim_result *result) {
+    double t_start = infl__seconds();
+    if (!result) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: result is NULL");
+    memset(result, 0, sizeof *result);
+    infl_sim_opts opts;
+    if (opts_in) opts = *opts_in;
+    else infl_sim_defaults(&opts);
+    infl_status st = infl__sim_check_opts(ctx, &opts);
+    if (st != INFL_OK) return st;
+    infl__sim_sheet sheet;
+    st = infl__sim_sheet_from_mesh(ctx, rest, &sheet);
+    if (st != INFL_OK) return st;
+    int64_t nvar = 3 * (int64_t)sheet.num_reduced;
+    double *x = INFL__NEW(ctx, double, (size_t)nvar);
+    uint8_t *fixed = INFL__NEW(ctx, uint8_t, (size_t)nvar);
+    infl__sim_energy energy;
+    memset(&energy, 0, sizeof energy);
+    infl_sim_result r;
+    memset(&r, 0, sizeof r);
+    if (!x || !fixed) { st = infl__no_memory(ctx, "simulate"); goto done; }
+    if (opts.start_top) {
+        infl__sim_sheet_gather(&sheet, opts.start_top, opts.start_bottom, x);
+        for (int64_t i = 0; i < nvar; i++)
+            if (!isfinite(x[i])) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start position %lld is not finite", (long long)(i / 3)); goto done; }
+    } else {
+        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, x);
+        if (st != INFL_OK) goto done;
+    }
+    int any_fixed = 0;
+    for (int32_t v = 0; v < sheet.num_vertices; v++) {
+        int hold = (opts.fix_outline && sheet.boundary[v]) || (opts.fixed_vertices && opts.fixed_vertices[v]);
+        if (!hold) continue;
+        any_fixed = 1;
+        for (int s = 0; s < 2; s++)
+            for (int c = 0; c < 3; c++) fixed[3 * (int64_t)sheet.reduced[s][v] + c] = 1;
+    }
+    if (!any_fixed) infl__sim_rigid_pins(&sheet, x, fixed);
+    infl__sim_params par;
+    memset(&par, 0, sizeof par);
+    par.k = opts.young_mpa * opts.thickness_mm / 6.0;
+    par.eps = opts.relaxed_stiffness_eps;
+    par.tension_field = opts.tension_field;
+    par.pressure = opts.pressure_kpa * 1e-3;
+    if (opts.gravity != 0) {
+        double gd = sqrt(opts.gravity_direction[0] * opts.gravity_direction[0] +
+                         opts.gravity_direction[1] * opts.gravity_direction[1] +
+                         opts.gravity_direction[2] * opts.gravity_direction[2]);
+        for (int c = 0; c < 3; c++) par.gravity[c] = opts.gravity * opts.gravity_direction[c] / gd;
+    }
+    st = infl__sim_energy_init(ctx, &energy, &sheet, &par, fixed);
+    if (st != INFL_OK) goto done;
+    infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0 };
+    infl__sim_newton_stats stats;
+    st = infl__sim_newton(&energy, x, &nopts, &stats);
+    if (st != INFL_OK) goto done;
+    /* fill the result */
+    int32_t nv = sheet.num_vertices, nt = sheet.num_triangles;
+    r.num_vertices = nv;
+    r.num_triangles = nt;
+    r.num_variables = (int32_t)nvar;
+    r.top = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    r.bottom = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    r.strain_top = INFL__NEW(ctx, double, nt);
+    r.strain_bottom = INFL__NEW(ctx, double, nt);
+    r.tension_top = INFL__NEW(ctx, int8_t, nt);
+    r.tension_bottom = INFL__NEW(ctx, int8_t, nt);
+    if (!r.top || !r.bottom || !r.strain_top || !r.strain_bottom || !r.tension_top || !r.tension_bottom) {
+        st = infl__no_memory(ctx, "simulation result");
+        goto done;
+    }
+    infl__sim_sheet_scatter(&sheet, x, r.top, r.bottom);
+    r.max_strain = -INFINITY;
+    infl__sd_ksum elastic = { 0, 0 };
+    for (int32_t t = 0; t < nt; t++) {
+        r.strain_top[t] = energy.elem_strain[2 * t];
+        r.strain_bottom[t] = energy.elem_strain[2 * t + 1];
+        r.tension_top[t] = energy.elem_state[2 * t];
+        r.tension_bottom[t] = energy.elem_state[2 * t + 1];
+        r.max_strain = fmax(r.max_strain, fmax(r.strain_top[t], r.strain_bottom[t]));
+    }
+    {
+        /* elastic part: the potential without pressure and weight */
+        infl__sim_energy el = energy;
+        el.params.pressure = 0;
+        el.params.gravity[0] = el.params.gravity[1] = el.params.gravity[2] = 0;
+        infl__sd_ksum_add(&elastic, infl__sim_energy_eval(&el, x, NULL));
+        r.elastic_energy = infl__sd_ksum_value(&elastic);
+        (void)infl__sim_energy_eval(&energy, x, NULL);
+    }
+    r.energy = stats.energy;
+    r.volume = energy.volume;
+    r.iterations = stats.iterations;
+    r.converged = stats.converged;
+    r.gradient_rel = stats.gradient_rel;
+    r.assembly_seconds = stats.assembly_seconds;
+    r.factor_seconds = stats.factor_seconds;
+    r.solve_seconds = stats.solve_seconds;
+    r.seconds = infl__seconds() - t_start;
+    if (!r.converged)
+        st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,
+                         "simulate: Newton stopped after %d iterations with relative gradient %.3g (tolerance %.3g)",
+                         r.iterations, r.gradient_rel, opts.tolerance);
+done:
+    infl__sim_energy_free(&energy);
+    infl__free(ctx, x);
+    infl__free(ctx, fixed);
+    infl__sim_sheet_free(ctx, &sheet);
+    if (st == INFL_OK || (st == INFL_ERR_NOT_CONVERGED && r.top)) *result = r;
+    else infl_sim_result_free(ctx, &r);
+    return st;
+}
+
+infl_status infl_sheet_volume(infl_ctx *ctx, const infl_mesh *rest, const double *top, const double *bottom,
+                              double *volume) {
+    if (!top || !bottom || !volume) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "volume: NULL positions");
+    infl__sim_sheet sheet;
+    infl_status st = infl__sim_sheet_from_mesh(ctx, rest, &sheet);
+    if (st != INFL_OK) return st;
+    double *x = INFL__NEW(ctx, double, 3 * (size_t)sheet.num_reduced);
+    if (!x) { infl__sim_sheet_free(ctx, &sheet); return infl__no_memory(ctx, "volume"); }
+    infl__sim_sheet_gather(&sheet, top, bottom, x);
+    *volume = infl__sim_volume(&sheet, x);
+    infl__free(ctx, x);
+    infl__sim_sheet_free(ctx, &sheet);
+    return INFL_OK;
+}
+
+infl_status infl_sim_write_obj(infl_ctx *ctx, const char *path, const infl_mesh *rest, const infl_sim_result *r) {
+    if (!path || !rest || !r || !r->top || !r->bottom || r->num_vertices != rest->num_vertices ||
+        r->num_triangles != rest->num_triangles)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: result does not match the rest mesh");
+    infl__buf b;
+    infl__buf_init(&b, ctx);
+    infl__buf_puts(&b, "# inflatable: inflated sheet; groups top and bottom share the rest mesh's vertex order\n");
+    int32_t nv = rest->num_vertices, nt = rest->num_triangles;
+    for (int sheet = 0; sheet < 2; sheet++) {
+        const double *p = sheet == 0 ? r->top : r->bottom;
+        infl__buf_puts(&b, sheet == 0 ? "g top\n" : "g bottom\n");
+        for (int32_t v = 0; v < nv; v++) {
+            infl__buf_puts(&b, "v ");
+            infl__buf_double(&b, p[3 * v]);
+            infl__buf_puts(&b, " ");
+            infl__buf_double(&b, p[3 * v + 1]);
+            infl__buf_puts(&b, " ");
+            infl__buf_double(&b, p[3 * v + 2]);
+            infl__buf_puts(&b, "\n");
+        }
+        long long off = sheet == 0 ? 1 : 1 + (long long)nv;
+        for (int32_t t = 0; t < nt; t++) {
+            long long a = rest->triangles[3 * t] + off, bb = rest->triangles[3 * t + 1] + off,
+                      c = rest->triangles[3 * t + 2] + off;
+            if (sheet == 0) infl__buf_printf(&b, "f %lld %lld %lld\n", a, bb, c);
+            else infl__buf_printf(&b, "f %lld %lld %lld\n", a, c, bb);
+        }
+    }
+    if (b.failed) { infl__buf_free(&b); return infl__no_memory(ctx, "OBJ text"); }
+    infl_status st = infl__buf_write_file(&b, path);
+    infl__buf_free(&b);
+    return st;
+}
