@@ -8,6 +8,8 @@
 #include <math.h>
 #include <string.h>
 
+#define INFL__DESIGN_PI 3.14159265358979323846
+
 /* Halfedge h = 3 f + k of triangle f runs from corner k to corner (k+1) % 3.
    twin[h] is the opposite halfedge or -1 on the boundary. */
 typedef struct infl__design_topology {

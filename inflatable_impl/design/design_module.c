@@ -2,3 +2,8 @@
 #include "design.h"
 #include "design_topology.c"        /* halfedges, boundary loops, triangle frames */
 #include "target_check.c"           /* target validation */
+#include "curvature.c"               /* shape operator, principal curvatures */
+#include "lscm.c"                    /* least-squares conformal map */
+#include "flatten_local_global.c"    /* hull projection, frames, local-global flattening */
+#include "flatten_overlap.c"         /* flips and boundary crossings of a flattening */
+#include "flatten_repair.c"          /* injective repair of an overlapping flattening */
