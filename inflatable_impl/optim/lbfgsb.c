@@ -1,15 +1,370 @@
-/* L-BFGS-B (placeholder until the implementation lands). */
+/* L-BFGS-B driver (Byrd, Lu, Nocedal, Zhu 1995; Morales, Nocedal 2011): each iteration
+   finds the generalized Cauchy point, minimizes the model over the free variables,
+   and searches along the resulting direction with the Moré–Thuente line search;
+   the limited-memory matrix is then updated unless the curvature test fails.
+   Memory: one block of (2m + 6) n doubles + 2n ints + 3n bytes + O(m^2), allocated
+   once through the context. */
+
 void infl_lbfgsb_defaults(infl_lbfgsb_opts *opts) {
-    opts->m = 10; opts->factr = 1e7; opts->pgtol = 1e-5; opts->max_iter = 15000; opts->max_eval = 15000;
+    if (!opts) return;
+    opts->m = 10;
+    opts->factr = 1e7;
+    opts->pgtol = 1e-5;
+    opts->max_iter = 15000;
+    opts->max_eval = 15000;
 }
+
+#define INFL__LB_FTOL 1e-3
+#define INFL__LB_GTOL 0.9
+#define INFL__LB_XTOL 0.1
+#define INFL__LB_MAX_LS 20
+#define INFL__LB_BIG 1e10
+
+/* max_i |P[x - g] - x|_i */
+static double infl__lb_projgr(const infl__lb *lb, const double *x) {
+    int i;
+    double norm = 0.0;
+    for (i = 0; i < lb->n; i++) {
+        double gi = lb->g[i];
+        int nb = lb->nbd[i];
+        if (nb != 0) {
+            if (gi < 0.0) { if (nb >= 2) gi = fmax(x[i] - lb->upper[i], gi); }
+            else { if (nb <= 2) gi = fmin(x[i] - lb->lower[i], gi); }
+        }
+        if (!(fabs(gi) <= norm)) norm = fabs(gi); /* NaN propagates */
+    }
+    return norm;
+}
+
+typedef struct infl__lb_mem {
+    void *block;
+} infl__lb_mem;
+
+static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, void **block) {
+    size_t nn = (size_t)n, mm = (size_t)m;
+    size_t nd = nn * (2 * mm + 6) + 10 * mm * mm + 6 * 2 * mm + 8 * mm;
+    size_t bytes, ni = 2 * nn + mm, nb = 3 * nn;
+    double *dp;
+    int32_t *ip;
+    int8_t *bp;
+    if (nn > ((size_t)-1 / 16) / (2 * mm + 8)) return infl__error(ctx, INFL_ERR_NO_MEMORY, "lbfgsb: n = %d, m = %d too large", n, m);
+    bytes = nd * sizeof(double) + ni * sizeof(int32_t) + nb + 16;
+    *block = infl__calloc(ctx, 1, bytes);
+    if (!*block) return infl__no_memory(ctx, "lbfgsb workspace");
+    dp = (double *)*block;
+    lb->w = dp; dp += nn * 2 * mm;
+    lb->g = dp; dp += nn;
+    lb->d = dp; dp += nn;
+    lb->z = dp; dp += nn;
+    lb->t = dp; dp += nn;
+    lb->gold = dp; dp += nn;
+    lb->rz = dp; dp += nn;
+    lb->sy = dp; dp += mm * mm;
+    lb->ss = dp; dp += mm * mm;
+    lb->zyy = dp; dp += mm * mm;
+    lb->zsy = dp; dp += mm * mm;
+    lb->ass = dp; dp += mm * mm;
+    lb->asy = dp; dp += mm * mm;
+    lb->jt = dp; dp += mm * mm;
+    lb->k1 = dp; dp += mm * mm;
+    lb->kf = dp; dp += mm * mm;
+    lb->k2 = dp; dp += mm * mm;
+    lb->p = dp; dp += 2 * mm;
+    lb->c = dp; dp += 2 * mm;
+    lb->v = dp; dp += 2 * mm;
+    lb->wb = dp; dp += 2 * mm;
+    lb->slotv = dp; dp += 2 * mm;
+    lb->tmp = dp; dp += 2 * mm;
+    lb->acc = dp; dp += 8 * mm;
+    ip = (int32_t *)dp;
+    lb->ind = ip; ip += nn;
+    lb->brk = ip; ip += nn;
+    lb->slot = (int *)ip; ip += mm;
+    bp = (int8_t *)ip;
+    lb->nbd = bp; bp += nn;
+    lb->iwhere = bp; bp += nn;
+    lb->zflag = (uint8_t *)bp;
+    return INFL_OK;
+}
+
+static infl_status infl__lb_validate(infl_ctx *ctx, int n, const double *x, const double *lower,
+                                     const double *upper, infl_objective_fn fn, const infl_lbfgsb_opts *o) {
+    int i;
+    if (n < 1) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: n = %d (must be >= 1)", n);
+    if (!x || !fn) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: %s is NULL", x ? "fn" : "x");
+    if (o->m < 1 || o->m > 1000) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: m = %d (must be 1..1000)", o->m);
+    if (!(o->factr >= 0.0) || !(o->pgtol >= 0.0))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: factr and pgtol must be >= 0");
+    if (o->max_iter < 0 || o->max_eval < 1)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: max_iter = %d, max_eval = %d", o->max_iter, o->max_eval);
+    for (i = 0; i < n; i++) {
+        double l = lower ? lower[i] : -INFINITY, u = upper ? upper[i] : INFINITY;
+        if (isnan(x[i])) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: x[%d] is NaN", i);
+        if (isnan(l) || isnan(u)) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: bound %d is NaN", i);
+        if (l > u) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: lower[%d] = %g > upper[%d] = %g (no feasible point)", i, l, i, u);
+        if (l == INFINITY || u == -INFINITY)
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "lbfgsb: bounds of variable %d [%g, %g] admit no finite value", i, l, u);
+    }
+    return INFL_OK;
+}
+
+/* Evaluate at x (already in the box); times the call. */
+static double infl__lb_eval(infl__lb *lb, infl_objective_fn fn, void *user, const double *x,
+                            infl_lbfgsb_result *res) {
+    double t0 = infl__seconds(), f = fn(user, x, lb->g);
+    res->fn_seconds += infl__seconds() - t0;
+    res->evaluations++;
+    return f;
+}
+
 infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, const double *upper,
                         infl_objective_fn fn, void *user, const infl_lbfgsb_opts *opts,
                         infl_lbfgsb_result *result) {
-    (void)n; (void)x; (void)lower; (void)upper; (void)fn; (void)user; (void)opts; (void)result;
-    return infl__error(ctx, INFL_ERR_UNSUPPORTED, "lbfgsb: not implemented yet");
+    infl_lbfgsb_opts o;
+    infl_lbfgsb_result res;
+    infl__lb lb;
+    infl__ls ls;
+    void *block = NULL;
+    infl_status st;
+    double t_start = infl__seconds(), f, fold = 0.0, sbgnrm, tol;
+    int i, iter = 0, updatd = 0;
+    memset(&res, 0, sizeof res);
+    if (result) memset(result, 0, sizeof *result);
+    if (opts) o = *opts;
+    else infl_lbfgsb_defaults(&o);
+    st = infl__lb_validate(ctx, n, x, lower, upper, fn, &o);
+    if (st) return st;
+    memset(&lb, 0, sizeof lb);
+    lb.n = n;
+    lb.m = o.m;
+    st = infl__lb_alloc(ctx, &lb, n, o.m, &block);
+    if (st) return st;
+    tol = o.factr * INFL__LB_EPS;
+    lb.theta = 1.0;
+    lb.boxed = 1;
+    /* bound types, projection of x0 (BLNZ: the start is projected onto the box) */
+    {
+        /* keep infinite bounds readable through lb.lower/upper: point at the caller's
+           arrays; variables without a finite bound never read them */
+        lb.lower = lower;
+        lb.upper = upper;
+        memcpy(lb.t, x, sizeof(double) * (size_t)n); /* the caller's x, restored on failure */
+        for (i = 0; i < n; i++) {
+            int hl = lower && isfinite(lower[i]), hu = upper && isfinite(upper[i]);
+            int nb = hl ? (hu ? 2 : 1) : (hu ? 3 : 0);
+            lb.nbd[i] = (int8_t)nb;
+            if (nb != 2) lb.boxed = 0;
+            if (nb == 0) {
+                lb.iwhere[i] = -1;
+            } else {
+                lb.constrained = 1;
+                if (hl && x[i] < lower[i]) x[i] = lower[i];
+                if (hu && x[i] > upper[i]) x[i] = upper[i];
+                lb.iwhere[i] = (int8_t)((nb == 2 && upper[i] - lower[i] <= 0.0) ? 3 : 0);
+            }
+            lb.zflag[i] = 1;
+        }
+    }
+    f = infl__lb_eval(&lb, fn, user, x, &res);
+    {
+        double gsum = 0.0;
+        for (i = 0; i < n; i++) gsum += lb.g[i] * 0.0;
+        if (!isfinite(f) || gsum != 0.0) {
+            memcpy(x, lb.t, sizeof(double) * (size_t)n);
+            infl__free(ctx, block);
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                               "lbfgsb: the objective or its gradient is not finite at the start point (f = %g)", f);
+        }
+    }
+    if (!lb.constrained) {
+        for (i = 0; i < n; i++) lb.ind[i] = i;
+        lb.nfree = n;
+    }
+    sbgnrm = infl__lb_projgr(&lb, x);
+    res.stop_reason = -1;
+    if (sbgnrm <= o.pgtol) res.stop_reason = INFL_LBFGSB_PGTOL;
+    else if (o.max_iter == 0) res.stop_reason = INFL_LBFGSB_MAX_ITER;
+    while (res.stop_reason < 0) {
+        double dtd = 0.0, gd, gdold, stp, stpmx, rr = 0.0;
+        int ls_status, trials, failed;
+        st = infl__progress(ctx, "lbfgsb", o.max_iter > 0 ? (double)iter / o.max_iter : 0.0);
+        if (st) { res.stop_reason = INFL_LBFGSB_CANCELLED; break; }
+        /* ---- Cauchy point and free set (skipped without bounds: z = x) */
+        if (!lb.constrained && lb.col > 0) {
+            memcpy(lb.z, x, sizeof(double) * (size_t)n);
+        } else {
+            if (infl__lb_cauchy(&lb, x, sbgnrm)) {
+                if (lb.col == 0) { res.stop_reason = INFL_LBFGSB_LINE_SEARCH; break; }
+                infl__lb_reset_memory(&lb);
+                res.restarts++;
+                updatd = 0;
+                continue;
+            }
+            res.cauchy_segments += lb.nseg;
+            infl__lb_free_set(&lb);
+        }
+        /* ---- subspace minimization */
+        if (lb.nfree > 0 && lb.col > 0) {
+            if ((!lb.kvalid && infl__lb_formk(&lb)) || infl__lb_subspace(&lb, x)) {
+                infl__lb_reset_memory(&lb);
+                res.restarts++;
+                updatd = 0;
+                continue;
+            }
+        }
+        /* ---- line search along d = z - x */
+        gd = 0.0;
+        for (i = 0; i < n; i++) {
+            double di = lb.z[i] - x[i];
+            lb.d[i] = di;
+            dtd += di * di;
+            gd += lb.g[i] * di;
+        }
+        stpmx = INFL__LB_BIG;
+        if (lb.constrained) {
+            if (iter == 0) {
+                stpmx = 1.0;
+            } else {
+                for (i = 0; i < n; i++) {
+                    int nb = lb.nbd[i];
+                    double a1 = lb.d[i], a2;
+                    if (nb == 0) continue;
+                    if (a1 < 0.0 && nb <= 2) {
+                        a2 = lower[i] - x[i];
+                        if (a2 >= 0.0) stpmx = 0.0;
+                        else if (a1 * stpmx < a2) stpmx = a2 / a1;
+                    } else if (a1 > 0.0 && nb >= 2) {
+                        a2 = upper[i] - x[i];
+                        if (a2 <= 0.0) stpmx = 0.0;
+                        else if (a1 * stpmx > a2) stpmx = a2 / a1;
+                    }
+                }
+            }
+        }
+        stp = (iter == 0 && !lb.boxed) ? fmin(1.0 / sqrt(dtd), stpmx) : 1.0;
+        if (stp > stpmx) stp = stpmx;
+        memcpy(lb.t, x, sizeof(double) * (size_t)n);
+        memcpy(lb.gold, lb.g, sizeof(double) * (size_t)n);
+        fold = f;
+        gdold = gd;
+        ls.ftol = INFL__LB_FTOL;
+        ls.gtol = INFL__LB_GTOL;
+        ls.xtol = INFL__LB_XTOL;
+        ls.stpmin = 0.0;
+        ls.stpmax = stpmx;
+        failed = 0;
+        trials = 0;
+        ls_status = (isfinite(gd) && dtd > 0.0) ? infl__ls_start(&ls, f, gd, stp) : INFL__LS_ERROR;
+        if (ls_status != INFL__LS_EVALUATE) failed = 1;
+        while (!failed) {
+            double yy = 0.0, sb = 0.0;
+            if (trials >= INFL__LB_MAX_LS) { failed = 1; break; }
+            if (res.evaluations >= o.max_eval) { failed = 2; break; }
+            if (stp == 1.0) memcpy(x, lb.z, sizeof(double) * (size_t)n);
+            else
+                for (i = 0; i < n; i++) x[i] = infl__lb_clamp(&lb, i, lb.t[i] + stp * lb.d[i]);
+            f = infl__lb_eval(&lb, fn, user, x, &res);
+            trials++;
+            gd = 0.0;
+            for (i = 0; i < n; i++) {
+                double gi = lb.g[i], yi = gi - lb.gold[i];
+                gd += gi * lb.d[i];
+                yy += yi * yi;
+                sb += gi * 0.0;
+            }
+            if (!isfinite(f) || !isfinite(gd) || sb != 0.0) {
+                infl__ls_reject(&ls, &stp);
+                continue;
+            }
+            rr = yy;
+            ls_status = infl__ls_next(&ls, f, gd, &stp);
+            if (ls_status == INFL__LS_CONVERGED || ls_status == INFL__LS_WARNING) break;
+            if (ls_status == INFL__LS_ERROR) { failed = 1; break; }
+        }
+        if (failed) {
+            /* restore the iterate */
+            memcpy(x, lb.t, sizeof(double) * (size_t)n);
+            memcpy(lb.g, lb.gold, sizeof(double) * (size_t)n);
+            f = fold;
+            if (failed == 2) { res.stop_reason = INFL_LBFGSB_MAX_EVAL; break; }
+            if (lb.col == 0) {
+                iter++;
+                res.stop_reason = INFL_LBFGSB_LINE_SEARCH;
+                break;
+            }
+            infl__lb_reset_memory(&lb);
+            res.restarts++;
+            updatd = 0;
+            continue;
+        }
+        /* ---- new iterate */
+        iter++;
+        sbgnrm = infl__lb_projgr(&lb, x);
+        if (sbgnrm <= o.pgtol) { res.stop_reason = INFL_LBFGSB_PGTOL; break; }
+        if (fold - f <= tol * fmax(fmax(fabs(fold), fabs(f)), 1.0)) { res.stop_reason = INFL_LBFGSB_FACTR; break; }
+        /* ---- limited-memory update with s = stp d, y = g - gold */
+        {
+            double dr = (gd - gdold) * stp, ddum = -gdold * stp;
+            if (stp != 1.0)
+                for (i = 0; i < n; i++) lb.d[i] *= stp;
+            if (dr <= INFL__LB_EPS * ddum || dr <= INFL__LB_EPS * rr) {
+                res.skipped_updates++;
+                updatd = 0;
+            } else {
+                infl__lb_add_pair(&lb, dr, stp * stp * dtd);
+                lb.theta = rr / dr;
+                updatd = 1;
+                if (infl__lb_formt(&lb)) {
+                    infl__lb_reset_memory(&lb);
+                    res.restarts++;
+                    updatd = 0;
+                }
+            }
+        }
+        if (iter >= o.max_iter) { res.stop_reason = INFL_LBFGSB_MAX_ITER; break; }
+        if (res.evaluations >= o.max_eval) { res.stop_reason = INFL_LBFGSB_MAX_EVAL; break; }
+    }
+    (void)updatd;
+    res.f = f;
+    res.proj_grad_norm = infl__lb_projgr(&lb, x);
+    res.iterations = iter;
+    res.converged = res.stop_reason == INFL_LBFGSB_PGTOL || res.stop_reason == INFL_LBFGSB_FACTR;
+    infl__free(ctx, block);
+    res.total_seconds = infl__seconds() - t_start;
+    if (result) *result = res;
+    return res.stop_reason == INFL_LBFGSB_CANCELLED ? INFL_ERR_CANCELLED : INFL_OK;
 }
+
 infl_status infl_check_gradient(infl_ctx *ctx, int n, const double *x, infl_objective_fn fn,
                                 void *user, double h, double *max_rel_err, int *worst_index) {
-    (void)n; (void)x; (void)fn; (void)user; (void)h; (void)max_rel_err; (void)worst_index;
-    return infl__error(ctx, INFL_ERR_UNSUPPORTED, "check_gradient: not implemented yet");
+    double *xx, *g, *gt, gmax = 0.0, worst = 0.0;
+    int i, iw = -1;
+    if (max_rel_err) *max_rel_err = 0.0;
+    if (worst_index) *worst_index = -1;
+    if (n < 1 || !x || !fn || !max_rel_err)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "check_gradient: n = %d, x/fn/max_rel_err must be given", n);
+    xx = INFL__NEW(ctx, double, 3 * (size_t)n);
+    if (!xx) return infl__no_memory(ctx, "check_gradient");
+    g = xx + n;
+    gt = g + n;
+    memcpy(xx, x, sizeof(double) * (size_t)n);
+    (void)fn(user, xx, g);
+    for (i = 0; i < n; i++) gmax = fmax(gmax, fabs(g[i]));
+    for (i = 0; i < n; i++) {
+        double hi = h > 0.0 ? h : 1e-6 * fmax(1.0, fabs(x[i])), fp, fm, fd, err, scale;
+        xx[i] = x[i] + hi;
+        fp = fn(user, xx, gt);
+        xx[i] = x[i] - hi;
+        fm = fn(user, xx, gt);
+        xx[i] = x[i];
+        fd = (fp - fm) / (2.0 * hi);
+        scale = fmax(fmax(fabs(g[i]), fabs(fd)), fmax(1e-3 * gmax, 1e-12));
+        err = fabs(g[i] - fd) / scale;
+        if (!(err <= worst)) { worst = err; iw = i; }   /* NaN counts as worst */
+        if (isnan(err)) break;
+    }
+    infl__free(ctx, xx);
+    *max_rel_err = worst;
+    if (worst_index) *worst_index = iw;
+    return INFL_OK;
 }

@@ -26,7 +26,22 @@ typedef struct {
     double f, proj_grad_norm;
     int iterations, evaluations;
     int converged;    /* 1 when a stopping test (factr or pgtol) held */
+    /* added fields */
+    int stop_reason;  /* infl_lbfgsb_stop */
+    int restarts;     /* memory refreshed after a line-search failure or a singular matrix */
+    int skipped_updates; /* pairs skipped by the curvature test */
+    int cauchy_segments; /* segments explored by the Cauchy point searches, summed */
+    double fn_seconds;   /* time inside fn */
+    double total_seconds;/* time of the whole call; total - fn = the solver's own work */
 } infl_lbfgsb_result;
+typedef enum infl_lbfgsb_stop {
+    INFL_LBFGSB_PGTOL = 0,    /* max |projected gradient| <= pgtol */
+    INFL_LBFGSB_FACTR,        /* relative reduction of f <= factr * eps */
+    INFL_LBFGSB_MAX_ITER,
+    INFL_LBFGSB_MAX_EVAL,
+    INFL_LBFGSB_LINE_SEARCH,  /* the line search failed with a fresh memory (no progress possible) */
+    INFL_LBFGSB_CANCELLED
+} infl_lbfgsb_stop;
 void infl_lbfgsb_defaults(infl_lbfgsb_opts *opts);
 infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, const double *upper,
                         infl_objective_fn fn, void *user, const infl_lbfgsb_opts *opts,

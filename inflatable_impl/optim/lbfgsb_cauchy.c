@@ -1,0 +1,174 @@
+/* L-BFGS-B: the generalized Cauchy point (BLNZ 1995 §4, Algorithm CP): the first local
+   minimizer of the quadratic model along the projected steepest-descent path
+   x(t) = P[x - t g]. Breakpoints t_i (where variable i reaches its bound) are taken in
+   increasing order from a binary heap; on each segment the model's first and second
+   derivatives f', f'' are updated in O(m^2) with p = W^T d and c = W^T (x(t) - x). */
+
+/* min-heap on brk_t with the variable index alongside */
+static void infl__lb_heap_sift(double *key, int32_t *val, int size, int i) {
+    for (;;) {
+        int l = 2 * i + 1, r = l + 1, s = i;
+        if (l < size && key[l] < key[s]) s = l;
+        if (r < size && key[r] < key[s]) s = r;
+        if (s == i) return;
+        { double tk = key[i]; key[i] = key[s]; key[s] = tk; }
+        { int32_t tv = val[i]; val[i] = val[s]; val[s] = tv; }
+        i = s;
+    }
+}
+static void infl__lb_heap_build(double *key, int32_t *val, int size) {
+    int i;
+    for (i = size / 2 - 1; i >= 0; i--) infl__lb_heap_sift(key, val, size, i);
+}
+/* Remove the minimum of a heap of size elements. */
+static void infl__lb_heap_pop(double *key, int32_t *val, int size, double *kmin, int32_t *vmin) {
+    *kmin = key[0];
+    *vmin = val[0];
+    key[0] = key[size - 1];
+    val[0] = val[size - 1];
+    infl__lb_heap_sift(key, val, size - 1, 0);
+}
+
+/* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
+static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *out) {
+    int k, col = lb->col, m = lb->m;
+    for (k = 0; k < col; k++) {
+        out[k] = slotsum[lb->slot[k]];
+        out[col + k] = lb->theta * slotsum[m + lb->slot[k]];
+    }
+}
+
+/* Computes the Cauchy point into lb->z, c = W^T (z - x) into lb->c, and the new iwhere.
+   Returns 0, or -1 if the model's curvature is not finite (refresh the memory). */
+static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
+    int n = lb->n, m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * lb->col, i, j;
+    const double *lo = lb->lower, *hi = lb->upper, *g = lb->g;
+    double *xcp = lb->z, *dc = lb->d, *bt = lb->rz, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
+    double *ps = lb->slotv;
+    int32_t *bi = lb->brk;
+    int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter;
+    double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
+    memcpy(xcp, x, sizeof(double) * (size_t)n);
+    lb->nseg = 0;
+    for (j = 0; j < col2; j++) c[j] = 0.0;
+    if (sbgnrm <= 0.0) return 0;
+    memset(ps, 0, sizeof(double) * (size_t)m2);
+    for (i = 0; i < n; i++) {
+        double neggi = -g[i], tl = 0.0, tu = 0.0;
+        int nb = lb->nbd[i], wh = lb->iwhere[i];
+        if (wh != 3 && wh != -1) {
+            int xlower, xupper;
+            if (nb == 1 || nb == 2) tl = x[i] - lo[i];
+            if (nb >= 2) tu = hi[i] - x[i];
+            xlower = (nb == 1 || nb == 2) && tl <= 0.0;
+            xupper = nb >= 2 && tu <= 0.0;
+            wh = 0;
+            if (xlower) { if (neggi <= 0.0) wh = 1; }
+            else if (xupper) { if (neggi >= 0.0) wh = 2; }
+            else if (fabs(neggi) <= 0.0) wh = -3;
+            lb->iwhere[i] = (int8_t)wh;
+        }
+        if (wh != 0 && wh != -1) {
+            dc[i] = 0.0;
+        } else {
+            const double *wi = lb->w + (size_t)i * (size_t)m2;
+            dc[i] = neggi;
+            f1 -= neggi * neggi;
+            if (col > 0)
+                for (j = 0; j < m2; j++) ps[j] += wi[j] * neggi;
+            if ((nb == 1 || nb == 2) && neggi < 0.0) {
+                bt[nbreak] = tl / (-neggi);
+                bi[nbreak] = i;
+                if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
+                nbreak++;
+            } else if (nb >= 2 && neggi > 0.0) {
+                bt[nbreak] = tu / neggi;
+                bi[nbreak] = i;
+                if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
+                nbreak++;
+            } else {
+                nfree_dir++;
+                if (fabs(neggi) > 0.0) bnded = 0;
+            }
+        }
+    }
+    infl__lb_gather(lb, ps, p);
+    if (nbreak == 0 && nfree_dir == 0) return 0; /* the path is the point x */
+    f2 = -lb->theta * f1;
+    f2_org = f2;
+    if (col > 0) {
+        infl__lb_bmv(lb, p, v);
+        for (j = 0; j < col2; j++) f2 -= v[j] * p[j];
+    }
+    if (!isfinite(f2) || !(f2 > 0.0)) return -1;
+    dtm = -f1 / f2;
+    tsum = 0.0;
+    lb->nseg = 1;
+    if (nbreak > 0) {
+        nleft = nbreak;
+        iter = 1;
+        tj = 0.0;
+        for (;;) {
+            int32_t ibp;
+            double dibp, dibp2, zibp;
+            tj0 = tj;
+            if (iter == 1) {
+                tj = bkmin;
+                ibp = bi[ibkmin];
+            } else {
+                if (iter == 2) {
+                    /* the first breakpoint is used: heap the others */
+                    if (ibkmin != nbreak - 1) { bt[ibkmin] = bt[nbreak - 1]; bi[ibkmin] = bi[nbreak - 1]; }
+                    infl__lb_heap_build(bt, bi, nleft);
+                }
+                infl__lb_heap_pop(bt, bi, nleft, &tj, &ibp);
+            }
+            dt = tj - tj0;
+            if (dtm < dt) break;  /* the minimizer lies inside this segment */
+            /* move to the breakpoint and fix variable ibp on its bound */
+            tsum += dt;
+            nleft--;
+            iter++;
+            dibp = dc[ibp];
+            dc[ibp] = 0.0;
+            if (dibp > 0.0) { zibp = hi[ibp] - x[ibp]; xcp[ibp] = hi[ibp]; lb->iwhere[ibp] = 2; }
+            else { zibp = lo[ibp] - x[ibp]; xcp[ibp] = lo[ibp]; lb->iwhere[ibp] = 1; }
+            if (nleft == 0 && nbreak == n) {
+                /* every variable is on a bound */
+                for (j = 0; j < col2; j++) c[j] += dt * p[j];
+                return 0;
+            }
+            lb->nseg++;
+            dibp2 = dibp * dibp;
+            f1 = f1 + dt * f2 + dibp2 - lb->theta * dibp * zibp;
+            f2 -= lb->theta * dibp2;
+            if (col > 0) {
+                const double *wi = lb->w + (size_t)ibp * (size_t)m2;
+                double wmc = 0.0, wmp = 0.0, wmw = 0.0;
+                for (j = 0; j < col2; j++) c[j] += dt * p[j];
+                for (j = 0; j < col; j++) {
+                    wb[j] = wi[lb->slot[j]];
+                    wb[col + j] = lb->theta * wi[m + lb->slot[j]];
+                }
+                infl__lb_bmv(lb, wb, v);
+                for (j = 0; j < col2; j++) { wmc += c[j] * v[j]; wmp += p[j] * v[j]; wmw += wb[j] * v[j]; }
+                for (j = 0; j < col2; j++) p[j] -= dibp * wb[j];
+                f1 += dibp * wmc;
+                f2 += 2.0 * dibp * wmp - dibp2 * wmw;
+            }
+            f2 = fmax(INFL__LB_EPS * f2_org, f2);
+            if (nleft > 0) {
+                dtm = -f1 / f2;
+                continue;
+            }
+            if (bnded) { f1 = 0.0; f2 = 0.0; dtm = 0.0; }
+            else dtm = -f1 / f2;
+            break;
+        }
+    }
+    if (dtm <= 0.0) dtm = 0.0;
+    tsum += dtm;
+    for (i = 0; i < n; i++) xcp[i] += tsum * dc[i];
+    for (j = 0; j < col2; j++) c[j] += dtm * p[j];
+    return 0;
+}

@@ -1,0 +1,259 @@
+/* L-BFGS-B: the limited-memory matrix in compact form (Byrd, Nocedal, Schnabel 1994;
+   BLNZ 1995 §3):  B = theta I - W M W^T,  W = [Y, theta S],
+   M = [[-D, L^T], [L, theta S^T S]]^{-1},  D = diag(s_i^T y_i), L = strictly lower part of S^T Y.
+   Storage: the pairs live in W rows (variable i: y of every slot, then s of every slot;
+   2m doubles per variable, so every O(mn) product is one pass over memory); the small
+   matrices are kept in chronological order (index 0 = oldest pair). Besides S^T Y and
+   S^T S we keep Gram blocks split by the free set Z / active set A used by the subspace
+   step (Y^T ZZ^T Y, S^T ZZ^T Y, S^T AA^T S, S^T AA^T Y); they are updated
+   incrementally when a pair is added and when variables change sides. */
+
+typedef struct infl__lb {
+    int n, m;
+    const double *lower, *upper;  /* may be NULL */
+    int8_t *nbd;         /* 0 free, 1 lower only, 2 both, 3 upper only */
+    int8_t *iwhere;      /* -1 no bounds, 0 free, 1 at lower, 2 at upper, 3 fixed (l = u), -3 free with g = 0 */
+    uint8_t *zflag;      /* side of each variable in the Z/A Gram blocks (1 = Z) */
+    double *w;           /* n x 2m */
+    double *g, *d, *z, *t, *gold, *rz;   /* n each */
+    int32_t *ind;        /* free variables at the Cauchy point */
+    int32_t *brk;        /* Cauchy breakpoint variables (heap) */
+    int nfree;
+    int col, head;       /* pairs stored; slot of the oldest */
+    int constrained, boxed;
+    double theta;
+    /* chronological m x m (row-major) */
+    double *sy, *ss, *zyy, *zsy, *ass, *asy;
+    double *jt;          /* lower Cholesky factor J of T = theta S^T S + L D^{-1} L^T */
+    double *k1, *kf, *k2;/* subspace matrix factors: L1, F, L2 (see infl__lb_formk) */
+    int kvalid;          /* k1/kf/k2 match the current pairs and free set */
+    /* 2m work vectors */
+    double *p, *c, *v, *wb, *acc, *slotv, *tmp;
+    int *slot;           /* slot of chronological k */
+    int nseg;            /* Cauchy segments explored (statistics) */
+} infl__lb;
+
+#define INFL__LB_EPS 2.220446049250313e-16
+
+/* ---- small dense kernels (row-major, leading dimension ld) */
+
+/* In-place lower Cholesky of the n x n block a; 0 on success. */
+static int infl__lb_chol(double *a, int ld, int n) {
+    int i, j, k;
+    for (j = 0; j < n; j++) {
+        double djj = a[j * ld + j];
+        for (k = 0; k < j; k++) djj -= a[j * ld + k] * a[j * ld + k];
+        if (!(djj > 0.0) || !isfinite(djj)) return -1;
+        djj = sqrt(djj);
+        a[j * ld + j] = djj;
+        for (i = j + 1; i < n; i++) {
+            double s = a[i * ld + j];
+            for (k = 0; k < j; k++) s -= a[i * ld + k] * a[j * ld + k];
+            a[i * ld + j] = s / djj;
+        }
+    }
+    return 0;
+}
+/* Solve L x = b in place (L lower). */
+static void infl__lb_lsolve(const double *l, int ld, int n, double *b) {
+    int i, k;
+    for (i = 0; i < n; i++) {
+        double s = b[i];
+        for (k = 0; k < i; k++) s -= l[i * ld + k] * b[k];
+        b[i] = s / l[i * ld + i];
+    }
+}
+/* Solve L^T x = b in place (L lower). */
+static void infl__lb_ltsolve(const double *l, int ld, int n, double *b) {
+    int i, k;
+    for (i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (k = i + 1; k < n; k++) s -= l[k * ld + i] * b[k];
+        b[i] = s / l[i * ld + i];
+    }
+}
+
+static void infl__lb_update_slots(infl__lb *lb) {
+    int k;
+    for (k = 0; k < lb->col; k++) lb->slot[k] = (lb->head + k) % lb->m;
+}
+
+/* Forget all pairs (B = I). The W rows are zeroed so unused slots contribute nothing. */
+static void infl__lb_reset_memory(infl__lb *lb) {
+    lb->col = 0;
+    lb->head = 0;
+    lb->theta = 1.0;
+    lb->kvalid = 0;
+    memset(lb->w, 0, sizeof(double) * (size_t)lb->n * (size_t)(2 * lb->m));
+}
+
+/* T = theta S^T S + L D^{-1} L^T = J J^T (BLNZ eq. 3.4's middle matrix factorization). */
+static int infl__lb_formt(infl__lb *lb) {
+    int m = lb->m, col = lb->col, i, j, k;
+    for (i = 0; i < col; i++)
+        for (j = 0; j <= i; j++) {
+            double s = lb->theta * lb->ss[i * m + j];
+            for (k = 0; k < j; k++) s += lb->sy[i * m + k] * lb->sy[j * m + k] / lb->sy[k * m + k];
+            lb->jt[i * m + j] = s;
+        }
+    return infl__lb_chol(lb->jt, m, col);
+}
+
+/* out = M v for chronological 2col vectors, using
+   M^{-1} = [[D^{1/2}, 0], [-L D^{-1/2}, J]] diag(-I, I) [[D^{1/2}, -D^{-1/2} L^T], [0, J^T]]. */
+static void infl__lb_bmv(const infl__lb *lb, const double *v, double *out) {
+    int m = lb->m, col = lb->col, i, k;
+    const double *sy = lb->sy;
+    if (col == 0) return;
+    for (i = 0; i < col; i++) {
+        double s = v[col + i];
+        for (k = 0; k < i; k++) s += sy[i * m + k] * v[k] / sy[k * m + k];
+        out[col + i] = s;
+    }
+    infl__lb_lsolve(lb->jt, m, col, out + col);
+    infl__lb_ltsolve(lb->jt, m, col, out + col);
+    for (i = 0; i < col; i++) {
+        double s = -v[i];
+        for (k = i + 1; k < col; k++) s += sy[k * m + i] * out[col + k];
+        out[i] = s / sy[i * m + i];
+    }
+}
+
+/* Drop row/column 0 of a chronological m x m matrix (the oldest pair leaves). */
+static void infl__lb_shift(double *a, int m, int col) {
+    int i, j;
+    for (i = 1; i < col; i++)
+        for (j = 1; j < col; j++) a[(i - 1) * m + (j - 1)] = a[i * m + j];
+}
+
+/* Add the pair (s = d, y = g - gold) at the end of the memory: one pass over the rows
+   writes it and forms the new rows/columns of every Gram block. sty and sts are the
+   pair's s^T y and s^T s as the line search computed them. */
+static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
+    int n = lb->n, m = lb->m, m2 = 2 * m, i, j, k, kn, slot;
+    double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
+    double *zyy = acc, *zss = acc + m, *zsyr = acc + 2 * m, *zsyc = acc + 3 * m;
+    double *ass = acc + 4 * m, *asyr = acc + 5 * m, *asyc = acc + 6 * m;
+    if (lb->col < m) {
+        slot = (lb->head + lb->col) % m;
+        lb->col++;
+    } else {
+        slot = lb->head;
+        lb->head = (lb->head + 1) % m;
+        infl__lb_shift(lb->sy, m, m); infl__lb_shift(lb->ss, m, m);
+        infl__lb_shift(lb->zyy, m, m); infl__lb_shift(lb->zsy, m, m);
+        infl__lb_shift(lb->ass, m, m); infl__lb_shift(lb->asy, m, m);
+    }
+    infl__lb_update_slots(lb);
+    memset(acc, 0, sizeof(double) * (size_t)(7 * m));
+    for (i = 0; i < n; i++) {
+        double *wi = lb->w + (size_t)i * (size_t)m2;
+        double s = lb->d[i], y = lb->g[i] - lb->gold[i];
+        wi[slot] = y;
+        wi[m + slot] = s;
+        if (lb->zflag[i]) {
+            for (j = 0; j < m; j++) {
+                zyy[j] += y * wi[j];
+                zss[j] += s * wi[m + j];
+                zsyr[j] += s * wi[j];
+                zsyc[j] += y * wi[m + j];
+            }
+        } else {
+            for (j = 0; j < m; j++) {
+                ass[j] += s * wi[m + j];
+                asyr[j] += s * wi[j];
+                asyc[j] += y * wi[m + j];
+            }
+        }
+    }
+    kn = lb->col - 1;
+    for (k = 0; k <= kn; k++) {
+        int sk = lb->slot[k];
+        lb->zyy[kn * m + k] = lb->zyy[k * m + kn] = zyy[sk];
+        lb->ass[kn * m + k] = lb->ass[k * m + kn] = ass[sk];
+        lb->zsy[kn * m + k] = zsyr[sk];   /* s_new . y_k over Z */
+        lb->zsy[k * m + kn] = zsyc[sk];   /* s_k . y_new over Z */
+        lb->asy[kn * m + k] = asyr[sk];
+        lb->asy[k * m + kn] = asyc[sk];
+        lb->sy[kn * m + k] = zsyr[sk] + asyr[sk];
+        lb->sy[k * m + kn] = zsyc[sk] + asyc[sk];
+        lb->ss[kn * m + k] = lb->ss[k * m + kn] = zss[sk] + ass[sk];
+    }
+    lb->sy[kn * m + kn] = sty;
+    lb->ss[kn * m + kn] = sts;
+    lb->kvalid = 0;
+}
+
+/* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution
+   between the Gram blocks. */
+static void infl__lb_move_variable(infl__lb *lb, int i, int to_free) {
+    int m = lb->m, col = lb->col, a, b;
+    const double *wi = lb->w + (size_t)i * (size_t)(2 * m);
+    double sign = to_free ? 1.0 : -1.0;
+    for (a = 0; a < col; a++) {
+        double ya = wi[lb->slot[a]], sa = wi[m + lb->slot[a]];
+        for (b = 0; b < col; b++) {
+            double yb = wi[lb->slot[b]], sb = wi[m + lb->slot[b]];
+            lb->zyy[a * m + b] += sign * ya * yb;
+            lb->zsy[a * m + b] += sign * sa * yb;
+            lb->ass[a * m + b] -= sign * sa * sb;
+            lb->asy[a * m + b] -= sign * sa * yb;
+        }
+    }
+    lb->zflag[i] = (uint8_t)to_free;
+    lb->kvalid = 0;
+}
+
+/* Factor the middle matrix of the reduced inverse (BLNZ §5.1, Sherman–Morrison–Woodbury):
+   with What = Z^T W, the reduced Hessian is theta I - What M What^T and
+   (theta I - What M What^T)^{-1} = I/theta + What N^{-1} What^T / theta^2,
+   N = M^{-1} - What^T What / theta = [[-A, B^T], [B, C]],
+   A = D + Y^T ZZ^T Y / theta,  B = L_a - R_z (L_a strictly lower part of S^T AA^T Y,
+   R_z upper part with diagonal of S^T ZZ^T Y),  C = theta S^T AA^T S.
+   N = [[L1, 0], [-F^T, L2]] diag(-I, I) [[L1^T, -F], [0, L2^T]] with A = L1 L1^T,
+   F = L1^{-1} B^T, L2 L2^T = C + F^T F. */
+static int infl__lb_formk(infl__lb *lb) {
+    int m = lb->m, col = lb->col, i, j, k;
+    double th = lb->theta;
+    for (i = 0; i < col; i++)
+        for (j = 0; j <= i; j++) lb->k1[i * m + j] = lb->zyy[i * m + j] / th + (i == j ? lb->sy[i * m + i] : 0.0);
+    if (infl__lb_chol(lb->k1, m, col)) return -1;
+    /* kf column j = L1^{-1} (row j of B)^T; B[i][j] = asy[i][j] (i > j), -zsy[i][j] (i <= j) */
+    for (j = 0; j < col; j++) {
+        double *colv = lb->tmp;
+        /* colv[k] = B[j][k] */
+        for (k = 0; k < col; k++) colv[k] = (j > k) ? lb->asy[j * m + k] : -lb->zsy[j * m + k];
+        infl__lb_lsolve(lb->k1, m, col, colv);
+        for (k = 0; k < col; k++) lb->kf[k * m + j] = colv[k];
+    }
+    for (i = 0; i < col; i++)
+        for (j = 0; j <= i; j++) {
+            double s = th * lb->ass[i * m + j];
+            for (k = 0; k < col; k++) s += lb->kf[k * m + i] * lb->kf[k * m + j];
+            lb->k2[i * m + j] = s;
+        }
+    if (infl__lb_chol(lb->k2, m, col)) return -2;
+    lb->kvalid = 1;
+    return 0;
+}
+
+/* u = N^{-1} v (2col), with the factors of infl__lb_formk. */
+static void infl__lb_ksolve(const infl__lb *lb, double *v) {
+    int m = lb->m, col = lb->col, i, k;
+    double *v1 = v, *v2 = v + col;
+    infl__lb_lsolve(lb->k1, m, col, v1);
+    for (i = 0; i < col; i++) {
+        double s = 0.0;
+        for (k = 0; k < col; k++) s += lb->kf[k * m + i] * v1[k];
+        v2[i] += s;
+    }
+    infl__lb_lsolve(lb->k2, m, col, v2);
+    for (i = 0; i < col; i++) v1[i] = -v1[i];
+    infl__lb_ltsolve(lb->k2, m, col, v2);
+    for (i = 0; i < col; i++) {
+        double s = 0.0;
+        for (k = 0; k < col; k++) s += lb->kf[i * m + k] * v2[k];
+        v1[i] += s;
+    }
+    infl__lb_ltsolve(lb->k1, m, col, v1);
+}

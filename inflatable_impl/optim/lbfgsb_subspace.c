@@ -1,0 +1,123 @@
+/* L-BFGS-B: free/active sets at the Cauchy point and the direct primal subspace
+   minimization (BLNZ 1995 §5.1) with the Morales–Nocedal (2011) change: the
+   unconstrained subspace minimizer is projected onto the box and used unless that
+   makes an ascent direction, in which case the step is truncated at the first bound
+   (the 1995 rule). */
+
+/* Collect the free variables at the Cauchy point into lb->ind and move variables that
+   changed sides in the Gram blocks. Returns the number of variables that changed. */
+static int infl__lb_free_set(infl__lb *lb) {
+    int n = lb->n, i, nfree = 0, changed = 0;
+    for (i = 0; i < n; i++) {
+        int is_free = lb->iwhere[i] <= 0;
+        if (is_free) lb->ind[nfree++] = i;
+        if (is_free != lb->zflag[i]) {
+            if (lb->col > 0) infl__lb_move_variable(lb, i, is_free);
+            else lb->zflag[i] = (uint8_t)is_free;
+            changed++;
+        }
+    }
+    lb->nfree = nfree;
+    return changed;
+}
+
+static double infl__lb_clamp(const infl__lb *lb, int i, double v) {
+    int nb = lb->nbd[i];
+    if ((nb == 1 || nb == 2) && v < lb->lower[i]) v = lb->lower[i];
+    if (nb >= 2 && v > lb->upper[i]) v = lb->upper[i];
+    return v;
+}
+
+/* Minimize the model over the free variables starting from the Cauchy point z (with
+   c = W^T (z - x) from the Cauchy step); writes the result into lb->z. x is the iterate.
+   Returns 0, or nonzero when the memory must be refreshed. */
+static int infl__lb_subspace(infl__lb *lb, const double *x) {
+    int m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * col, nfree = lb->nfree, ii, j, k;
+    double th = lb->theta, *z = lb->z, *rz = lb->rz, *sv = lb->slotv, *wv = lb->v;
+    const double *g = lb->g;
+    double *a = lb->acc, *bsl = lb->acc + m2;   /* slot vectors */
+    int projected = 0;
+    /* reduced gradient (negated): r = -Z^T (g + theta (z - x) - W M c) */
+    for (j = 0; j < m2; j++) a[j] = 0.0;
+    if (lb->constrained) {
+        infl__lb_bmv(lb, lb->c, lb->tmp);
+        for (k = 0; k < col; k++) {
+            a[lb->slot[k]] = lb->tmp[k];
+            a[m + lb->slot[k]] = th * lb->tmp[col + k];
+        }
+    }
+    memset(sv, 0, sizeof(double) * (size_t)m2);
+    for (ii = 0; ii < nfree; ii++) {
+        int i = lb->ind[ii];
+        const double *wi = lb->w + (size_t)i * (size_t)m2;
+        double r = -th * (z[i] - x[i]) - g[i];
+        if (lb->constrained)
+            for (j = 0; j < m2; j++) r += wi[j] * a[j];
+        rz[ii] = r;
+        for (j = 0; j < m2; j++) sv[j] += wi[j] * r;
+    }
+    /* u = N^{-1} What^T r; direction d = (r + What u / theta) / theta */
+    infl__lb_gather(lb, sv, wv);
+    infl__lb_ksolve(lb, wv);
+    for (j = 0; j < m2; j++) bsl[j] = 0.0;
+    for (k = 0; k < col; k++) {
+        bsl[lb->slot[k]] = wv[k] / th;
+        bsl[m + lb->slot[k]] = wv[col + k];
+    }
+    (void)col2;
+    /* projected step; lb->d keeps the Cauchy point of the free variables */
+    for (ii = 0; ii < nfree; ii++) {
+        int i = lb->ind[ii], nb = lb->nbd[i];
+        const double *wi = lb->w + (size_t)i * (size_t)m2;
+        double dk = rz[ii], zk;
+        for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
+        dk /= th;
+        if (!isfinite(dk)) return -3;
+        rz[ii] = dk;
+        lb->d[i] = z[i];
+        zk = z[i] + dk;
+        if (nb != 0) {
+            zk = infl__lb_clamp(lb, i, zk);
+            if (((nb == 1 || nb == 2) && zk == lb->lower[i]) || (nb >= 2 && zk == lb->upper[i])) projected = 1;
+        }
+        z[i] = zk;
+    }
+    if (projected) {
+        /* is the projected point still a descent direction from x? */
+        int i, n = lb->n;
+        double ddp = 0.0;
+        for (i = 0; i < n; i++) ddp += (z[i] - x[i]) * g[i];
+        if (ddp > 0.0) {
+            /* no: back to the Cauchy point and truncate the step at the first bound */
+            double alpha = 1.0, temp1 = 1.0;
+            int ibd = -1;
+            for (ii = 0; ii < nfree; ii++) {
+                int iv = lb->ind[ii], nb = lb->nbd[iv];
+                double dk = rz[ii], xc = lb->d[iv];
+                z[iv] = xc;
+                if (nb == 0) continue;
+                if (dk < 0.0 && nb <= 2) {
+                    double t2 = lb->lower[iv] - xc;
+                    if (t2 >= 0.0) temp1 = 0.0;
+                    else if (dk * alpha < t2) temp1 = t2 / dk;
+                } else if (dk > 0.0 && nb >= 2) {
+                    double t2 = lb->upper[iv] - xc;
+                    if (t2 <= 0.0) temp1 = 0.0;
+                    else if (dk * alpha > t2) temp1 = t2 / dk;
+                }
+                if (temp1 < alpha) { alpha = temp1; ibd = ii; }
+            }
+            if (alpha < 1.0 && ibd >= 0) {
+                int iv = lb->ind[ibd];
+                double dk = rz[ibd];
+                if (dk > 0.0) { z[iv] = lb->upper[iv]; rz[ibd] = 0.0; }
+                else if (dk < 0.0) { z[iv] = lb->lower[iv]; rz[ibd] = 0.0; }
+            }
+            for (ii = 0; ii < nfree; ii++) {
+                int iv = lb->ind[ii];
+                z[iv] += alpha * rz[ii];
+            }
+        }
+    }
+    return 0;
+}
