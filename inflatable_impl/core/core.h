@@ -45,6 +45,9 @@ void infl__parallel_for(infl_ctx *ctx, int64_t n, int64_t grain, infl__range_fn 
 typedef void (*infl__task_fn)(void *user, int64_t index, int worker);
 void infl__parallel_tasks(infl_ctx *ctx, int64_t count, infl__task_fn task, void *user);
 int infl__num_threads(const infl_ctx *ctx);
+/* A single-threaded context sharing ctx's allocator (no progress callback), for
+   independent work items run in parallel, each with its own messages. */
+infl_status infl__ctx_create_child(infl_ctx *ctx, infl_ctx **child);
 
 /* ---- numbers, independent of the C locale */
 /* Parse a decimal floating-point number starting at s (no leading spaces skipped),

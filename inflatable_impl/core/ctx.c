@@ -168,3 +168,14 @@ infl_status infl__progress(infl_ctx *ctx, const char *stage, double fraction) {
         return infl__error(ctx, INFL_ERR_CANCELLED, "%s: cancelled by the progress callback", stage ? stage : "");
     return INFL_OK;
 }
+
+infl_status infl__ctx_create_child(infl_ctx *ctx, infl_ctx **child) {
+    infl_ctx_config cfg;
+    infl_ctx_config_defaults(&cfg);
+    cfg.malloc_fn = ctx->malloc_fn;
+    cfg.realloc_fn = ctx->realloc_fn;
+    cfg.free_fn = ctx->free_fn;
+    cfg.alloc_user = ctx->alloc_user;
+    cfg.num_threads = 1;
+    return infl_ctx_create(child, &cfg);
+}
