@@ -59,6 +59,8 @@ typedef struct infl__homog_cell {
     double *bhess;           /* 75 * 2nv */
     double *vgrad;           /* 3 * 2nv: dE / d xhat */
     double *trip_val;        /* num_trip */
+    infl_cholesky *chol;     /* analysis of the u block (lazily), reused by every solve */
+    double *hum_buf;         /* 3nu x 5 */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -104,6 +106,10 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *cell, double *x, 
 infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double c[9]);
 infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *cell, const double *x, int count,
                                         const double *alphas, double *kb);
+/* Pin the pinned node in the assembled u block: rows/columns zero, diagonal 1; hum rows zero. */
+void infl__homog_apply_pin(infl__homog_cell *cell, infl__homog_hess *hess);
+/* Factor the pinned u block (+ shift I), analysing on first use. */
+infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *cell, double shift);
 /* q from k_b at alpha_i = i pi / 5 + shift (exact 5x5 solve, eq. 8). */
 int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]);
 

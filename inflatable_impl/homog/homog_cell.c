@@ -105,6 +105,8 @@ void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *c) {
     infl__free(ctx, c->bhess);
     infl__free(ctx, c->vgrad);
     infl__free(ctx, c->trip_val);
+    infl__free(ctx, c->hum_buf);
+    if (c->chol) infl_cholesky_free(ctx, c->chol);
     memset(c, 0, sizeof *c);
 }
 
@@ -289,7 +291,8 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     c->jac = INFL__NEW(ctx, double, 48 * (size_t)nv);
     c->bhess = INFL__NEW(ctx, double, 150 * (size_t)nv);
     c->vgrad = INFL__NEW(ctx, double, 6 * (size_t)nv);
-    if (!ti || !tj || !c->slot || !c->trip_val || !c->xhat || !c->jac || !c->bhess || !c->vgrad) {
+    c->hum_buf = INFL__NEW(ctx, double, (size_t)nu * 3 * INFL__HOMOG_NM);
+    if (!ti || !tj || !c->slot || !c->trip_val || !c->xhat || !c->jac || !c->bhess || !c->vgrad || !c->hum_buf) {
         st = infl__no_memory(ctx, "hessian pattern");
         goto done;
     }

@@ -1,0 +1,207 @@
+/* homog — Newton's method for the cell problem (paper eq. 5).
+
+   The cell Hessian is a sparse u block plus up to five dense macro rows
+   (s1 s2 s3 kappa alpha). Each step eliminates u with the sparse Cholesky of
+   the (pinned) u block and solves the small Schur system for the free macro
+   variables, so the dense rows never enter the sparse factor (the same
+   factorization then serves the stiffness analysis, eq. 7). An indefinite
+   Hessian gets the shift tau * mean|diag| on the whole system, raised until
+   both factorizations succeed (notes §4); backtracking Armijo line search with
+   a cap on the step length. */
+#include "homog.h"
+#include <math.h>
+#include <string.h>
+
+void infl__homog_apply_pin(infl__homog_cell *c, infl__homog_hess *hess) {
+    int32_t j, p0 = 3 * c->pin_node, nu3 = 3 * c->nu;
+    int r;
+    for (j = 0; j < nu3; j++) {
+        int64_t k;
+        for (k = c->huu.col_ptr[j]; k < c->huu.col_ptr[j + 1]; k++) {
+            int32_t i = c->huu.row_index[k];
+            int pin_i = i >= p0 && i < p0 + 3, pin_j = j >= p0 && j < p0 + 3;
+            if (pin_i || pin_j) c->huu.values[k] = (i == j) ? 1.0 : 0.0;
+        }
+    }
+    if (hess)
+        for (r = 0; r < INFL__HOMOG_NM; r++) {
+            hess->hum[(size_t)r * nu3 + p0] = 0.0;
+            hess->hum[(size_t)r * nu3 + p0 + 1] = 0.0;
+            hess->hum[(size_t)r * nu3 + p0 + 2] = 0.0;
+        }
+}
+
+infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *c, double shift) {
+    infl_status st;
+    if (!c->chol) {
+        st = infl_cholesky_analyze(ctx, &c->huu, NULL, &c->chol);
+        if (st) return st;
+    }
+    return infl_cholesky_factor(ctx, c->chol, &c->huu, shift);
+}
+
+/* dense Cholesky of the n x n (row-major, n <= 5) matrix in place; 0 if not PD */
+static int infl__hsolve_potrf(int n, double *a) {
+    int i, j, k;
+    for (j = 0; j < n; j++) {
+        double d = a[n * j + j];
+        for (k = 0; k < j; k++) d -= a[n * j + k] * a[n * j + k];
+        if (!(d > 0)) return 0;
+        d = sqrt(d);
+        a[n * j + j] = d;
+        for (i = j + 1; i < n; i++) {
+            double s = a[n * i + j];
+            for (k = 0; k < j; k++) s -= a[n * i + k] * a[n * j + k];
+            a[n * i + j] = s / d;
+        }
+    }
+    return 1;
+}
+static void infl__hsolve_potrs(int n, const double *l, double *b) {
+    int i, k;
+    for (i = 0; i < n; i++) {
+        double s = b[i];
+        for (k = 0; k < i; k++) s -= l[n * i + k] * b[k];
+        b[i] = s / l[n * i + i];
+    }
+    for (i = n - 1; i >= 0; i--) {
+        double s = b[i];
+        for (k = i + 1; k < n; k++) s -= l[n * k + i] * b[k];
+        b[i] = s / l[n * i + i];
+    }
+}
+
+infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, const infl__homog_solve_opts *opts,
+                              infl__homog_solve_info *info) {
+    int n = c->nvars, nu3 = 3 * c->nu, nf = 0, fm[INFL__HOMOG_NM], it, i, k;
+    double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, tau = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
+    infl__homog_hess hs;
+    infl_status st = INFL_OK;
+    memset(info, 0, sizeof *info);
+    for (i = 0; i < INFL__HOMOG_NM; i++)
+        if (!opts->fixed_macro[i]) fm[nf++] = i;
+    hs.hum = c->hum_buf;
+    g = INFL__NEW(ctx, double, n);
+    rhs = INFL__NEW(ctx, double, (size_t)nu3 * (1 + INFL__HOMOG_NM));
+    d = INFL__NEW(ctx, double, n);
+    xt = INFL__NEW(ctx, double, n);
+    if (!g || !rhs || !d || !xt) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
+    for (it = 0; it < opts->max_iterations; it++) {
+        double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
+        int ok = 0, tries;
+        e = infl__homog_cell_energy(c, x, g, &hs);
+        if (!isfinite(e)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "homogenization: energy not finite"); goto done; }
+        for (k = 0; k < 3; k++) g[3 * c->pin_node + k] = 0.0;
+        for (i = 0; i < INFL__HOMOG_NM; i++)
+            if (opts->fixed_macro[i]) g[nu3 + i] = 0.0;
+        gnorm = 0.0;
+        for (i = 0; i < n; i++) gnorm += g[i] * g[i];
+        gnorm = sqrt(gnorm);
+        info->energy = e;
+        info->grad_norm = gnorm;
+        if (gnorm <= opts->grad_tol) { info->converged = 1; break; }
+        if ((st = infl__progress(ctx, "homogenize", (double)it / opts->max_iterations))) goto done;
+        infl__homog_apply_pin(c, &hs);
+        {
+            double s = 0.0;
+            for (i = 0; i < nu3; i++) {
+                int64_t kk = c->huu.col_ptr[i]; /* the diagonal is the first (sorted, lower) entry */
+                s += fabs(c->huu.values[kk]);
+            }
+            diag_scale = s / nu3;
+        }
+        for (tries = 0; tries < 60 && !ok; tries++) {
+            double shift = tau * diag_scale;
+            int a, b;
+            st = infl__homog_factor(ctx, c, shift);
+            if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
+                tau = tau > 0 ? 4.0 * tau : 1e-8;
+                st = INFL_OK;
+                continue;
+            }
+            if (st) goto done;
+            /* rhs = [g_u | hum columns of the free macros] */
+            memcpy(rhs, g, sizeof(double) * (size_t)nu3);
+            for (a = 0; a < nf; a++) memcpy(rhs + (size_t)(1 + a) * nu3, hs.hum + (size_t)fm[a] * nu3, sizeof(double) * (size_t)nu3);
+            if ((st = infl_cholesky_solve(ctx, c->chol, 1 + nf, rhs, rhs))) goto done;
+            for (a = 0; a < nf; a++) {
+                double ra = g[nu3 + fm[a]];
+                for (i = 0; i < nu3; i++) ra -= hs.hum[(size_t)fm[a] * nu3 + i] * rhs[i];
+                r[a] = ra;
+                for (b = 0; b < nf; b++) {
+                    double s = hs.hmm[5 * fm[a] + fm[b]] + (a == b ? shift : 0.0);
+                    const double *ya = hs.hum + (size_t)fm[a] * nu3, *yb = rhs + (size_t)(1 + b) * nu3;
+                    for (i = 0; i < nu3; i++) s -= ya[i] * yb[i];
+                    sch[nf * a + b] = s;
+                }
+            }
+            /* symmetrize (round-off) */
+            for (a = 0; a < nf; a++)
+                for (b = 0; b < a; b++) sch[nf * a + b] = sch[nf * b + a] = 0.5 * (sch[nf * a + b] + sch[nf * b + a]);
+            if (nf > 0 && !infl__hsolve_potrf(nf, sch)) {
+                tau = tau > 0 ? 4.0 * tau : 1e-8;
+                continue;
+            }
+            if (nf > 0) infl__hsolve_potrs(nf, sch, r);
+            memset(d, 0, sizeof(double) * (size_t)n);
+            for (a = 0; a < nf; a++) d[nu3 + fm[a]] = -r[a];
+            for (i = 0; i < nu3; i++) {
+                double s = -rhs[i];
+                for (a = 0; a < nf; a++) s += r[a] * rhs[(size_t)(1 + a) * nu3 + i];
+                d[i] = s;
+            }
+            for (k = 0; k < 3; k++) d[3 * c->pin_node + k] = 0.0;
+            ok = 1;
+        }
+        if (!ok) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "homogenization: Hessian modification failed"); goto done; }
+        gd = 0.0;
+        dmax = 0.0;
+        for (i = 0; i < n; i++) {
+            gd += g[i] * d[i];
+            if (i != nu3 + INFL__HOMOG_ALPHA && fabs(d[i]) > dmax) dmax = fabs(d[i]);
+        }
+        if (!(gd < 0)) {
+            /* not a descent direction (numerically): steepest descent */
+            for (i = 0; i < n; i++) d[i] = -g[i];
+            gd = -gnorm * gnorm;
+            dmax = 0.0;
+            for (i = 0; i < n; i++)
+                if (fabs(d[i]) > dmax) dmax = fabs(d[i]);
+        }
+        step = dmax > 0.25 ? 0.25 / dmax : 1.0;
+        if (-gd < 1e-28 && gnorm < 1e3 * opts->grad_tol) { info->converged = 1; break; }
+        for (k = 0; k < 50; k++) {
+            double et;
+            for (i = 0; i < n; i++) xt[i] = x[i] + step * d[i];
+            et = infl__homog_cell_energy(c, xt, NULL, NULL);
+            if (isfinite(et) && et <= e + 1e-4 * step * gd) break;
+            if (isfinite(et) && fabs(et - e) <= 1e-15 * fabs(e) && step * dmax < 1e-12) break;
+            step *= 0.5;
+        }
+        if (k == 50) {
+            /* no decrease possible: at round-off level */
+            if (gnorm < 1e4 * opts->grad_tol) { info->converged = 1; break; }
+            tau = tau > 0 ? 4.0 * tau : 1e-6;
+            continue;
+        }
+        memcpy(x, xt, sizeof(double) * (size_t)n);
+        info->iterations++;
+        tau = tau > 1e-10 ? tau * 0.25 : 0.0;
+    }
+    if (!info->converged && it >= opts->max_iterations) {
+        e = infl__homog_cell_energy(c, x, g, NULL);
+        for (k = 0; k < 3; k++) g[3 * c->pin_node + k] = 0.0;
+        for (i = 0; i < INFL__HOMOG_NM; i++)
+            if (opts->fixed_macro[i]) g[nu3 + i] = 0.0;
+        gnorm = 0.0;
+        for (i = 0; i < n; i++) gnorm += g[i] * g[i];
+        info->grad_norm = sqrt(gnorm);
+        info->energy = e;
+    }
+done:
+    infl__free(ctx, g);
+    infl__free(ctx, rhs);
+    infl__free(ctx, d);
+    infl__free(ctx, xt);
+    return st;
+}

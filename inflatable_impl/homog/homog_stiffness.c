@@ -1,0 +1,156 @@
+/* homog — stiffness analysis at a planar equilibrium (paper §6).
+
+   Stretching (eq. 7 with y_bar = S): d2E* / dS2 = H_SS - H_Su H_uu^-1 H_uS, with the
+   pinned u block factored once and the Schur complement formed as A_bb - W^T W.
+   Bending (eq. 7 with y_bar = kappa, §6.3): at kappa = 0 the u and S blocks do
+   not depend on alpha, so one factorization serves every direction; for each
+   alpha_i only the kappa column changes: Schur over u of the columns (s1, s2, s3,
+   kappa), then the 3x3 S part is eliminated (S relaxes during bending).
+   Both are divided by det S (normalization per unit inflated area; the energy
+   is already per unit rest area). The two inconsistencies of the reference code
+   (notes §6, §10) are avoided: the stretching Schur complement uses the same
+   unscaled H in both terms, and the Schur complements are formed on the free
+   variables explicitly. */
+#include "homog.h"
+#include <math.h>
+#include <string.h>
+
+static double infl__hstiff_det_s(const infl__homog_cell *c, const double *x) {
+    const double *m = x + 3 * c->nu;
+    return m[0] * m[1] - m[2] * m[2];
+}
+
+/* Factor the pinned u block; if it is not positive definite (a mechanism of
+   the cell, e.g. the counter-rotating rings of straight tubes, whose stiffness
+   is ~0 and may be slightly negative) use the smallest shift tau mean|diag|
+   (tau = 1e-10 * 4^k) that is. Returns the shift used. */
+static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, double *shift_used) {
+    double scale = 0.0, tau = 0.0;
+    int32_t j, k;
+    infl_status st;
+    for (j = 0; j < c->huu.num_cols; j++) scale += fabs(c->huu.values[c->huu.col_ptr[j]]);
+    scale /= c->huu.num_cols;
+    for (k = 0; k < 30; k++) {
+        st = infl__homog_factor(ctx, c, tau * scale);
+        if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) break;
+        tau = tau > 0 ? 4.0 * tau : 1e-10;
+    }
+    if (st == INFL_OK) infl__clear_message(ctx);
+    *shift_used = tau * scale;
+    return st;
+}
+
+/* Schur complement S = A_bb - A_ub^T A_uu^-1 A_ub (k columns of hum) with the
+   factor of A_uu + shift I and iterative refinement towards the unshifted A_uu. */
+static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const infl__homog_hess *hs, int k,
+                                      double shift, double *s /* k x k column-major */) {
+    int32_t nu3 = 3 * c->nu;
+    double *y = INFL__NEW(ctx, double, (size_t)nu3 * k), *r = INFL__NEW(ctx, double, (size_t)nu3 * k);
+    infl_status st = INFL_OK;
+    int a, b, it;
+    int32_t i;
+    if (!y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
+    if ((st = infl_cholesky_solve(ctx, c->chol, k, hs->hum, y))) goto done;
+    for (it = 0; shift > 0 && it < 4; it++) {
+        for (a = 0; a < k; a++) {
+            infl_sparse_matvec(&c->huu, y + (size_t)a * nu3, r + (size_t)a * nu3);
+            for (i = 0; i < nu3; i++) r[(size_t)a * nu3 + i] = hs->hum[(size_t)a * nu3 + i] - r[(size_t)a * nu3 + i];
+        }
+        if ((st = infl_cholesky_solve(ctx, c->chol, k, r, r))) goto done;
+        for (i = 0; i < nu3 * k; i++) y[i] += r[i];
+    }
+    for (a = 0; a < k; a++)
+        for (b = 0; b < k; b++) {
+            double v = hs->hmm[5 * a + b];
+            for (i = 0; i < nu3; i++) v -= hs->hum[(size_t)a * nu3 + i] * y[(size_t)b * nu3 + i];
+            s[k * b + a] = v;
+        }
+    for (a = 0; a < k; a++)
+        for (b = 0; b < a; b++) s[k * b + a] = s[k * a + b] = 0.5 * (s[k * b + a] + s[k * a + b]);
+done:
+    infl__free(ctx, y);
+    infl__free(ctx, r);
+    return st;
+}
+
+infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const double *x, double out[9]) {
+    infl__homog_hess hs;
+    double s[9], det = infl__hstiff_det_s(c, x), shift;
+    int i;
+    infl_status st;
+    hs.hum = c->hum_buf;
+    infl__homog_cell_energy(c, x, NULL, &hs);
+    infl__homog_apply_pin(c, &hs);
+    if ((st = infl__hstiff_factor(ctx, c, &shift))) return st;
+    if ((st = infl__hstiff_schur(ctx, c, &hs, 3, shift, s))) return st;
+    for (i = 0; i < 9; i++) out[i] = s[i] / det;
+    return INFL_OK;
+}
+
+infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *c, const double *x0, int count,
+                                        const double *alphas, double *kb) {
+    infl__homog_hess hs;
+    int nu3 = 3 * c->nu, i, a, b, n = c->nvars;
+    double *x = INFL__NEW(ctx, double, n);
+    double det = infl__hstiff_det_s(c, x0), shift = 0.0;
+    infl_status st = INFL_OK;
+    if (!x) { st = infl__no_memory(ctx, "bending stiffness"); goto done; }
+    memcpy(x, x0, sizeof(double) * (size_t)n);
+    x[nu3 + INFL__HOMOG_KAPPA] = 0.0;
+    hs.hum = c->hum_buf;
+    for (i = 0; i < count; i++) {
+        double s4[16], l[9], r[3], k;
+        x[nu3 + INFL__HOMOG_ALPHA] = alphas[i];
+        infl__homog_cell_energy(c, x, NULL, &hs);
+        infl__homog_apply_pin(c, &hs);
+        /* one factorization for every direction (the u block does not depend on alpha at kappa = 0) */
+        if (i == 0 && (st = infl__hstiff_factor(ctx, c, &shift))) goto done;
+        /* Schur over u of the columns s1 s2 s3 kappa */
+        if ((st = infl__hstiff_schur(ctx, c, &hs, 4, shift, s4))) goto done;
+        /* eliminate S: k = S4_kk - S4_ks S4_ss^-1 S4_sk (dense 3x3 Cholesky) */
+        for (a = 0; a < 3; a++)
+            for (b = 0; b < 3; b++) l[3 * a + b] = s4[4 * b + a];
+        if (!infl__hsolve_potrf(3, l)) {
+            st = infl__error(ctx, INFL_ERR_NOT_POSITIVE_DEFINITE,
+                             "homogenization: relaxed stretching block not positive definite (unstable equilibrium)");
+            goto done;
+        }
+        for (a = 0; a < 3; a++) r[a] = s4[4 * 3 + a];
+        infl__hsolve_potrs(3, l, r);
+        k = s4[15];
+        for (a = 0; a < 3; a++) k -= s4[4 * 3 + a] * r[a];
+        kb[i] = k / det;
+    }
+done:
+    infl__free(ctx, x);
+    return st;
+}
+
+/* Solve the 5x5 system A q = kb, A_ij = cos^(4-j) sin^j (alpha_i) (paper eq. 8), partial pivoting. */
+int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]) {
+    double a[5][6];
+    int i, j, k;
+    for (i = 0; i < 5; i++) {
+        double c = cos(alphas[i]), s = sin(alphas[i]);
+        for (j = 0; j < 5; j++) a[i][j] = pow(c, 4 - j) * pow(s, j);
+        a[i][5] = kb[i];
+    }
+    for (k = 0; k < 5; k++) {
+        int p = k;
+        for (i = k + 1; i < 5; i++)
+            if (fabs(a[i][k]) > fabs(a[p][k])) p = i;
+        if (fabs(a[p][k]) < 1e-12) return 0;
+        if (p != k)
+            for (j = 0; j < 6; j++) { double t = a[k][j]; a[k][j] = a[p][j]; a[p][j] = t; }
+        for (i = k + 1; i < 5; i++) {
+            double f = a[i][k] / a[k][k];
+            for (j = k; j < 6; j++) a[i][j] -= f * a[k][j];
+        }
+    }
+    for (i = 4; i >= 0; i--) {
+        double s = a[i][5];
+        for (j = i + 1; j < 5; j++) s -= a[i][j] * q[j];
+        q[i] = s / a[i][i];
+    }
+    return 1;
+}
