@@ -476,7 +476,7 @@ infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a, const inf
             if (nr - nc > c->max_nu) c->max_nu = nr - nc;
         }
         c->super_valptr[ns] = v;
-        c->values = INFL__NEW(ctx, double, v > 0 ? v : 1);
+        c->values = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(v > 0 ? v : 1)); /* not zeroed: factor does */
         if (!c->values) { st = infl__no_memory(ctx, "cholesky factor values"); goto fail; }
     }
     /* assembly map of A's entries */

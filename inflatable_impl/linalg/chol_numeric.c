@@ -122,7 +122,7 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     run.loc = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
     if (!run.stacks || !run.top || !run.task_fail || !run.relpos || !run.loc) { st = infl__no_memory(ctx, "cholesky"); goto done; }
     for (t = 0; t <= c->ntasks; t++) {
-        run.stacks[t] = INFL__NEW(ctx, double, c->stack_size[t] > 0 ? c->stack_size[t] : 1);
+        run.stacks[t] = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(c->stack_size[t] > 0 ? c->stack_size[t] : 1));
         if (!run.stacks[t]) { st = infl__no_memory(ctx, "cholesky update stack"); goto done; }
     }
     for (w = 0; w < nworkers; w++) {
