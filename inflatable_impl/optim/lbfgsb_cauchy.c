@@ -38,7 +38,8 @@ static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *o
     }
 }
 
-/* Computes the Cauchy point into lb->z, c = W^T (z - x) into lb->c, and the new iwhere.
+/* Computes the Cauchy point into lb->z, c = W^T (z - x) into lb->c, the new iwhere,
+   the path parameter lb->tsum of the Cauchy point and p = -What^T g (free variables).
    Returns 0, or -1 if the model's curvature is not finite (refresh the memory). */
 static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     int n = lb->n, m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * lb->col, i, j;
@@ -50,6 +51,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
     memcpy(xcp, x, sizeof(double) * (size_t)n);
     lb->nseg = 0;
+    lb->tsum = 0.0;
     for (j = 0; j < col2; j++) c[j] = 0.0;
     if (sbgnrm <= 0.0) return 0;
     memset(ps, 0, sizeof(double) * (size_t)m2);
@@ -136,6 +138,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             if (nleft == 0 && nbreak == n) {
                 /* every variable is on a bound */
                 for (j = 0; j < col2; j++) c[j] += dt * p[j];
+                lb->tsum = tsum;
                 return 0;
             }
             lb->nseg++;
@@ -170,5 +173,8 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     tsum += dtm;
     for (i = 0; i < n; i++) xcp[i] += tsum * dc[i];
     for (j = 0; j < col2; j++) c[j] += dtm * p[j];
+    lb->tsum = tsum;
+    /* here p = -What^T g over the variables that are free at the Cauchy point (each fixed
+       breakpoint variable was subtracted), which the subspace step reuses */
     return 0;
 }

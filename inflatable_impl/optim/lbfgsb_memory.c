@@ -31,6 +31,7 @@ typedef struct infl__lb {
     double *p, *c, *v, *wb, *acc, *slotv, *tmp;
     int *slot;           /* slot of chronological k */
     int nseg;            /* Cauchy segments explored (statistics) */
+    double tsum;         /* path parameter of the Cauchy point */
 } infl__lb;
 
 #define INFL__LB_EPS 2.220446049250313e-16
@@ -189,15 +190,22 @@ static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
 static void infl__lb_move_variable(infl__lb *lb, int i, int to_free) {
     int m = lb->m, col = lb->col, a, b;
     const double *wi = lb->w + (size_t)i * (size_t)(2 * m);
-    double sign = to_free ? 1.0 : -1.0;
+    double sign = to_free ? 1.0 : -1.0, *yv = lb->wb, *sv = lb->wb + m;
     for (a = 0; a < col; a++) {
-        double ya = wi[lb->slot[a]], sa = wi[m + lb->slot[a]];
+        yv[a] = wi[lb->slot[a]];
+        sv[a] = wi[m + lb->slot[a]];
+    }
+    for (a = 0; a < col; a++) {
+        double ya = sign * yv[a], sa = sign * sv[a];
+        double *zyy = lb->zyy + a * m, *ass = lb->ass + a * m, *zsy = lb->zsy + a * m, *asy = lb->asy + a * m;
+        for (b = 0; b <= a; b++) {
+            zyy[b] += ya * yv[b];
+            ass[b] -= sa * sv[b];
+        }
         for (b = 0; b < col; b++) {
-            double yb = wi[lb->slot[b]], sb = wi[m + lb->slot[b]];
-            lb->zyy[a * m + b] += sign * ya * yb;
-            lb->zsy[a * m + b] += sign * sa * yb;
-            lb->ass[a * m + b] -= sign * sa * sb;
-            lb->asy[a * m + b] -= sign * sa * yb;
+            double t = sa * yv[b];
+            zsy[b] += t;
+            asy[b] -= t;
         }
     }
     lb->zflag[i] = (uint8_t)to_free;

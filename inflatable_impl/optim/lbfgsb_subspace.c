@@ -37,39 +37,54 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
     const double *g = lb->g;
     double *a = lb->acc, *bsl = lb->acc + m2;   /* slot vectors */
     int projected = 0;
-    /* reduced gradient (negated): r = -Z^T (g + theta (z - x) - W M c) */
+    /* With q = -g - theta (z - x) on Z, the negated reduced gradient is
+       r = q + What a, a = M c (BLNZ eq. 5.4), and the step is
+       d = (r + What u / theta) / theta, u = N^{-1} What^T r. What^T r is formed without a
+       pass over the rows when the Cauchy step ran: on Z, z - x = -tsum g, so
+       What^T q = (1 - theta tsum) p with p = -What^T g from the Cauchy search, and
+       What^T What a comes from the Gram blocks. */
     for (j = 0; j < m2; j++) a[j] = 0.0;
     if (lb->constrained) {
-        infl__lb_bmv(lb, lb->c, lb->tmp);
+        double *mc = lb->tmp, *p = lb->p, scale = 1.0 - th * lb->tsum;
+        infl__lb_bmv(lb, lb->c, mc);
         for (k = 0; k < col; k++) {
-            a[lb->slot[k]] = lb->tmp[k];
-            a[m + lb->slot[k]] = th * lb->tmp[col + k];
+            a[lb->slot[k]] = mc[k];
+            a[m + lb->slot[k]] = th * mc[col + k];
         }
+        for (k = 0; k < col; k++) {
+            double s1 = scale * p[k], s2 = scale * p[col + k];
+            for (j = 0; j < col; j++) {
+                double yy = k >= j ? lb->zyy[k * m + j] : lb->zyy[j * m + k];
+                double ss = k >= j ? lb->ss[k * m + j] - lb->ass[k * m + j] : lb->ss[j * m + k] - lb->ass[j * m + k];
+                /* What^T What = [[Y'ZZ'Y, theta Y'ZZ'S], [theta S'ZZ'Y, theta^2 S'ZZ'S]] */
+                s1 += yy * mc[j] + th * lb->zsy[j * m + k] * mc[col + j];
+                s2 += th * lb->zsy[k * m + j] * mc[j] + th * th * ss * mc[col + j];
+            }
+            wv[k] = s1;
+            wv[col + k] = s2;
+        }
+    } else {
+        memset(sv, 0, sizeof(double) * (size_t)m2);
+        for (ii = 0; ii < nfree; ii++) {
+            int i = lb->ind[ii];
+            const double *wi = lb->w + (size_t)i * (size_t)m2;
+            double r = -g[i];
+            for (j = 0; j < m2; j++) sv[j] += wi[j] * r;
+        }
+        infl__lb_gather(lb, sv, wv);
     }
-    memset(sv, 0, sizeof(double) * (size_t)m2);
-    for (ii = 0; ii < nfree; ii++) {
-        int i = lb->ind[ii];
-        const double *wi = lb->w + (size_t)i * (size_t)m2;
-        double r = -th * (z[i] - x[i]) - g[i];
-        if (lb->constrained)
-            for (j = 0; j < m2; j++) r += wi[j] * a[j];
-        rz[ii] = r;
-        for (j = 0; j < m2; j++) sv[j] += wi[j] * r;
-    }
-    /* u = N^{-1} What^T r; direction d = (r + What u / theta) / theta */
-    infl__lb_gather(lb, sv, wv);
     infl__lb_ksolve(lb, wv);
     for (j = 0; j < m2; j++) bsl[j] = 0.0;
     for (k = 0; k < col; k++) {
-        bsl[lb->slot[k]] = wv[k] / th;
-        bsl[m + lb->slot[k]] = wv[col + k];
+        bsl[lb->slot[k]] = a[lb->slot[k]] + wv[k] / th;
+        bsl[m + lb->slot[k]] = a[m + lb->slot[k]] + wv[col + k];
     }
     (void)col2;
     /* projected step; lb->d keeps the Cauchy point of the free variables */
     for (ii = 0; ii < nfree; ii++) {
         int i = lb->ind[ii], nb = lb->nbd[i];
         const double *wi = lb->w + (size_t)i * (size_t)m2;
-        double dk = rz[ii], zk;
+        double dk = -g[i] - th * (z[i] - x[i]), zk;
         for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
         dk /= th;
         if (!isfinite(dk)) return -3;
