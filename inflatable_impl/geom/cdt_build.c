@@ -490,6 +490,7 @@ infl_status infl__cdt_build(infl_ctx *ctx, const infl__pslg *in, infl__cdt *c) {
             }
         }
         for (i = 0; i < n; i++) vid[i] = vid[map[i]];
+        if (in->point_vertex) memcpy(in->point_vertex, vid, (size_t)n * sizeof(int32_t));
     }
     /* segments */
     for (i = 0; i < in->num_segments; i++) {

@@ -74,6 +74,7 @@ typedef struct infl__pslg {
     int (*inside)(void *user, double x, double y);
     void *inside_user;
     double merge_tol;            /* points closer than this merge (default: 1e-10 * bbox) */
+    int32_t *point_vertex;       /* optional output: triangulation vertex of each input point */
 } infl__pslg;
 
 typedef struct infl__cdt_report {
@@ -162,6 +163,9 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
    shared (exact coordinate match). Triangles of the copy are re-oriented CCW. */
 infl_status infl__mesh2d_mirror(infl_ctx *ctx, const infl__mesh2d *m, int axis, double c, infl__mesh2d *out);
 /* 2x2 tiling of a periodic cell [x0,x1]x[y0,y1] (exact vertex matching on shared sides). */
+/* Periodic identification of a mesh of [x0,x1]x[y0,y1] by exact coordinates of the
+   side vertices; INFL_ERR_INVALID_ARGUMENT when opposite layouts differ. */
+infl_status infl__mesh2d_periodic_map(infl_ctx *ctx, infl__mesh2d *m, double x0, double y0, double x1, double y1);
 infl_status infl__mesh2d_supercell(infl_ctx *ctx, const infl__mesh2d *m, double x0, double y0, double x1,
                                    double y1, infl__mesh2d *out);
 

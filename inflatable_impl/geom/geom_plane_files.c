@@ -5,3 +5,4 @@
 #include "cdt_extract.c"
 #include "refine.c"
 #include "polyline.c"
+#include "periodic.c"

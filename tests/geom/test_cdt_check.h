@@ -14,18 +14,18 @@ typedef struct cdt_check_result {
     int bad_orient, non_delaunay;
 } cdt_check_result;
 
-static int cdt_check_cmp_u64(const void *a, const void *b) {
+static inline int cdt_check_cmp_u64(const void *a, const void *b) {
     uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
     return x < y ? -1 : x > y;
 }
 
 /* key of undirected edge */
-static uint64_t cdt_check_key(int32_t a, int32_t b) {
+static inline uint64_t cdt_check_key(int32_t a, int32_t b) {
     uint32_t lo = (uint32_t)(a < b ? a : b), hi = (uint32_t)(a < b ? b : a);
     return ((uint64_t)lo << 32) | hi;
 }
 
-static int cdt_check_is_constrained(const uint64_t *ckeys, int32_t nc, uint64_t key) {
+static inline int cdt_check_is_constrained(const uint64_t *ckeys, int32_t nc, uint64_t key) {
     int32_t lo = 0, hi = nc - 1;
     while (lo <= hi) {
         int32_t mid = (lo + hi) / 2;
@@ -37,7 +37,7 @@ static int cdt_check_is_constrained(const uint64_t *ckeys, int32_t nc, uint64_t 
 
 /* Checks CCW, manifoldness, local Delaunay of unconstrained interior edges (exact
    incircle), that every boundary edge is constrained, area, Euler characteristic. */
-static cdt_check_result cdt_check_mesh(const infl__mesh2d *m) {
+static inline cdt_check_result cdt_check_mesh(const infl__mesh2d *m) {
     cdt_check_result r;
     int32_t nt = m->num_triangles, t, i;
     uint64_t *keys = (uint64_t *)malloc(sizeof(uint64_t) * 3 * (size_t)(nt ? nt : 1));
@@ -113,7 +113,7 @@ static cdt_check_result cdt_check_mesh(const infl__mesh2d *m) {
 }
 
 /* Every input segment a..b is the union of constrained mesh edges on it. */
-static int cdt_check_segment_covered(const infl__mesh2d *m, const double *a, const double *b) {
+static inline int cdt_check_segment_covered(const infl__mesh2d *m, const double *a, const double *b) {
     double dx = b[0] - a[0], dy = b[1] - a[1], L = sqrt(dx * dx + dy * dy), sum = 0;
     int32_t i;
     for (i = 0; i < m->num_edges; i++) {
