@@ -2,8 +2,8 @@
      comments (generator, dialect, bounds, statistics; no $ settings)
      G21 G90 G17 G94 (one word per line), M5, S0, F<feed>, [M8]
      per weld: M5, G0 to its entry, laser on (grbl M4 S / linuxcnc, marlin M3 S),
-               G1 through its points (F on the first), M5
-     G0 X0 Y0 (laser off), [M9], M2
+               G1 through its points (F on the first)
+     M5, G0 X0 Y0, [M9], M2
    Numbers are fixed-decimal through infl__format_fixed (never printf %f), so a comma
    locale cannot change the file; every line is checked to be at most 80 characters
    (Grbl's LINE_BUFFER_SIZE). Points outside the bed fail before anything is written. */
@@ -43,6 +43,7 @@ static void infl__fab_gcomment(infl__fab_gw *w, const char *text) {
     for (k = 0; text[k] && n < room; k++) {
         char c = text[k];
         if (c == '(' || c == ')' || (unsigned char)c >= 0x7f || (unsigned char)c < 0x20) c = ' ';
+        if (c == ',') c = ';'; /* no commas anywhere: naive parsers take them for decimal commas */
         line[n++] = c;
     }
     if (w->dialect == INFL_GCODE_LINUXCNC) line[n++] = ')';
@@ -183,7 +184,6 @@ static infl_status infl__fab_gcode_build(infl_ctx *ctx, const infl_toolpath *tp,
             infl__fab_gline(w, line);
             first = 0;
         }
-        infl__fab_gline(w, "M5");
     }
     if (tp->num_paths == 0) infl__fab_gcomment(w, "no welds");
     infl__fab_gline(w, "M5");
