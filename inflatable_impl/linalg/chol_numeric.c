@@ -62,10 +62,9 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
             }
         }
     }
-    fail = infl__dense_potrf(nc, ls, nr);
+    fail = infl__dense_potrf_panel(nr, nc, ls, nr);
     if (fail >= 0) return f + fail;
     if (nu > 0) {
-        infl__dense_trsm_rlt(nu, nc, ls, nr, ls + nc, nr);
         infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, nu);
         if (base != top) memmove(stack + base, u, sizeof(double) * (size_t)nu * (size_t)nu);
     }

@@ -1,29 +1,326 @@
-/* linalg — dense kernels of the supernodal Cholesky (column-major, lower):
-   potrf, trsm (right, lower, transposed), syrk (lower, no-trans), gemm (nt).
-   Bundled register-blocked code; with INFL_USE_BLAS the large blocks go to
-   BLAS/LAPACK. */
+/* linalg — dense kernels of the supernodal Cholesky (column-major):
+     panel potrf: Cholesky of the leading n columns of an m x n panel
+                  [L11; L21] (L11 := chol, L21 := L21 L11^-T), blocked left-looking;
+     syrk (lower) and gemm (A B^T) updates.
+   Register-blocked 8x4 / 4x4 micro-kernels with AVX2+FMA intrinsics chosen at run
+   time (__builtin_cpu_supports; the rest of the library is built for the baseline
+   ISA), portable C otherwise. With INFL_USE_BLAS large blocks go to BLAS/LAPACK. */
 #include "sparse.h"
 #include <math.h>
 
-int infl__dense_potrf(int n, double *a, int lda) {
-    int j, k, i;
+#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define INFL__DK_X86 1
+#include <immintrin.h>
+#define INFL__DK_AVX2 __attribute__((target("avx2,fma")))
+#else
+#define INFL__DK_X86 0
+#endif
+
+#if defined(INFL_USE_BLAS) && INFL_USE_BLAS
+/* Fortran BLAS/LAPACK (LP64), declared here so that no header is needed. */
+void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
+            const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
+            const int *ldc);
+void dsyrk_(const char *uplo, const char *trans, const int *n, const int *k, const double *alpha, const double *a,
+            const int *lda, const double *beta, double *c, const int *ldc);
+void dtrsm_(const char *side, const char *uplo, const char *transa, const char *diag, const int *m, const int *n,
+            const double *alpha, const double *a, const int *lda, double *b, const int *ldb);
+void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info);
+#define INFL__DK_BLAS_MIN 48 /* blocks with fewer columns stay in the bundled kernels */
+#endif
+
+/* ---- portable micro-kernel: C (mb x nb) -= A (mb x k) B (nb x k)^T, mb <= 8, nb <= 4 */
+static void infl__dk_tile_c(int mb, int nb, int k, const double *a, int lda, const double *b, int ldb, double *c,
+                            int ldc) {
+    double acc[4][8] = {{0}};
+    int p, i, j;
+    for (p = 0; p < k; p++) {
+        const double *ap = a + (size_t)p * lda, *bp = b + (size_t)p * ldb;
+        for (j = 0; j < nb; j++) {
+            double bj = bp[j];
+            for (i = 0; i < mb; i++) acc[j][i] += ap[i] * bj;
+        }
+    }
+    for (j = 0; j < nb; j++)
+        for (i = 0; i < mb; i++) c[(size_t)j * ldc + i] -= acc[j][i];
+}
+
+#if INFL__DK_X86
+INFL__DK_AVX2 static void infl__dk_tile8x4_avx2(int k, const double *a, int lda, const double *b, int ldb, double *c,
+                                                int ldc) {
+    __m256d c00 = _mm256_setzero_pd(), c01 = c00, c02 = c00, c03 = c00;
+    __m256d c10 = c00, c11 = c00, c12 = c00, c13 = c00;
+    int p;
+    for (p = 0; p < k; p++) {
+        const double *ap = a + (size_t)p * lda, *bp = b + (size_t)p * ldb;
+        __m256d a0 = _mm256_loadu_pd(ap), a1 = _mm256_loadu_pd(ap + 4), bv;
+        bv = _mm256_broadcast_sd(bp);
+        c00 = _mm256_fmadd_pd(a0, bv, c00);
+        c10 = _mm256_fmadd_pd(a1, bv, c10);
+        bv = _mm256_broadcast_sd(bp + 1);
+        c01 = _mm256_fmadd_pd(a0, bv, c01);
+        c11 = _mm256_fmadd_pd(a1, bv, c11);
+        bv = _mm256_broadcast_sd(bp + 2);
+        c02 = _mm256_fmadd_pd(a0, bv, c02);
+        c12 = _mm256_fmadd_pd(a1, bv, c12);
+        bv = _mm256_broadcast_sd(bp + 3);
+        c03 = _mm256_fmadd_pd(a0, bv, c03);
+        c13 = _mm256_fmadd_pd(a1, bv, c13);
+    }
+#define INFL__DK_STORE(col, lo, hi)                                                     \
+    do {                                                                                \
+        double *cc = c + (size_t)(col) * ldc;                                           \
+        _mm256_storeu_pd(cc, _mm256_sub_pd(_mm256_loadu_pd(cc), lo));                   \
+        _mm256_storeu_pd(cc + 4, _mm256_sub_pd(_mm256_loadu_pd(cc + 4), hi));           \
+    } while (0)
+    INFL__DK_STORE(0, c00, c10);
+    INFL__DK_STORE(1, c01, c11);
+    INFL__DK_STORE(2, c02, c12);
+    INFL__DK_STORE(3, c03, c13);
+#undef INFL__DK_STORE
+}
+
+INFL__DK_AVX2 static void infl__dk_tile4x4_avx2(int k, const double *a, int lda, const double *b, int ldb, double *c,
+                                                int ldc) {
+    __m256d c0 = _mm256_setzero_pd(), c1 = c0, c2 = c0, c3 = c0;
+    int p;
+    for (p = 0; p < k; p++) {
+        const double *bp = b + (size_t)p * ldb;
+        __m256d a0 = _mm256_loadu_pd(a + (size_t)p * lda);
+        c0 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp), c0);
+        c1 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + 1), c1);
+        c2 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + 2), c2);
+        c3 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + 3), c3);
+    }
+    _mm256_storeu_pd(c, _mm256_sub_pd(_mm256_loadu_pd(c), c0));
+    _mm256_storeu_pd(c + ldc, _mm256_sub_pd(_mm256_loadu_pd(c + ldc), c1));
+    _mm256_storeu_pd(c + 2 * (size_t)ldc, _mm256_sub_pd(_mm256_loadu_pd(c + 2 * (size_t)ldc), c2));
+    _mm256_storeu_pd(c + 3 * (size_t)ldc, _mm256_sub_pd(_mm256_loadu_pd(c + 3 * (size_t)ldc), c3));
+}
+
+/* 8 x nb and 4 x nb tiles with nb < 4 */
+INFL__DK_AVX2 static void infl__dk_tile8xn_avx2(int nb, int k, const double *a, int lda, const double *b, int ldb,
+                                                double *c, int ldc) {
+    __m256d lo[3], hi[3];
+    int p, j;
+    for (j = 0; j < 3; j++) lo[j] = hi[j] = _mm256_setzero_pd();
+    for (p = 0; p < k; p++) {
+        const double *ap = a + (size_t)p * lda, *bp = b + (size_t)p * ldb;
+        __m256d a0 = _mm256_loadu_pd(ap), a1 = _mm256_loadu_pd(ap + 4);
+        for (j = 0; j < nb; j++) {
+            __m256d bv = _mm256_broadcast_sd(bp + j);
+            lo[j] = _mm256_fmadd_pd(a0, bv, lo[j]);
+            hi[j] = _mm256_fmadd_pd(a1, bv, hi[j]);
+        }
+    }
+    for (j = 0; j < nb; j++) {
+        double *cc = c + (size_t)j * ldc;
+        _mm256_storeu_pd(cc, _mm256_sub_pd(_mm256_loadu_pd(cc), lo[j]));
+        _mm256_storeu_pd(cc + 4, _mm256_sub_pd(_mm256_loadu_pd(cc + 4), hi[j]));
+    }
+}
+
+/* C (m x n) -= A B^T by tiles; row strips outer so that the A strip stays in cache */
+INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
+                                             double *c, int ldc) {
+    int i0, j0;
+    for (i0 = 0; i0 < m; i0 += 8) {
+        int mb = m - i0 < 8 ? m - i0 : 8;
+        for (j0 = 0; j0 < n; j0 += 4) {
+            int nb = n - j0 < 4 ? n - j0 : 4;
+            const double *ai = a + i0, *bj = b + j0;
+            double *cij = c + (size_t)j0 * ldc + i0;
+            if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, ldb, cij, ldc);
+            else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, ldb, cij, ldc);
+            else if (mb >= 4 && nb == 4) {
+                infl__dk_tile4x4_avx2(k, ai, lda, bj, ldb, cij, ldc);
+                if (mb > 4) infl__dk_tile_c(mb - 4, 4, k, ai + 4, lda, bj, ldb, cij + 4, ldc);
+            } else infl__dk_tile_c(mb, nb, k, ai, lda, bj, ldb, cij, ldc);
+        }
+    }
+}
+
+/* lower C (n x n) -= A A^T: tiles below the diagonal as gemm, diagonal tiles
+   through a scratch tile of which only i >= j is added */
+INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc) {
+    int i0, j0, i, j;
+    for (i0 = 0; i0 < n; i0 += 8) {
+        int mb = n - i0 < 8 ? n - i0 : 8;
+        for (j0 = 0; j0 < i0 + mb; j0 += 4) {
+            int nb = n - j0 < 4 ? n - j0 : 4;
+            const double *ai = a + i0, *bj = a + j0;
+            double *cij = c + (size_t)j0 * ldc + i0;
+            if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
+                if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, lda, cij, ldc);
+                else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, lda, cij, ldc);
+                else infl__dk_tile_c(mb, nb, k, ai, lda, bj, lda, cij, ldc);
+            } else {
+                double t[32];
+                for (i = 0; i < 32; i++) t[i] = 0.0;
+                if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, lda, t, 8);
+                else infl__dk_tile_c(mb, nb, k, ai, lda, bj, lda, t, 8);
+                for (j = 0; j < nb; j++)
+                    for (i = 0; i < mb; i++)
+                        if (i0 + i >= j0 + j) cij[(size_t)j * ldc + i] += t[j * 8 + i];
+            }
+        }
+    }
+}
+
+/* unblocked panel: columns j0 .. j0+jb-1 of the m-row panel, updated by the
+   earlier columns of the same block; returns -1 or the failing column */
+INFL__DK_AVX2 static int infl__dk_panel_avx2(int m, int j0, int jb, double *a, int lda) {
+    int j, kk, i;
+    for (j = j0; j < j0 + jb; j++) {
+        double *cj = a + (size_t)j * lda, d, inv;
+        __m256d vinv;
+        for (kk = j0; kk < j; kk++) {
+            const double *ck = a + (size_t)kk * lda;
+            double l = ck[j];
+            __m256d lv = _mm256_set1_pd(l);
+            i = j;
+            for (; i + 4 <= m; i += 4)
+                _mm256_storeu_pd(cj + i, _mm256_fnmadd_pd(_mm256_loadu_pd(ck + i), lv, _mm256_loadu_pd(cj + i)));
+            for (; i < m; i++) cj[i] -= ck[i] * l;
+        }
+        d = cj[j];
+        if (!(d > 0.0) || !isfinite(d)) return j;
+        d = sqrt(d);
+        inv = 1.0 / d;
+        vinv = _mm256_set1_pd(inv);
+        i = j + 1;
+        for (; i + 4 <= m; i += 4) _mm256_storeu_pd(cj + i, _mm256_mul_pd(_mm256_loadu_pd(cj + i), vinv));
+        for (; i < m; i++) cj[i] *= inv;
+        cj[j] = d;
+    }
+    return -1;
+}
+
+static int infl__dk_have_avx2(void) {
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+#endif /* INFL__DK_X86 */
+
+/* ---- portable versions */
+static void infl__dk_gemm_c(int m, int n, int k, const double *a, int lda, const double *b, int ldb, double *c,
+                            int ldc) {
+    int i0, j0;
+    for (i0 = 0; i0 < m; i0 += 8)
+        for (j0 = 0; j0 < n; j0 += 4)
+            infl__dk_tile_c(m - i0 < 8 ? m - i0 : 8, n - j0 < 4 ? n - j0 : 4, k, a + i0, lda, b + j0, ldb,
+                            c + (size_t)j0 * ldc + i0, ldc);
+}
+
+static void infl__dk_syrk_c(int n, int k, const double *a, int lda, double *c, int ldc) {
+    int j, p, i;
     for (j = 0; j < n; j++) {
-        double *cj = a + (size_t)j * lda;
-        double d;
-        for (k = 0; k < j; k++) {
-            const double *ck = a + (size_t)k * lda;
-            double ljk = ck[j];
-            for (i = j; i < n; i++) cj[i] -= ck[i] * ljk;
+        double *cj = c + (size_t)j * ldc;
+        for (p = 0; p < k; p++) {
+            const double *ap = a + (size_t)p * lda;
+            double ajp = ap[j];
+            for (i = j; i < n; i++) cj[i] -= ap[i] * ajp;
+        }
+    }
+}
+
+static int infl__dk_panel_c(int m, int j0, int jb, double *a, int lda) {
+    int j, kk, i;
+    for (j = j0; j < j0 + jb; j++) {
+        double *cj = a + (size_t)j * lda, d, inv;
+        for (kk = j0; kk < j; kk++) {
+            const double *ck = a + (size_t)kk * lda;
+            double l = ck[j];
+            for (i = j; i < m; i++) cj[i] -= ck[i] * l;
         }
         d = cj[j];
         if (!(d > 0.0) || !isfinite(d)) return j;
         d = sqrt(d);
         cj[j] = d;
-        d = 1.0 / d;
-        for (i = j + 1; i < n; i++) cj[i] *= d;
+        inv = 1.0 / d;
+        for (i = j + 1; i < m; i++) cj[i] *= inv;
     }
     return -1;
 }
+
+void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb, double *c,
+                         int ldc) {
+    if (m <= 0 || n <= 0 || k <= 0) return;
+#if defined(INFL_USE_BLAS) && INFL_USE_BLAS
+    if (k >= INFL__DK_BLAS_MIN && n >= INFL__DK_BLAS_MIN) {
+        double mone = -1.0, one = 1.0;
+        dgemm_("N", "T", &m, &n, &k, &mone, a, &lda, b, &ldb, &one, c, &ldc);
+        return;
+    }
+#endif
+#if INFL__DK_X86
+    if (infl__dk_have_avx2()) {
+        infl__dk_gemm_avx2(m, n, k, a, lda, b, ldb, c, ldc);
+        return;
+    }
+#endif
+    infl__dk_gemm_c(m, n, k, a, lda, b, ldb, c, ldc);
+}
+
+void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc) {
+    if (n <= 0 || k <= 0) return;
+#if defined(INFL_USE_BLAS) && INFL_USE_BLAS
+    if (k >= INFL__DK_BLAS_MIN && n >= INFL__DK_BLAS_MIN) {
+        double mone = -1.0, one = 1.0;
+        dsyrk_("L", "N", &n, &k, &mone, a, &lda, &one, c, &ldc);
+        return;
+    }
+#endif
+#if INFL__DK_X86
+    if (infl__dk_have_avx2()) {
+        infl__dk_syrk_avx2(n, k, a, lda, c, ldc);
+        return;
+    }
+#endif
+    infl__dk_syrk_c(n, k, a, lda, c, ldc);
+}
+
+/* Panel Cholesky: a is m x n (lda), m >= n. Left-looking by blocks of 64
+   columns (gemm from all earlier columns), inside a block by 4 columns. */
+int infl__dense_potrf_panel(int m, int n, double *a, int lda) {
+    int J0, j0, fail;
+#if INFL__DK_X86
+    int avx2 = infl__dk_have_avx2();
+#endif
+    if (n <= 0) return -1;
+#if defined(INFL_USE_BLAS) && INFL_USE_BLAS
+    if (n >= INFL__DK_BLAS_MIN) {
+        int info = 0, mr = m - n;
+        dpotrf_("L", &n, a, &lda, &info);
+        if (info > 0) return info - 1;
+        if (mr > 0) {
+            double one = 1.0;
+            dtrsm_("R", "L", "T", "N", &mr, &n, &one, a, &lda, a + n, &lda);
+        }
+        return -1;
+    }
+#endif
+    for (J0 = 0; J0 < n; J0 += 64) {
+        int JB = n - J0 < 64 ? n - J0 : 64;
+        /* columns J0..J0+JB-1 (rows J0..m-1) -= earlier columns; the upper part of
+           the diagonal block is scratch (never read) */
+        infl__dense_gemm_nt(m - J0, JB, J0, a + J0, lda, a + J0, lda, a + (size_t)J0 * lda + J0, lda);
+        for (j0 = J0; j0 < J0 + JB; j0 += 4) {
+            int jb = J0 + JB - j0 < 4 ? J0 + JB - j0 : 4;
+            if (j0 > J0)
+                infl__dense_gemm_nt(m - j0, jb, j0 - J0, a + (size_t)J0 * lda + j0, lda, a + (size_t)J0 * lda + j0, lda,
+                                    a + (size_t)j0 * lda + j0, lda);
+#if INFL__DK_X86
+            if (avx2) fail = infl__dk_panel_avx2(m, j0, jb, a, lda);
+            else
+#endif
+                fail = infl__dk_panel_c(m, j0, jb, a, lda);
+            if (fail >= 0) return fail;
+        }
+    }
+    return -1;
+}
+
+int infl__dense_potrf(int n, double *a, int lda) { return infl__dense_potrf_panel(n, n, a, lda); }
 
 void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb) {
     int j, k, i;
@@ -37,30 +334,5 @@ void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int
         }
         inv = 1.0 / l[(size_t)j * lda + j];
         for (i = 0; i < m; i++) bj[i] *= inv;
-    }
-}
-
-void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc) {
-    int j, p, i;
-    for (j = 0; j < n; j++) {
-        double *cj = c + (size_t)j * ldc;
-        for (p = 0; p < k; p++) {
-            const double *ap = a + (size_t)p * lda;
-            double ajp = ap[j];
-            for (i = j; i < n; i++) cj[i] -= ap[i] * ajp;
-        }
-    }
-}
-
-void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
-                         double *c, int ldc) {
-    int j, p, i;
-    for (j = 0; j < n; j++) {
-        double *cj = c + (size_t)j * ldc;
-        for (p = 0; p < k; p++) {
-            const double *ap = a + (size_t)p * lda;
-            double bjp = b[(size_t)p * ldb + j];
-            for (i = 0; i < m; i++) cj[i] -= ap[i] * bjp;
-        }
     }
 }

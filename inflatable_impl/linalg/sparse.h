@@ -34,6 +34,10 @@ void infl__chol_colcounts(int32_t n, const int64_t *lptr, const int32_t *lrow, c
 /* Dense kernels (column-major). All "lower": only i >= j of the square parts. */
 /* Cholesky of the n x n lower block a (lda); returns -1 or the failing column. */
 int infl__dense_potrf(int n, double *a, int lda);
+/* Panel Cholesky of an m x n panel [L11; L21] (m >= n): L11 := chol(L11),
+   L21 := L21 L11^-T; the strict upper part of L11 is scratch. Returns -1 or the
+   failing column. */
+int infl__dense_potrf_panel(int m, int n, double *a, int lda);
 /* b (m x n, ldb) := b * L^-T with L = lower n x n (lda). */
 void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb);
 /* c (n x n lower, ldc) -= a a^T, a n x k (lda). */
