@@ -28,7 +28,7 @@ infl_status infl_toolpath_render(infl_ctx *ctx, const infl_toolpath *tp, int max
     m = o->margin_mm * s;
     infl_image_fill_rect(out, m, m, W * s - m, H * s - m, 0xffffffffu);
     weld_px = o->weld_width_mm * s;
-    if (weld_px < 1.0) weld_px = 1.0;
+    if (weld_px < 1.5) weld_px = 1.5; /* keep welds visible on small previews */
 #define INFL__FAB_PX(p) ((p)[0] * s), ((H - (p)[1]) * s)
     for (k = 0; k < tp->num_paths; k++) {
         const infl_weld_path *p = &tp->paths[k];
