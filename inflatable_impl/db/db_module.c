@@ -5,3 +5,7 @@
 #include "db_hull.c"
 #include "db_model.c"
 #include "db_sample_grid.c"
+#include "db_sample.c"
+#include "db_sample_family.c"
+#include "db_plot_font.c"
+#include "db_plot.c"

@@ -63,6 +63,10 @@ infl_status infl_database_check_scaling(infl_ctx *ctx, const infl_database *db, 
                                         double pressure_kpa, double young_mpa, double thickness_mm,
                                         double rel_tol);
 
+/* The paper's Fig. 9 panels (reciprocal stretches with hull; min/max bending;
+   min/max stretching stiffness) as a PNG. */
+infl_status infl_database_plot(infl_ctx *ctx, const infl_database *db, const char *png_path);
+
 /* ---- sampling */
 typedef struct infl_db_sample_opts {
     int32_t counts[INFL_DB_MAX_PARAMS];   /* grid points per parameter (0: family default) */

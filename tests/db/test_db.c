@@ -315,6 +315,32 @@ static void test_corrupt_files(void) {
     infl_ctx_destroy(ctx);
 }
 
+static void test_plot_png(void) {
+    infl_ctx *ctx = new_ctx(1);
+    infl_database db;
+    char path[256], *data = NULL;
+    size_t size = 0;
+    make_header(&db, 12);
+    db.samples = (infl_db_sample *)infl_malloc(ctx, sizeof(infl_db_sample) * 12);
+    CHECK_OK(infl__db_sample_grid(ctx, &db, 0, synthetic_sampler, NULL));
+    infl_test_path(path, sizeof path, "db_plot.png");
+    CHECK_OK(infl_database_plot(ctx, &db, path));
+    CHECK_OK(infl__read_file(ctx, path, 0, &data, &size));
+    CHECK(size > 1000 && memcmp(data, "\x89PNG\r\n\x1a\n", 8) == 0);
+    infl__free(ctx, data);
+    /* nothing solved: a clear error, no file */
+    {
+        int k;
+        for (k = 0; k < 12; k++) db.samples[k].flags = INFL_DB_FAILED;
+        infl_test_path(path, sizeof path, "db_plot_none.png");
+        remove(path);
+        CHECK_STATUS(infl_database_plot(ctx, &db, path), INFL_ERR_INVALID_ARGUMENT);
+        CHECK(fopen(path, "rb") == NULL);
+    }
+    infl_database_free(ctx, &db);
+    infl_ctx_destroy(ctx);
+}
+
 static void test_scaling(void) {
     infl_ctx *ctx = new_ctx(1);
     infl_database db;
@@ -331,7 +357,7 @@ int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_spline_interpolates_nodes), TEST(test_spline_fourth_order), TEST(test_spline_derivatives),
         TEST(test_small_grids), TEST(test_hull_and_projection), TEST(test_sampling_shards_merge_and_files),
-        TEST(test_sampling_cancel), TEST(test_corrupt_files), TEST(test_scaling),
+        TEST(test_sampling_cancel), TEST(test_corrupt_files), TEST(test_plot_png), TEST(test_scaling),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
