@@ -6,3 +6,5 @@
 #include "refine.c"
 #include "polyline.c"
 #include "periodic.c"
+#include "svg_read.c"
+#include "cdt_sheet.c"

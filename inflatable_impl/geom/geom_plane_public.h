@@ -15,3 +15,33 @@ typedef struct infl_curve_set {
 } infl_curve_set;
 void infl_curve_set_free(infl_ctx *ctx, infl_curve_set *curves);
 infl_status infl_sheet_svg_read(infl_ctx *ctx, const char *path, infl_curve_set *out);
+/* In-memory variant of infl_sheet_svg_read (messages name "<memory>"). */
+infl_status infl_sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, infl_curve_set *out);
+
+/* Quality triangle mesh of a sheet: conforming to the outline, the fusing curves
+   and the hole outlines (curves may cross: they are split at the crossings).
+   Output: vertices (x, y, 0) in mm, counter-clockwise triangles, and per-vertex
+   attributes "fused" (1 on fusing curves, the outline and hole rims), "hole_rim",
+   "boundary" (outline), "curve" (index of a curve through the vertex, else -1). */
+typedef struct infl_sheet_mesh_opts {
+    double min_angle_deg;    /* default 28; at most 34 (33 is the practical limit) */
+    double max_area;         /* mm^2; 0: none */
+    double max_edge_length;  /* mm; 0: none; curves are also resampled at this spacing */
+    double merge_tol;        /* mm: points closer than this merge (default 1e-6) */
+    int64_t max_steiner;     /* refinement cap (default 20e6): INFL_ERR_NOT_CONVERGED past it */
+} infl_sheet_mesh_opts;
+typedef struct infl_sheet_mesh_info {
+    int32_t merged_points;       /* near-duplicate input points merged */
+    int32_t split_at_vertex;     /* curve pieces split where they passed through a vertex */
+    int32_t crossings;           /* crossing curve pairs split at the intersection */
+    int32_t small_input_angles;  /* triangles left below min_angle at sharp input corners */
+    int64_t steiner;             /* points added by refinement */
+    double min_angle_deg, mean_min_angle_deg;
+    double seconds;
+} infl_sheet_mesh_info;
+void infl_sheet_mesh_defaults(infl_sheet_mesh_opts *opts);
+infl_status infl_sheet_mesh(infl_ctx *ctx, const infl_curve_set *curves, const infl_sheet_mesh_opts *opts,
+                            infl_mesh *out);
+/* Same, also filling info (may be NULL). */
+infl_status infl_sheet_mesh_ex(infl_ctx *ctx, const infl_curve_set *curves, const infl_sheet_mesh_opts *opts,
+                               infl_mesh *out, infl_sheet_mesh_info *info);
