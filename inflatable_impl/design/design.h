@@ -56,4 +56,49 @@ infl_status infl__design_factor(infl_ctx *ctx, const infl_sparse *a, double shif
 /* Hull projection (flatten_local_global.c): closest point of a convex polygon. */
 void infl__design_hull_project(const double *points, int32_t n, const double p[2], double out[2]);
 
+
+/* ---- discrete connection on a triangle mesh (connection.c), after Knöppel et al.
+   2013/2015: every outgoing direction at a vertex has an angular coordinate (cumulative
+   corner angles, rescaled to sum 2 pi at interior vertices); a tangent angle phi at the
+   tail of halfedge h is phi + rho[h] at its head. */
+typedef struct infl__design_connection {
+    infl__design_topology topo;
+    int32_t num_vertices, num_triangles;
+    double *angle_tail;    /* 3T: angle of direction tail->head at the tail */
+    double *angle_head;    /* 3T: angle of direction head->tail at the head */
+    double *rho;           /* 3T: transport angle along the halfedge */
+    double *cot;           /* 3T: cotangent of the corner opposite the halfedge */
+    double *length;        /* 3T: edge length */
+    double *vertex_area;   /* V: barycentric area */
+    double *vertex_normal; /* 3V */
+    double *angle_sum;     /* V: sum of corner angles */
+    double *holonomy;      /* T: wrap(sum rho) in (-pi, pi] */
+} infl__design_connection;
+
+infl_status infl__design_connection_build(infl_ctx *ctx, const infl_mesh *mesh, infl__design_connection *c);
+void infl__design_connection_free(infl_ctx *ctx, infl__design_connection *c);
+double infl__design_wrap_pi(double a); /* to (-pi, pi] */
+/* Angular coordinate at vertex v of the tangent line through 3D vector x (mod pi).
+   Returns 0 (writes nothing) when x has no tangential part. */
+int infl__design_line_angle_at_vertex(const infl__design_connection *c, const infl_mesh *mesh, int32_t v,
+                                      const double x[3], double *angle);
+/* Per-vertex line angles (mod pi, angular coordinates) from a field of the given
+   infl_field_kind, plus `rotate`. */
+infl_status infl__design_field_to_vertex_angles(infl_ctx *ctx, const infl__design_connection *c,
+                                                const infl_mesh *mesh, int kind, const double *field,
+                                                double rotate, double *angles);
+/* 2 x line-field index of triangle t for per-vertex line angles (0, +-1, ...). */
+int32_t infl__design_line_field_branch(const infl__design_connection *c, const int32_t *tri, int32_t t,
+                                       const double *angles);
+
+/* Smallest eigenpair of A x = mu B x (A symmetric lower-stored, PSD after the shift
+   already added to its diagonal; B diagonal > 0) by inverse iteration on one Cholesky
+   factor; stops when ||A x - mu B x||_{B^-1} <= tol * max_i(A_ii / B_i). */
+typedef struct infl__design_eigen_result {
+    double eigenvalue, residual;
+    int iterations, converged;
+} infl__design_eigen_result;
+infl_status infl__design_smallest_eigen(infl_ctx *ctx, const infl_sparse *a, const double *b, int max_iter,
+                                        double tol, uint64_t seed, double *x, infl__design_eigen_result *res);
+
 #endif

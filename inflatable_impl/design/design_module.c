@@ -7,3 +7,6 @@
 #include "flatten_local_global.c"    /* hull projection, frames, local-global flattening */
 #include "flatten_overlap.c"         /* flips and boundary crossings of a flattening */
 #include "flatten_repair.c"          /* injective repair of an overlapping flattening */
+#include "connection.c"             /* angular coordinates, transport, inverse iteration */
+#include "line_field.c"             /* smoothest line fields */
+#include "stripes.c"                /* stripe patterns, texture coordinates */
