@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* AUTO tries nested dissection only above this size (below, AMD is as good and faster) */
+#define INFL__CHOL_ND_MIN 2000
+
 void infl_cholesky_defaults(infl_cholesky_opts *opts) {
     memset(opts, 0, sizeof *opts);
     opts->ordering = INFL_ORDER_AUTO;
@@ -284,7 +287,45 @@ done:
     return st;
 }
 
-infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
+/* Predicted flops (sum of squared column counts) of the factor of P A P^T. */
+static infl_status infl__chol_predict(infl_ctx *ctx, const infl_sparse *a, const int32_t *perm, double *flops) {
+    int32_t n = a->num_cols, k;
+    int32_t *pinv = INFL__NEW(ctx, int32_t, (size_t)n + 1), *parent = INFL__NEW(ctx, int32_t, (size_t)n + 1);
+    int32_t *post = INFL__NEW(ctx, int32_t, (size_t)n + 1), *work = INFL__NEW(ctx, int32_t, 5 * (size_t)n + 2);
+    int32_t *cc = INFL__NEW(ctx, int32_t, (size_t)n + 1), *np = INFL__NEW(ctx, int32_t, (size_t)n + 1);
+    int64_t *ptr = NULL;
+    int32_t *row = NULL;
+    infl_status st = INFL_OK;
+    *flops = 0.0;
+    if (!pinv || !parent || !post || !work || !cc || !np) { st = infl__no_memory(ctx, "cholesky prediction"); goto done; }
+    for (k = 0; k < n; k++) pinv[perm[k]] = k;
+    st = infl__chol_permuted_pattern(ctx, a, pinv, 1, &ptr, &row);
+    if (st != INFL_OK) goto done;
+    infl__chol_etree(n, ptr, row, parent, work);
+    infl__chol_postorder(n, parent, post, work);
+    infl__free(ctx, ptr);
+    infl__free(ctx, row);
+    ptr = NULL;
+    row = NULL;
+    /* relabel to the postorder */
+    for (k = 0; k < n; k++) work[post[k]] = k;
+    for (k = 0; k < n; k++) np[k] = parent[post[k]] == -1 ? -1 : work[parent[post[k]]];
+    for (k = 0; k < n; k++) pinv[perm[post[k]]] = k;
+    st = infl__chol_permuted_pattern(ctx, a, pinv, 0, &ptr, &row);
+    if (st != INFL_OK) goto done;
+    infl__chol_colcounts(n, ptr, row, np, cc, work);
+    for (k = 0; k < n; k++) *flops += (double)cc[k] * (double)cc[k];
+done:
+    infl__free(ctx, pinv);
+    infl__free(ctx, parent);
+    infl__free(ctx, post);
+    infl__free(ctx, work);
+    infl__free(ctx, cc);
+    infl__free(ctx, np);
+    infl__free(ctx, ptr);
+    infl__free(ctx, row);
+    return st;
+}
 
 static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const infl_cholesky_opts *o, int32_t *perm,
                                     int *used) {
@@ -319,8 +360,29 @@ static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const i
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky: unknown ordering %d", o->ordering);
     st = infl__graph_from_sparse(ctx, a, &g);
     if (st != INFL_OK) return st;
-    st = infl__order_amd(ctx, &g, perm);
-    *used = INFL_ORDER_AMD;
+    if (o->ordering == INFL_ORDER_AMD) {
+        st = infl__order_amd(ctx, &g, perm);
+        *used = INFL_ORDER_AMD;
+    } else if (o->ordering == INFL_ORDER_NESTED_DISSECTION) {
+        st = infl__order_nd(ctx, &g, perm);
+        *used = INFL_ORDER_NESTED_DISSECTION;
+    } else { /* AUTO: both, keep the one with fewer predicted flops */
+        int32_t *perm2 = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(n > 0 ? n : 1));
+        double fl_amd = 0.0, fl_nd = 0.0;
+        if (!perm2) st = infl__no_memory(ctx, "cholesky ordering");
+        if (st == INFL_OK) st = infl__order_amd(ctx, &g, perm);
+        if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm, &fl_amd);
+        *used = INFL_ORDER_AMD;
+        if (st == INFL_OK && n > INFL__CHOL_ND_MIN) {
+            st = infl__order_nd(ctx, &g, perm2);
+            if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm2, &fl_nd);
+            if (st == INFL_OK && fl_nd < fl_amd) {
+                memcpy(perm, perm2, sizeof(int32_t) * (size_t)n);
+                *used = INFL_ORDER_NESTED_DISSECTION;
+            }
+        }
+        infl__free(ctx, perm2);
+    }
     infl__graph_free(ctx, &g);
     return st;
 }

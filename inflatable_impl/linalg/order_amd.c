@@ -74,12 +74,24 @@ static int32_t infl__amd_tdfs(int32_t root, int32_t k, int32_t *head, const int3
 }
 
 infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
+    int32_t count = 0;
+    return infl__order_amd_ex(ctx, g, NULL, NULL, perm, &count);
+}
+
+infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_t *weight, const char *halo,
+                               int32_t *perm, int32_t *count) {
     infl__amd A;
-    int32_t n = g->n, i, j, k, d, dense, mindeg = 0, nel = 0;
+    int32_t n = g->n, i, j, k, d, dense, mindeg = 0, nel = 0, W = 0, halo_w = 0;
     int64_t p, mark, lemax = 0, nnz = g->xadj[n];
     infl_status st = INFL_OK;
     memset(&A, 0, sizeof A);
+    *count = 0;
     if (n == 0) return INFL_OK;
+    for (i = 0; i < n; i++) {
+        int32_t wi = weight ? weight[i] : 1;
+        W += wi;
+        if (halo && halo[i]) halo_w += wi;
+    }
     A.n = n;
     A.nzmax = nnz + nnz / 5 + 2 * (int64_t)n + 16;
     A.iw = INFL__NEW(ctx, int32_t, A.nzmax);
@@ -90,7 +102,7 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
     A.nv = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.next = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.last = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-    A.head = INFL__NEW(ctx, int32_t, (size_t)n + 1);
+    A.head = INFL__NEW(ctx, int32_t, (size_t)W + 1);
     A.elen = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.degree = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.hhead = INFL__NEW(ctx, int32_t, (size_t)n + 1);
@@ -103,41 +115,47 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
         int32_t nvn = 0; /* weight of the dense rows, ordered last */
         memcpy(iw, g->adj, sizeof(int32_t) * (size_t)nnz);
         A.cnz = nnz;
-        dense = (int32_t)fmax(16.0, 10.0 * sqrt((double)n));
-        if (dense > n - 2) dense = n - 2;
+        dense = (int32_t)fmax(16.0, 10.0 * sqrt((double)W));
+        if (dense > W - 2) dense = W - 2;
+        for (i = 0; i <= W; i++) head[i] = -1;
         for (i = 0; i < n; i++) {
             pe[i] = g->xadj[i];
             len[i] = (int32_t)(g->xadj[i + 1] - g->xadj[i]);
-            nv[i] = 1;
-            next[i] = last[i] = head[i] = hhead[i] = -1;
+            nv[i] = weight ? weight[i] : 1;
+            next[i] = last[i] = hhead[i] = -1;
             w[i] = 1;
             elen[i] = 0;
-            degree[i] = len[i];
+        }
+        for (i = 0; i < n; i++) {
+            int64_t q, dsum = 0;
+            for (q = g->xadj[i]; q < g->xadj[i + 1]; q++) dsum += nv[g->adj[q]];
+            degree[i] = (int32_t)dsum;
         }
         mark = 2;
         for (i = 0; i < n; i++) {
             d = degree[i];
+            if (halo && halo[i]) continue; /* constrained: never a pivot */
             if (d == 0) { /* isolated: an element at once */
                 elen[i] = -2;
-                nel++;
+                nel += nv[i];
                 pe[i] = -1;
                 w[i] = 0;
             } else if (d > dense && dense >= 0) { /* dense: absorbed into the dummy root n */
+                nel += nv[i];
+                nvn += nv[i];
                 nv[i] = 0;
                 elen[i] = -1;
-                nel++;
                 pe[i] = INFL__AMD_FLIP((int64_t)n);
-                nvn++;
             } else {
                 if (head[d] != -1) last[head[d]] = i;
                 next[i] = head[d];
                 head[d] = i;
             }
         }
-        while (nel < n) {
+        while (nel < W - halo_w) {
             int32_t elenk, nvk, dk = 0, k1, k2, e;
             int64_t pk1, pk2, pk, pj, ln;
-            for (k = -1; mindeg < n && (k = head[mindeg]) == -1; mindeg++) {}
+            for (k = -1; mindeg < W && (k = head[mindeg]) == -1; mindeg++) {}
             if (k < 0) break; /* cannot happen for a consistent graph */
             if (next[k] != -1) last[next[k]] = -1;
             head[mindeg] = next[k];
@@ -170,6 +188,7 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
                     dk += nvi;
                     nv[i] = -nvi;
                     iw[pk2++] = i;
+                    if (halo && halo[i]) continue; /* not in a degree list */
                     if (next[i] != -1) last[next[i]] = last[i];
                     if (last[i] != -1) next[last[i]] = next[i];
                     else head[degree[i]] = next[i];
@@ -232,7 +251,7 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
                     iw[pn++] = j;
                     h += (uint64_t)j;
                 }
-                if (dd == 0) { /* mass elimination: i is indistinguishable from k */
+                if (dd == 0 && !(halo && halo[i])) { /* mass elimination: i is indistinguishable from k */
                     int32_t nvi = -nv[i];
                     pe[i] = INFL__AMD_FLIP((int64_t)k);
                     dk -= nvi;
@@ -267,7 +286,7 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
                     int32_t lni = len[i], eln = elen[i], jlast = i;
                     for (p = pe[i] + 1; p <= pe[i] + lni - 1; p++) w[iw[p]] = mark;
                     for (j = next[i]; j != -1;) {
-                        int ok = (len[j] == lni) && (elen[j] == eln);
+                        int ok = (len[j] == lni) && (elen[j] == eln) && (!halo || halo[i] == halo[j]);
                         for (p = pe[j] + 1; ok && p <= pe[j] + lni - 1; p++)
                             if (w[iw[p]] != mark) ok = 0;
                         if (ok) {
@@ -291,7 +310,14 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
                 if ((nvi = -nv[i]) <= 0) continue;
                 nv[i] = nvi;
                 d = degree[i] + dk - nvi;
-                if (d > n - nel - nvi) d = n - nel - nvi;
+                if (d > W - nel - nvi) d = W - nel - nvi;
+                if (d < 0) d = 0;
+                if (halo && halo[i]) {
+                    next[i] = last[i] = -1;
+                    degree[i] = d;
+                    iw[p++] = i;
+                    continue;
+                }
                 if (head[d] != -1) last[head[d]] = i;
                 next[i] = head[d];
                 last[i] = -1;
@@ -339,8 +365,9 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) 
             /* drop the dummy root; everything else is in the order */
             k = 0;
             for (i = 0; i < cnt; i++)
-                if (order[i] != n) perm[k++] = order[i];
-            if (k != n) st = infl__error(ctx, INFL_ERR_INTERNAL, "AMD ordering: %d of %d vertices ordered", (int)k, (int)n);
+                if (order[i] != n && !(halo && halo[order[i]])) perm[k++] = order[i];
+            *count = k;
+            if (!halo && k != n) st = infl__error(ctx, INFL_ERR_INTERNAL, "AMD ordering: %d of %d vertices ordered", (int)k, (int)n);
         }
     }
 done:

@@ -16,6 +16,11 @@ infl_status infl__graph_from_sparse(infl_ctx *ctx, const infl_sparse *a, infl__g
 
 /* Fill-reducing orderings: perm[k] = vertex eliminated k-th. */
 infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
+/* AMD with vertex weights (NULL: 1) and constrained vertices halo[v] != 0 that
+   are never eliminated (they are ordered later by the caller) and left out of
+   perm; *count receives the number of ordered vertices. */
+infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_t *weight, const char *halo,
+                               int32_t *perm, int32_t *count);
 infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
 
 /* Symbolic kernels on the permuted pattern C = P A P^T, given as the upper

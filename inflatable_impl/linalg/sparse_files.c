@@ -3,6 +3,7 @@
 #include "sparse_matrix.c"  /* CSC, triplets, fixed-pattern assembly, mat-vec, graph */
 #include "sparse_mtx.c"     /* Matrix Market read/write */
 #include "order_amd.c"      /* approximate minimum degree */
+#include "order_nd.c"       /* nested dissection */
 #include "chol_symbolic.c"  /* etree, postorder, column counts */
 #include "chol_analyze.c"   /* ordering choice, supernodes, structure, plan */
 #include "dense_kernels.c"  /* potrf / trsm / syrk / gemm */
