@@ -97,7 +97,7 @@ static void infl__fab_header(infl__fab_gw *w, const infl_toolpath *tp) {
     snprintf(line, sizeof line, "welds %d: outline %d, fuse %d, hole %d; teardrops %d, inlet gaps %d", (int)tp->num_paths,
              (int)counts[0], (int)counts[1], (int)counts[2], (int)tp->num_teardrops, (int)tp->num_inlet_gaps);
     infl__fab_gcomment(w, line);
-    snprintf(line, sizeof line, "pruned %d short curves, merged %d pieces (locations in the report)", (int)tp->num_pruned,
+    snprintf(line, sizeof line, "pruned %d short curves; merged %d pieces; locations: see the report", (int)tp->num_pruned,
              (int)tp->num_merged);
     infl__fab_gcomment(w, line);
     infl__fab_fix(a, sizeof a, tp->weld_length_mm, 1);
@@ -109,7 +109,7 @@ static void infl__fab_header(infl__fab_gw *w, const infl_toolpath *tp) {
     infl__fab_gcomment(w, line);
     infl__fab_fix(a, sizeof a, tp->estimated_seconds / 60.0, 1);
     infl__fab_fix(d, sizeof d, o->weld_width_mm, 3);
-    snprintf(line, sizeof line, "estimated %s s (%s min); weld width %s mm", c, a, d);
+    snprintf(line, sizeof line, "estimated %s s = %s min; weld width %s mm", c, a, d);
     infl__fab_gcomment(w, line);
     infl__fab_fix(a, sizeof a, tp->rotation_deg, 3);
     infl__fab_fix(b, sizeof b, tp->offset_mm[0], 3);

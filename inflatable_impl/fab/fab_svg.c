@@ -2,7 +2,9 @@
    in mm, so one user unit is one millimetre; one <polygon> (closed) or <polyline>
    (open) per curve with class="outline" | "fuse" | "hole", fill none, a stroke colour
    per class. Coordinates are the curves' own (shortest round-trip decimals, '.' in
-   every locale); the viewBox is their bounding box grown by 5 mm. */
+   every locale); the viewBox is "0 0 W H" with W, H the largest x, y plus 5 mm, so
+   that reading the file back gives the same numbers (curves at negative coordinates
+   are kept in the file but fall outside the viewBox). */
 #include "fab.h"
 #include <string.h>
 
@@ -20,10 +22,11 @@ static void infl__fab_svg_build(const infl_curve_set *curves, infl__buf *b) {
             if (q[1] > box[3]) box[3] = q[1];
         }
     if (box[0] > box[2]) box[0] = box[1] = box[2] = box[3] = 0.0;
-    box[0] -= 5.0;
-    box[1] -= 5.0;
-    box[2] += 5.0;
-    box[3] += 5.0;
+    /* the viewBox starts at 0 0, so viewport millimetres are the curves' own
+       coordinates (readers map the viewBox origin to the viewport's) */
+    box[0] = box[1] = 0.0;
+    box[2] = box[2] + 5.0 > 1.0 ? box[2] + 5.0 : 1.0;
+    box[3] = box[3] + 5.0 > 1.0 ? box[3] + 5.0 : 1.0;
     infl__buf_puts(b, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     infl__buf_puts(b, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"");
     infl__buf_fixed(b, box[2] - box[0], 3);

@@ -63,8 +63,8 @@ static void test_svg_writer(void) {
     CHECK_OK(infl_sheet_svg_write_to(ctx, &s, append_bytes, &mem));
     REQUIRE(mem.data);
     CHECK(strcmp(mem.data, text) == 0);
-    /* bounding box -5 .. +5 mm */
-    CHECK(strstr(text, "width=\"310.500mm\" height=\"210.250mm\" viewBox=\"-5.000 -5.000 310.500 210.250\"") != NULL);
+    /* viewBox from 0 0 to the largest coordinates + 5 mm, one user unit = 1 mm */
+    CHECK(strstr(text, "width=\"305.500mm\" height=\"205.250mm\" viewBox=\"0.000 0.000 305.500 205.250\"") != NULL);
     /* the elements in order, with their class, and every number round-trips exactly */
     p = text;
     for (k = 0; k < 3; k++) {
