@@ -85,6 +85,18 @@ static void test_svg_writer(void) {
         CHECK(*p == '"');
     }
     CHECK(strstr(text, "</svg>\n") != NULL);
+    {
+        /* the sheet reader (geom) gives back the same curves, numbers exact */
+        infl_curve_set back;
+        CHECK_OK(infl_sheet_svg_read(ctx, path, &back));
+        REQUIRE(back.num_curves == 3);
+        for (k = 0; k < 3; k++) {
+            CHECK(back.curves[k].kind == curves3[k].kind && back.curves[k].closed == curves3[k].closed);
+            REQUIRE(back.curves[k].num_points == curves3[k].num_points);
+            CHECK(memcmp(back.curves[k].points, curves3[k].points, sizeof(double) * 2 * (size_t)curves3[k].num_points) == 0);
+        }
+        infl_curve_set_free(ctx, &back);
+    }
     free(text);
     infl__buf_free(&mem);
     infl_ctx_destroy(ctx);
