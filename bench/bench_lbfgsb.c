@@ -1,0 +1,79 @@
+/* L-BFGS-B benchmark on the problems of bench/lbfgsb_problems.h (MINPACK-2 torsion,
+   journal bearing, minimal surface; extended Rosenbrock free and bounded; driver1;
+   box least squares; a QP with ~60% active bounds).
+     build/bench_lbfgsb                       the suite (n = 10 ... 1e6)
+     build/bench_lbfgsb --quick               n <= 1e4 only
+     build/bench_lbfgsb --case NAME --n N [--m M]
+   One JSON line per case: f, evaluations, iterations, seconds, fn_seconds and the
+   solver's own time per iteration (overhead_per_iter_s = (seconds - fn_seconds) /
+   iterations). bench/lbfgsb_peer.py runs SciPy's Fortran L-BFGS-B on the same cases
+   and prints both with the ratios. */
+#include "inflatable.h"
+#include "lbfgsb_problems.h"
+#include <stdio.h>
+
+static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
+    lbp_problem p;
+    infl_lbfgsb_opts o;
+    infl_lbfgsb_result r;
+    double *x, xerr = 0.0;
+    int i, active = 0;
+    infl_status st;
+    char fbuf[40], pbuf[40];
+    if (lbp_setup(&p, name, n)) { fprintf(stderr, "unknown case %s\n", name); return 1; }
+    x = (double *)malloc(sizeof(double) * (size_t)p.n);
+    memcpy(x, p.x0, sizeof(double) * (size_t)p.n);
+    infl_lbfgsb_defaults(&o);
+    o.m = m;
+    st = infl_lbfgsb(ctx, p.n, x, p.lower, p.upper, lbp_eval, &p, &o, &r);
+    for (i = 0; i < p.n; i++) {
+        active += x[i] == p.lower[i] || x[i] == p.upper[i];
+        if (p.xstar) xerr = fmax(xerr, fabs(x[i] - p.xstar[i]));
+    }
+    snprintf(fbuf, sizeof fbuf, "%.17g", r.f);
+    snprintf(pbuf, sizeof pbuf, "%.6g", r.proj_grad_norm);
+    printf("{\"bench\": \"lbfgsb\", \"case\": \"%s\", \"n\": %d, \"m\": %d, \"status\": %d, \"f\": %s, "
+           "\"proj_grad\": %s, \"evaluations\": %d, \"iterations\": %d, \"converged\": %d, \"stop_reason\": %d, "
+           "\"restarts\": %d, \"skipped_updates\": %d, \"cauchy_segments\": %d, \"active_fraction\": %.4f, "
+           "\"seconds\": %.6f, \"fn_seconds\": %.6f, \"overhead_per_iter_s\": %.6g%s",
+           name, p.n, m, (int)st, fbuf, pbuf, r.evaluations, r.iterations, r.converged, r.stop_reason,
+           r.restarts, r.skipped_updates, r.cauchy_segments, (double)active / p.n, r.total_seconds,
+           r.fn_seconds, (r.total_seconds - r.fn_seconds) / (r.iterations > 0 ? r.iterations : 1),
+           p.xstar ? ", \"max_error_to_known_solution\": " : "");
+    if (p.xstar) printf("%.3g", xerr);
+    printf("}\n");
+    fflush(stdout);
+    free(x);
+    lbp_free(&p);
+    return st != INFL_OK;
+}
+
+int main(int argc, char **argv) {
+    static const char *const names[] = {"torsion", "bearing", "minsurf", "rosen_ext", "rosen_ext_bounded",
+                                        "driver1", "boxls", "qp"};
+    static const int sizes[] = {10, 100, 10000, 100000, 1000000};
+    const char *one = NULL;
+    int n = 0, m = 10, quick = 0, i, k, fails = 0;
+    infl_ctx *ctx = NULL;
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--case") && i + 1 < argc) one = argv[++i];
+        else if (!strcmp(argv[i], "--n") && i + 1 < argc) n = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--m") && i + 1 < argc) m = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--quick")) quick = 1;
+        else { fprintf(stderr, "usage: %s [--quick] [--case NAME --n N] [--m M]\n", argv[0]); return 2; }
+    }
+    if (infl_ctx_create(&ctx, NULL)) return 1;
+    if (one) {
+        fails = run_case(ctx, one, n > 0 ? n : 1000, m);
+    } else {
+        for (k = 0; k < 5; k++)
+            for (i = 0; i < 8; i++) {
+                int nn = sizes[k];
+                if (quick && nn > 10000) continue;
+                if (nn > 100000 && i < 3) continue;   /* grid problems: up to 1e5 (iterations grow with the grid) */
+                fails += run_case(ctx, names[i], nn, m);
+            }
+    }
+    infl_ctx_destroy(ctx);
+    return fails ? 1 : 0;
+}
