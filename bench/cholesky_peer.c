@@ -1,4 +1,4 @@
-/* cholesky_peer FILE.mtx [--case NAME] — the CHOLMOD peer of bench_cholesky
+/* cholesky_peer FILE.mtx [--case NAME] [--order default|amd|metis|nesdis] — the CHOLMOD peer of bench_cholesky
    (SuiteSparse from Debian, compiled by bench/cholesky_peer.sh; never part of
    the library). Supernodal LL^T, CHOLMOD's default ordering strategy; prints
    the same JSON fields: factor_s and solve_s are the best of 3 (the first
@@ -21,12 +21,13 @@ int main(int argc, char **argv) {
     cholmod_factor *L;
     cholmod_dense *b, *x = NULL, *r;
     FILE *f;
-    const char *path = NULL, *case_name = NULL, *ordname;
+    const char *path = NULL, *case_name = NULL, *ordname, *order = "default";
     double t0, t_analyze, best_factor = INFINITY, best_solve = INFINITY, one[2] = {1, 0}, mone[2] = {-1, 0};
     double res, nb;
     int i, rep;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--case") && i + 1 < argc) case_name = argv[++i];
+        else if (!strcmp(argv[i], "--order") && i + 1 < argc) order = argv[++i];
         else path = argv[i];
     }
     if (!path) { fprintf(stderr, "usage: %s FILE.mtx [--case NAME]\n", argv[0]); return 2; }
@@ -35,6 +36,11 @@ int main(int argc, char **argv) {
     if (!f) { perror(path); return 1; }
     cholmod_start(&cm);
     cm.supernodal = CHOLMOD_SUPERNODAL;
+    if (strcmp(order, "default")) { /* one method only: amd, metis or nesdis */
+        cm.nmethods = 1;
+        cm.method[0].ordering = !strcmp(order, "amd") ? CHOLMOD_AMD : !strcmp(order, "metis") ? CHOLMOD_METIS : CHOLMOD_NESDIS;
+        cm.postorder = 1;
+    }
     A = cholmod_read_sparse(f, &cm);
     fclose(f);
     if (!A) { fprintf(stderr, "cholmod_read_sparse failed\n"); return 1; }

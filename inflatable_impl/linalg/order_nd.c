@@ -4,7 +4,8 @@
    bisection (heavy-edge matching down to ~100 vertices, greedy graph growing
    with several tries on the coarsest graph, Fiduccia–Mattheyses refinement of
    the edge cut on every level), a vertex separator from the cut edges as a
-   minimum vertex cover of the bipartite boundary graph (König), the two sides
+   minimum vertex cover of the bipartite boundary graph (König) improved by
+   node-separator FM refinement, the two sides
    ordered first and the separator last. Leaves (<= 120 vertices) are ordered
    by minimum degree (AMD). Method as in Karypis & Kumar, SIAM J. Sci. Comput.
    20(1), 1998. */
@@ -12,12 +13,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef INFL__ND_LEAF
 #define INFL__ND_LEAF 120
+#endif
 #define INFL__ND_COARSEST 100
 #define INFL__ND_TRIES 4
 #define INFL__ND_FM_PASSES 6
 #define INFL__ND_FM_STALL 80
+#ifndef INFL__ND_IMBALANCE
 #define INFL__ND_IMBALANCE 0.08
+#endif
 
 typedef struct infl__ndg {
     int32_t n;
@@ -480,6 +485,140 @@ done:
     infl__free(ctx, bnd);
 }
 
+/* Node-separator FM refinement (part 2 = separator): moving separator vertex v
+   to side s pulls its neighbours on the other side into the separator; the
+   gain is w(v) - w(pulled). Best prefix of each pass is kept; balance holds. */
+static int64_t infl__nd_node_gain(const infl__ndg *g, const int32_t *part, int32_t v, int32_t s) {
+    int64_t p, gsum = g->vwgt[v];
+    for (p = g->xadj[v]; p < g->xadj[v + 1]; p++)
+        if (part[g->adj[p]] == 1 - s) gsum -= g->vwgt[g->adj[p]];
+    return gsum;
+}
+
+static void infl__nd_node_fm(infl__nd *nd, const infl__ndg *g, int32_t *part) {
+    infl_ctx *ctx = nd->ctx;
+    int32_t n = g->n, v, pass, s;
+    int64_t pw[3] = {0, 0, 0}, maxw;
+    infl__ndheap h[2];
+    int32_t *log = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (2 * (size_t)n + 2));
+    char *locked = INFL__NEW(ctx, char, (size_t)n + 1);
+    for (s = 0; s < 2; s++) {
+        h[s].heap = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n + 1);
+        h[s].pos = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n + 1);
+        h[s].key = (int64_t *)infl__alloc(ctx, sizeof(int64_t) * (size_t)n + 1);
+        h[s].size = 0;
+    }
+    if (!log || !locked || !h[0].heap || !h[0].pos || !h[0].key || !h[1].heap || !h[1].pos || !h[1].key) {
+        nd->failed = 1;
+        goto done;
+    }
+    for (v = 0; v < n; v++) pw[part[v]] += g->vwgt[v];
+    maxw = (int64_t)((1.0 + INFL__ND_IMBALANCE) * (double)g->total_w / 2.0) + 1;
+    for (pass = 0; pass < 4; pass++) {
+        int64_t best = pw[2], best_imb, cur_imb;
+        int32_t nlog = 0, best_log = 0, since = 0;
+        for (v = 0; v < n; v++) {
+            locked[v] = 0;
+            h[0].pos[v] = h[1].pos[v] = -1;
+        }
+        h[0].size = h[1].size = 0;
+        for (v = 0; v < n; v++)
+            if (part[v] == 2)
+                for (s = 0; s < 2; s++) infl__ndheap_set(&h[s], v, infl__nd_node_gain(g, part, v, s));
+        best_imb = pw[0] > pw[1] ? pw[0] - pw[1] : pw[1] - pw[0];
+        while ((h[0].size > 0 || h[1].size > 0) && since < INFL__ND_FM_STALL) {
+            int32_t pick = -1, side = -1, q, x;
+            int64_t p;
+            /* the better valid top of the two heaps */
+            for (s = 0; s < 2; s++) {
+                while (h[s].size > 0) {
+                    int32_t t = h[s].heap[0];
+                    int64_t gain = h[s].key[t];
+                    if (pw[s] + g->vwgt[t] <= maxw) {
+                        if (pick < 0 || gain > h[side].key[pick] ||
+                            (gain == h[side].key[pick] && pw[s] < pw[side])) {
+                            pick = t;
+                            side = s;
+                        }
+                        break;
+                    }
+                    infl__ndheap_remove(&h[s], t);
+                }
+            }
+            if (pick < 0) break;
+            /* apply: pick -> side, its neighbours on the other side -> separator */
+            infl__ndheap_remove(&h[0], pick);
+            infl__ndheap_remove(&h[1], pick);
+            locked[pick] = 1;
+            part[pick] = side;
+            pw[2] -= g->vwgt[pick];
+            pw[side] += g->vwgt[pick];
+            log[nlog++] = pick;
+            q = nlog++; /* slot for the count of pulled vertices */
+            log[q] = 0;
+            for (p = g->xadj[pick]; p < g->xadj[pick + 1]; p++) {
+                x = g->adj[p];
+                if (part[x] != 1 - side) continue;
+                part[x] = 2;
+                pw[1 - side] -= g->vwgt[x];
+                pw[2] += g->vwgt[x];
+                log[nlog++] = x;
+                log[q]++;
+            }
+            /* gains of separator vertices near the change */
+            for (p = g->xadj[pick]; p < g->xadj[pick + 1]; p++) {
+                int64_t p2;
+                x = g->adj[p];
+                if (part[x] == 2 && !locked[x])
+                    for (s = 0; s < 2; s++) infl__ndheap_set(&h[s], x, infl__nd_node_gain(g, part, x, s));
+                if (part[x] != 2) continue;
+                for (p2 = g->xadj[x]; p2 < g->xadj[x + 1]; p2++) {
+                    int32_t y = g->adj[p2];
+                    if (part[y] == 2 && !locked[y])
+                        for (s = 0; s < 2; s++) infl__ndheap_set(&h[s], y, infl__nd_node_gain(g, part, y, s));
+                }
+            }
+            cur_imb = pw[0] > pw[1] ? pw[0] - pw[1] : pw[1] - pw[0];
+            if (pw[2] < best || (pw[2] == best && cur_imb < best_imb)) {
+                best = pw[2];
+                best_imb = cur_imb;
+                best_log = nlog;
+                since = 0;
+            } else since++;
+        }
+        /* roll back to the best prefix (log entries: v, count, pulled...) */
+        {
+            int32_t *starts = h[0].heap; /* reuse as a stack of move starts */
+            int32_t nm = 0, i2 = 0;
+            while (i2 < nlog) {
+                starts[nm++] = i2;
+                i2 += 2 + log[i2 + 1];
+            }
+            while (nm > 0 && starts[nm - 1] >= best_log) {
+                int32_t st0 = starts[--nm], mv = log[st0], c = log[st0 + 1], k2, sd = part[mv];
+                for (k2 = 0; k2 < c; k2++) {
+                    int32_t u = log[st0 + 2 + k2];
+                    part[u] = 1 - sd;
+                    pw[2] -= g->vwgt[u];
+                    pw[1 - sd] += g->vwgt[u];
+                }
+                part[mv] = 2;
+                pw[sd] -= g->vwgt[mv];
+                pw[2] += g->vwgt[mv];
+            }
+        }
+        if (best_log == 0) break;
+    }
+done:
+    infl__free(ctx, log);
+    infl__free(ctx, locked);
+    for (s = 0; s < 2; s++) {
+        infl__free(ctx, h[s].heap);
+        infl__free(ctx, h[s].pos);
+        infl__free(ctx, h[s].key);
+    }
+}
+
 /* induced subgraph of the vertices with part[v] == side; map[v] = local id */
 static int infl__nd_subgraph(infl_ctx *ctx, const infl__ndg *g, const int32_t *part, int32_t side, int32_t *map,
                              const int32_t *label, infl__ndg *sg, int32_t **sub_label) {
@@ -631,6 +770,8 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     infl__nd_bisect(nd, g, part);
     if (nd->failed) goto fallback;
     infl__nd_separator(nd, g, part);
+    if (nd->failed) goto fallback;
+    infl__nd_node_fm(nd, g, part);
     if (nd->failed) goto fallback;
     for (v = 0; v < n; v++) cnt[part[v]]++;
     if (cnt[0] == 0 || cnt[1] == 0) goto fallback; /* no useful split */
