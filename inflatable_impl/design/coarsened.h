@@ -16,7 +16,6 @@ void infl__coarse_jacobian_terms(const double j[4], infl__coarse_jterms *t);
 /* g_i of the bending integral (eq. 11) for the shape operator S (2x2 row-major, same
    basis as J) seen from the pattern frame rotated by rot; dg_drot may be NULL. */
 void infl__coarse_bend_basis(const double shape[4], const double rot[2], double g[5], double dg_drot[5][2]);
-#endif
 
 /* The coarsened objective E_flat = E_fit + w_b E_bend + E_reg (eq. 9–12) over
    x = [uv (2V, only when optimize_uv) | p (np per triangle)]. */
@@ -43,3 +42,7 @@ typedef struct infl__coarse_problem {
     double last_fit, last_bend, last_reg;
 } infl__coarse_problem;
 double infl__coarse_objective(void *user, const double *x, double *grad);
+/* Pairs of triangles sharing an edge, weighted |edge| / |barycentre distance|. */
+infl_status infl__coarse_dual_edges(infl_ctx *ctx, const infl_mesh *m, int32_t **edges, double **weights,
+                                    int32_t *count);
+#endif

@@ -10,3 +10,6 @@
 #include "connection.c"             /* angular coordinates, transport, inverse iteration */
 #include "line_field.c"             /* smoothest line fields */
 #include "stripes.c"                /* stripe patterns, texture coordinates */
+#include "coarsened_terms.c"          /* coarsened design: Jacobian terms, bending integral (lead) */
+#include "coarsened_objective.c"      /* coarsened design: objective and gradient (lead) */
+#include "coarsened_design.c"         /* coarsened design: driver (lead) */

@@ -218,3 +218,6 @@ void infl_stripe_result_free(infl_ctx *ctx, infl_stripe_result *r);
 infl_status infl_stripes_pair(infl_ctx *ctx, const infl_mesh *mesh, const double *field, double frequency,
                               const infl_stripe_opts *opts, infl_stripe_result *first,
                               infl_stripe_result *second);
+
+/* the coarsened design optimization (paper §8.1) */
+#include "coarsened_public.h"

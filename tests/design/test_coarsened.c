@@ -1,0 +1,273 @@
+/* tests of the coarsened design (paper §8.1): closed-form bending integral against
+   quadrature, Jacobian terms and objective gradients against finite differences,
+   and the full optimization on developable and doubly curved targets. */
+#include "../harness.h"
+#include "design/design.h"
+#include "design/coarsened.h"
+
+static const double PI = 3.14159265358979323846;
+
+static void test_bend_basis_matches_quadrature(void) {
+    infl__rng rng;
+    int trial;
+    infl__rng_seed(&rng, 11);
+    for (trial = 0; trial < 20; trial++) {
+        double s[4], th = PI * infl__rng_uniform(&rng), rot[2], g[5], quad[5] = {0, 0, 0, 0, 0};
+        int i, n;
+        s[0] = infl__rng_normal(&rng);
+        s[1] = s[2] = infl__rng_normal(&rng);
+        s[3] = infl__rng_normal(&rng);
+        rot[0] = cos(2 * th);
+        rot[1] = sin(2 * th);
+        infl__coarse_bend_basis(s, rot, g, NULL);
+        for (n = 0; n < 4000; n++) {
+            double al = 2 * PI * (n + 0.5) / 4000, c = cos(th + al), sn = sin(th + al);
+            /* direction cos(al) v1 + sin(al) v2 with v1 = (cos th, sin th) */
+            double kappa = s[0] * c * c + 2 * s[1] * c * sn + s[3] * sn * sn;
+            for (i = 0; i < 5; i++) quad[i] += kappa * kappa * pow(cos(al), 4 - i) * pow(sin(al), i) * (2 * PI / 4000);
+        }
+        for (i = 0; i < 5; i++) CHECK_NEAR(g[i], quad[i], 1e-9 * (1 + fabs(quad[i])));
+    }
+}
+
+static void test_bend_basis_derivative(void) {
+    double s[4] = {0.7, -0.3, -0.3, 0.2}, th = 0.4, e = 1e-6, g[5], dg[5][2], gp[5], gm[5];
+    double rot[2] = {cos(2 * th), sin(2 * th)}, rp[2], rm[2];
+    int i, k;
+    infl__coarse_bend_basis(s, rot, g, dg);
+    for (k = 0; k < 2; k++) {
+        memcpy(rp, rot, sizeof rot);
+        memcpy(rm, rot, sizeof rot);
+        rp[k] += e;
+        rm[k] -= e;
+        infl__coarse_bend_basis(s, rp, gp, NULL);
+        infl__coarse_bend_basis(s, rm, gm, NULL);
+        for (i = 0; i < 5; i++) CHECK_NEAR(dg[i][k], (gp[i] - gm[i]) / (2 * e), 1e-7);
+    }
+}
+
+static void test_jacobian_terms(void) {
+    infl__rng rng;
+    int trial;
+    infl__rng_seed(&rng, 5);
+    for (trial = 0; trial < 50; trial++) {
+        double j[4], e = 1e-7;
+        infl__coarse_jterms t;
+        int o, k;
+        for (k = 0; k < 4; k++) j[k] = infl__rng_normal(&rng) + (k == 0 || k == 3 ? 2.0 : 0.0);
+        infl__coarse_jacobian_terms(j, &t);
+        /* reconstruct J = R(phi) diag(sigma) R(theta)^T */
+        {
+            double phi = 0.5 * atan2(t.frame[1], t.frame[0]), th = 0.5 * atan2(t.rot[1], t.rot[0]);
+            double u[4] = {cos(phi), -sin(phi), sin(phi), cos(phi)}, v[4] = {cos(th), -sin(th), sin(th), cos(th)};
+            double r[4];
+            int a, b;
+            for (a = 0; a < 2; a++)
+                for (b = 0; b < 2; b++) r[2 * a + b] = u[2 * a] * t.sigma[0] * v[2 * b] + u[2 * a + 1] * t.sigma[1] * v[2 * b + 1];
+            /* half angles are defined up to pi: both factors flip together */
+            for (k = 0; k < 4; k++) CHECK_NEAR(fabs(r[k]), fabs(j[k]), 1e-12);
+            CHECK_NEAR(t.sigma[0] * t.sigma[1], j[0] * j[3] - j[1] * j[2], 1e-12);
+            CHECK(t.sigma[0] >= fabs(t.sigma[1]));
+        }
+        for (k = 0; k < 4; k++) {
+            double jp[4], jm[4], vp[6], vm[6];
+            infl__coarse_jterms tp, tm;
+            memcpy(jp, j, sizeof j);
+            memcpy(jm, j, sizeof j);
+            jp[k] += e;
+            jm[k] -= e;
+            infl__coarse_jacobian_terms(jp, &tp);
+            infl__coarse_jacobian_terms(jm, &tm);
+            vp[0] = tp.sigma[0]; vp[1] = tp.sigma[1]; vp[2] = tp.frame[0]; vp[3] = tp.frame[1]; vp[4] = tp.rot[0]; vp[5] = tp.rot[1];
+            vm[0] = tm.sigma[0]; vm[1] = tm.sigma[1]; vm[2] = tm.frame[0]; vm[3] = tm.frame[1]; vm[4] = tm.rot[0]; vm[5] = tm.rot[1];
+            for (o = 0; o < 6; o++) CHECK_NEAR(t.d[o][k], (vp[o] - vm[o]) / (2 * e), 1e-6);
+        }
+    }
+}
+
+/* ---- test targets and a synthetic one-parameter family */
+static void grid_patch(infl_ctx *ctx, int n, int kind, double size, infl_mesh *m) {
+    int i, j, t = 0;
+    memset(m, 0, sizeof *m);
+    m->num_vertices = (n + 1) * (n + 1);
+    m->num_triangles = 2 * n * n;
+    m->vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m->num_vertices);
+    m->triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)m->num_triangles);
+    for (j = 0; j <= n; j++)
+        for (i = 0; i <= n; i++) {
+            double x = size * ((double)i / n - 0.5), y = size * ((double)j / n - 0.5), *p = m->vertices + 3 * (j * (n + 1) + i);
+            double jitter = 0.13 * size / n * sin(12.9898 * i + 78.233 * j);
+            if (i > 0 && i < n && j > 0 && j < n) { x += jitter; y -= 0.7 * jitter; }
+            if (kind == 0) { /* cylinder of radius 2 size around the y axis */
+                double r = 2 * size;
+                p[0] = r * sin(x / r); p[1] = y; p[2] = r * cos(x / r) - r;
+            } else if (kind == 1) { /* spherical cap of radius 1.2 size */
+                double r = 1.2 * size, rr = sqrt(x * x + y * y), ang = rr / r, sc = rr > 0 ? r * sin(ang) / rr : 1;
+                p[0] = x * sc; p[1] = y * sc; p[2] = r * cos(ang) - r;
+            } else { p[0] = x; p[1] = y; p[2] = 0; }
+        }
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++) {
+            int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            m->triangles[3 * t] = a; m->triangles[3 * t + 1] = b; m->triangles[3 * t + 2] = d; t++;
+            m->triangles[3 * t] = a; m->triangles[3 * t + 1] = d; m->triangles[3 * t + 2] = c; t++;
+        }
+}
+
+/* s1 = 1/(1 + 0.5 p) (so 1/s1 = 1 + 0.5 p), s2 = 1; bending q0 = 1 + p, q2 = 0.3, q4 = 2 - p */
+static infl_material_model *synthetic_model(infl_ctx *ctx) {
+    infl_database db;
+    infl_material_model *m = NULL;
+    int k;
+    memset(&db, 0, sizeof db);
+    snprintf(db.family, sizeof db.family, "synthetic");
+    db.num_params = 1;
+    db.lower[0] = 0;
+    db.upper[0] = 1;
+    db.counts[0] = 11;
+    db.num_samples = 11;
+    db.shard_count = 1;
+    db.young_mpa = 300; db.thickness_mm = 0.075; db.cell_size_mm = 5; db.pressure_kpa = 300;
+    db.pi = 0.3 * 5 / (300 * 0.075);
+    db.samples = (infl_db_sample *)infl_malloc(ctx, sizeof(infl_db_sample) * 11);
+    memset(db.samples, 0, sizeof(infl_db_sample) * 11);
+    for (k = 0; k < 11; k++) {
+        double p = k / 10.0;
+        infl_db_sample *s = &db.samples[k];
+        s->s[0] = 1.0 / (1 + 0.5 * p);
+        s->s[1] = 1.0;
+        s->cs[0] = 10; s->cs[1] = 20; s->cs[2] = 3; s->cs[3] = 4;
+        s->q[0] = 1 + p; s->q[1] = 0.3; s->q[2] = 2 - p;
+        s->flags = INFL_DB_PLANAR;
+    }
+    if (infl_material_model_create(ctx, &db, &m) != INFL_OK) m = NULL;
+    infl_database_free(ctx, &db);
+    return m;
+}
+
+static void test_objective_gradient(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    infl_material_model *model;
+    infl_coarsened_opts opts;
+    infl_coarsened_result r;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    grid_patch(ctx, 5, 1, 100.0, &target);
+    model = synthetic_model(ctx);
+    REQUIRE(model != NULL);
+    infl_coarsened_defaults(&opts);
+    opts.max_iterations = 3;
+    opts.continuation_steps = 0;
+    opts.bend_weight = 0.3;
+    opts.orientation_weight = 0.2;
+    opts.smoothness_weight = 0.1;
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, &opts, &r));
+    {
+        /* finite differences of the objective at the (generic) end point */
+        infl__coarse_problem pb;
+        infl_curvature curv;
+        infl_flat_frames fr;
+        int32_t *dual = NULL;
+        double *w = NULL, *x, *g, e = 1e-6;
+        size_t n = 2 * (size_t)target.num_vertices + (size_t)target.num_triangles, k;
+        memset(&pb, 0, sizeof pb);
+        CHECK_OK(infl_curvature_compute(ctx, &target, NULL, &curv));
+        CHECK_OK(infl_flat_frames_compute(ctx, &target, r.flat_positions, NULL, 0, &fr, NULL));
+        CHECK_OK(infl__coarse_dual_edges(ctx, &target, &dual, &w, &pb.num_dual_edges));
+        pb.target = &target; pb.nv = target.num_vertices; pb.nt = target.num_triangles; pb.np = 1;
+        pb.area = fr.area; pb.grad_basis = fr.grad_basis; pb.shape = curv.triangle_shape_operator;
+        for (k = 0; k < (size_t)pb.nt; k++) pb.total_area += fr.area[k];
+        pb.model = model; pb.param_scale[0] = 1; pb.bend_scale = 1e-4; pb.dual_edges = dual; pb.dual_weight = w;
+        pb.w_bend = 0.5; pb.w_phi = 0.3; pb.w_s = 0.2; pb.optimize_uv = 1;
+        pb.scratch_terms = (infl__coarse_jterms *)infl_malloc(ctx, sizeof(infl__coarse_jterms) * (size_t)pb.nt);
+        pb.scratch_dframe = (double *)infl_malloc(ctx, sizeof(double) * 2 * (size_t)pb.nt);
+        x = (double *)malloc(sizeof(double) * n);
+        g = (double *)malloc(sizeof(double) * n);
+        memcpy(x, r.flat_positions, sizeof(double) * 2 * (size_t)pb.nv);
+        for (k = 0; k < (size_t)pb.nt; k++) x[2 * (size_t)pb.nv + k] = 0.2 + 0.6 * fabs(sin(3.7 * (double)k));
+        infl__coarse_objective(&pb, x, g);
+        for (k = 0; k < n; k += 3) {
+            double xp, xm, fp, fm, save = x[k];
+            x[k] = save + e; fp = infl__coarse_objective(&pb, x, NULL);
+            x[k] = save - e; fm = infl__coarse_objective(&pb, x, NULL);
+            x[k] = save;
+            xp = (fp - fm) / (2 * e);
+            xm = g[k];
+            CHECK_MSG(fabs(xp - xm) <= 1e-6 * (1 + fabs(xp)), "variable %zu: fd %.10g, grad %.10g", k, xp, xm);
+        }
+        free(x);
+        free(g);
+        infl_free(ctx, pb.scratch_terms);
+        infl_free(ctx, pb.scratch_dframe);
+        infl_free(ctx, dual);
+        infl_free(ctx, w);
+        infl_curvature_free(ctx, &curv);
+        infl_flat_frames_free(ctx, &fr);
+    }
+    infl_coarsened_result_free(ctx, &r);
+    infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+static void test_developable_fits_exactly(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    infl_material_model *model;
+    infl_coarsened_result r;
+    int32_t t;
+    double pmax = 0;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    grid_patch(ctx, 12, 0, 200.0, &target);
+    model = synthetic_model(ctx);
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r));
+    CHECK_MSG(r.fit_energy < 1e-8, "E_fit %.3g", r.fit_energy);
+    for (t = 0; t < r.num_triangles; t++) pmax = fmax(pmax, r.triangle_params[t]);
+    CHECK_MSG(pmax < 1e-2, "uniform pattern expected (p = 0), max p %.3g", pmax);
+    CHECK(r.overlap.overlapping == 0);
+    infl_coarsened_result_free(ctx, &r);
+    infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+static void test_cap_needs_varying_contraction(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    infl_material_model *model;
+    infl_coarsened_result r;
+    int32_t t;
+    double pmin = 1, pmax = 0;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    grid_patch(ctx, 12, 1, 200.0, &target);
+    model = synthetic_model(ctx);
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r));
+    for (t = 0; t < r.num_triangles; t++) {
+        pmin = fmin(pmin, r.triangle_params[t]);
+        pmax = fmax(pmax, r.triangle_params[t]);
+        CHECK(r.triangle_params[t] >= 0 && r.triangle_params[t] <= 1); /* bounds hold */
+    }
+    CHECK_MSG(pmax - pmin > 0.05, "a doubly curved target needs a non-uniform pattern: p in [%.3g, %.3g]", pmin, pmax);
+    CHECK_MSG(r.fit_energy < r.fit_energy_initial, "E_fit %.3g after vs %.3g at the start (local-global map, nearest samples)",
+              r.fit_energy, r.fit_energy_initial);
+    CHECK_MSG(r.fit_error_rms < 0.02, "rms stretch mismatch %.3g", r.fit_error_rms);
+    /* deterministic */
+    {
+        infl_coarsened_result r2;
+        CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r2));
+        CHECK(memcmp(r.flat_positions, r2.flat_positions, sizeof(double) * 2 * (size_t)r.num_vertices) == 0);
+        infl_coarsened_result_free(ctx, &r2);
+    }
+    infl_coarsened_result_free(ctx, &r);
+    infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+int main(int argc, char **argv) {
+    static const infl_test tests[] = {
+        TEST(test_bend_basis_matches_quadrature), TEST(test_bend_basis_derivative), TEST(test_jacobian_terms),
+        TEST(test_objective_gradient), TEST(test_developable_fits_exactly), TEST(test_cap_needs_varying_contraction),
+    };
+    return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
+}
