@@ -69,6 +69,8 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *cell, const i
 void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *cell);
 /* Identity start: s = (1,1,0), u = 0, kappa = alpha = 0. */
 void infl__homog_cell_start(const infl__homog_cell *cell, double *x);
+/* Start with the sheets lifted by +-slope * distance to the fused set (a tent). */
+infl_status infl__homog_cell_start_inflated(infl_ctx *ctx, const infl__homog_cell *cell, double *x, double slope);
 
 /* Dense part of the cell Hessian. */
 typedef struct infl__homog_hess {

@@ -107,7 +107,8 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
     nu3 = 3 * cell.nu;
     x = INFL__NEW(ctx, double, cell.nvars);
     if (!x) { st = infl__no_memory(ctx, "homogenize"); goto done; }
-    infl__homog_cell_start(&cell, x);
+    st = infl__homog_cell_start_inflated(ctx, &cell, x, getenv("INFL_HOMOG_SLOPE") ? atof(getenv("INFL_HOMOG_SLOPE")) : 0.5);
+    if (st) goto done;
     memset(&so, 0, sizeof so);
     so.grad_tol = opts.grad_tol;
     so.max_iterations = opts.max_newton_iterations;

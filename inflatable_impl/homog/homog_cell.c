@@ -329,6 +329,44 @@ void infl__homog_cell_start(const infl__homog_cell *c, double *x) {
     x[3 * c->nu + INFL__HOMOG_S2] = 1.0;
 }
 
+/* Inflated start: heights +-slope * (distance to the nearest fused vertex), by
+   Bellman-Ford sweeps over the triangle edges (periodic through the nodes). */
+infl_status infl__homog_cell_start_inflated(infl_ctx *ctx, const infl__homog_cell *c, double *x, double slope) {
+    double *dist = INFL__NEW(ctx, double, c->nu);
+    int32_t i, t, sweep;
+    int changed = 1;
+    infl__homog_cell_start(c, x);
+    if (!dist) return infl__no_memory(ctx, "start");
+    for (i = 0; i < c->nu; i++) dist[i] = INFINITY;
+    for (i = 0; i < c->nv; i++)
+        if (c->fused[i]) dist[c->node_of[i]] = 0.0;
+    for (sweep = 0; sweep < 10000 && changed; sweep++) {
+        changed = 0;
+        for (t = 0; t < c->nt; t++) {
+            int k;
+            for (k = 0; k < 3; k++) {
+                int32_t a = c->tris[3 * t + k], b = c->tris[3 * t + (k + 1) % 3];
+                double l = hypot(c->rest[2 * a] - c->rest[2 * b], c->rest[2 * a + 1] - c->rest[2 * b + 1]);
+                int sh;
+                for (sh = 0; sh < 2; sh++) {
+                    int32_t na = c->node_of[sh * c->nv + a], nb = c->node_of[sh * c->nv + b];
+                    if (dist[na] + l < dist[nb]) { dist[nb] = dist[na] + l; changed = 1; }
+                    if (dist[nb] + l < dist[na]) { dist[na] = dist[nb] + l; changed = 1; }
+                }
+            }
+        }
+    }
+    for (i = 0; i < c->nv; i++) {
+        int32_t nt_ = c->node_of[i], nb = c->node_of[c->nv + i];
+        double d = isfinite(dist[nt_]) ? dist[nt_] : 0.0;
+        if (nt_ == nb) continue;
+        x[3 * nt_ + 2] = slope * d;
+        x[3 * nb + 2] = -slope * d;
+    }
+    infl__free(ctx, dist);
+    return INFL_OK;
+}
+
 /* positions (and with jac, Jacobians d xhat / d(u, s, kappa, alpha) 3x8 and bending Hessians) */
 static void infl__hcell_positions(infl__homog_cell *c, const double *x, int derivs) {
     const double *m = x + 3 * c->nu;

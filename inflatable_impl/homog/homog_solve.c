@@ -10,7 +10,12 @@
    a cap on the step length. */
 #include "homog.h"
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+
+#ifndef INFL__HSOLVE_GROW
+#define INFL__HSOLVE_GROW 2.0
+#endif
 
 void infl__homog_apply_pin(infl__homog_cell *c, infl__homog_hess *hess) {
     int32_t j, p0 = 3 * c->pin_node, nu3 = 3 * c->nu;
@@ -74,7 +79,7 @@ static void infl__hsolve_potrs(int n, const double *l, double *b) {
 infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, const infl__homog_solve_opts *opts,
                               infl__homog_solve_info *info) {
     int n = c->nvars, nu3 = 3 * c->nu, nf = 0, fm[INFL__HOMOG_NM], it, i, k;
-    double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, tau = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
+    double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, *d2 = NULL, tau = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
     infl__homog_hess hs;
     infl_status st = INFL_OK;
     memset(info, 0, sizeof *info);
@@ -85,7 +90,8 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     rhs = INFL__NEW(ctx, double, (size_t)nu3 * (1 + INFL__HOMOG_NM));
     d = INFL__NEW(ctx, double, n);
     xt = INFL__NEW(ctx, double, n);
-    if (!g || !rhs || !d || !xt) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
+    d2 = INFL__NEW(ctx, double, n);
+    if (!g || !rhs || !d || !xt || !d2) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
     for (it = 0; it < opts->max_iterations; it++) {
         double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
         int ok = 0, tries;
@@ -115,7 +121,8 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             int a, b;
             st = infl__homog_factor(ctx, c, shift);
             if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
-                tau = tau > 0 ? 4.0 * tau : 1e-8;
+                if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  huu not PD at tau %g\n", tau);
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-8;
                 st = INFL_OK;
                 continue;
             }
@@ -139,7 +146,8 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             for (a = 0; a < nf; a++)
                 for (b = 0; b < a; b++) sch[nf * a + b] = sch[nf * b + a] = 0.5 * (sch[nf * a + b] + sch[nf * b + a]);
             if (nf > 0 && !infl__hsolve_potrf(nf, sch)) {
-                tau = tau > 0 ? 4.0 * tau : 1e-8;
+                if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  schur not PD at tau %g (nf %d) diag %g %g %g\n", tau, nf, sch[0], nf > 1 ? sch[nf + 1] : 0.0, nf > 2 ? sch[2 * nf + 2] : 0.0);
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-8;
                 continue;
             }
             if (nf > 0) infl__hsolve_potrs(nf, sch, r);
@@ -184,9 +192,25 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             tau = tau > 0 ? 4.0 * tau : 1e-6;
             continue;
         }
+        if (k == 0 && tau > 0) {
+            /* shifted (indefinite) step accepted in full: expand along it while the energy keeps
+               falling, to leave saddles along their negative curvature quickly */
+            double ebest = infl__homog_cell_energy(c, xt, NULL, NULL);
+            while (2.0 * step * dmax <= 0.25) {
+                double et;
+                for (i = 0; i < n; i++) d2[i] = x[i] + 2.0 * step * d[i];
+                et = infl__homog_cell_energy(c, d2, NULL, NULL);
+                if (!(isfinite(et) && et < ebest)) break;
+                ebest = et;
+                step *= 2.0;
+                memcpy(xt, d2, sizeof(double) * (size_t)n);
+            }
+        }
+        if (getenv("INFL_HOMOG_DEBUG"))
+            fprintf(stderr, "homog newton %d: E %.15g |g| %.3e step %.3e tau %.2e dmax %.3e ls %d\n", it, e, gnorm, step, tau, dmax, (int)k);
         memcpy(x, xt, sizeof(double) * (size_t)n);
         info->iterations++;
-        tau = tau > 1e-10 ? tau * 0.25 : 0.0;
+        tau = tau > 1e-10 ? tau / INFL__HSOLVE_GROW : 0.0;
     }
     if (!info->converged && it >= opts->max_iterations) {
         e = infl__homog_cell_energy(c, x, g, NULL);
@@ -203,5 +227,6 @@ done:
     infl__free(ctx, rhs);
     infl__free(ctx, d);
     infl__free(ctx, xt);
+    infl__free(ctx, d2);
     return st;
 }

@@ -13,6 +13,7 @@
    variables explicitly. */
 #include "homog.h"
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static double infl__hstiff_det_s(const infl__homog_cell *c, const double *x) {
@@ -37,6 +38,7 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
     }
     if (st == INFL_OK) infl__clear_message(ctx);
     *shift_used = tau * scale;
+    if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "homog stiffness: u block shift tau %g (scale %g)\n", tau, scale);
     return st;
 }
 

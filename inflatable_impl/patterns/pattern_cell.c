@@ -119,7 +119,9 @@ infl_status infl_pattern_cell_mesh(infl_ctx *ctx, const infl_pattern_family *f, 
     }
     infl__cell_mesh_defaults(&o);
     o.x0 = -w; o.y0 = -hh; o.x1 = 0.0; o.y1 = 0.0;
-    o.target_edge = edge;
+    /* the geom mesher keeps edges below its target; 1.5x gives a mean edge close to the
+       resolution (h/25: ~3k vertices per sheet for the 2h x 2h cell, as the reference meshes) */
+    o.target_edge = 1.5 * edge;
     o.fuse = fuse; o.num_fuse = nf;
     o.holes = holes; o.num_holes = nh;
     if ((st = infl__cell_mesh(ctx, &o, &quad))) goto done;

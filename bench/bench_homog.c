@@ -1,0 +1,76 @@
+/* bench_homog: one cell per family at the reference resolution (mesh edge h/25):
+   equilibrium plus full stiffness on one thread. One JSON object per line.
+   Usage: bench_homog [--family F] [--params a,b,c] [--resolution R] [--repeat N] */
+#include "../inflatable.h"
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void run(const char *family, const double *params, double resolution, int repeat) {
+    infl_ctx_config cfg;
+    infl_ctx *ctx = NULL;
+    infl_homog_opts o;
+    infl_homog_result r;
+    const infl_pattern_family *f = infl_pattern_family_find(family);
+    double best = 1e300;
+    int k;
+    infl_ctx_config_defaults(&cfg);
+    cfg.num_threads = 1;
+    if (!f || infl_ctx_create(&ctx, &cfg) != INFL_OK) return;
+    infl_homog_opts_defaults(&o);
+    o.resolution = resolution;
+    for (k = 0; k < repeat; k++) {
+        infl_status st = infl_homogenize_cell(ctx, f, params, &o, &r);
+        if (st) {
+            printf("{\"bench\":\"homog\",\"case\":\"%s\",\"error\":\"%s\"}\n", family, infl_ctx_message(ctx));
+            infl_ctx_destroy(ctx);
+            return;
+        }
+        if (r.seconds < best) best = r.seconds;
+    }
+    printf("{\"bench\":\"homog\",\"case\":\"%s\",\"params\":[%.6g,%.6g,%.6g],\"n\":%d,\"resolution\":%.6g,"
+           "\"seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
+           "\"Cs\":[%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g],\"q\":[%.6g,%.6g,%.6g,%.6g,%.6g],"
+           "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d}\n",
+           family, params[0], f->num_params > 1 ? params[1] : 0.0, f->num_params > 2 ? params[2] : 0.0,
+           (int)r.num_vertices, resolution, best, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
+           r.Cs[2], r.Cs[3], r.Cs[4], r.Cs[5], r.Cs[6], r.Cs[7], r.Cs[8], r.q[0], r.q[1], r.q[2], r.q[3], r.q[4],
+           r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted);
+    fflush(stdout);
+    infl_ctx_destroy(ctx);
+}
+
+int main(int argc, char **argv) {
+    const char *family = NULL;
+    double params[3] = {0, 0, 0}, resolution = 1.0 / 25.0;
+    int repeat = 1, i;
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--family") == 0 && i + 1 < argc) family = argv[++i];
+        else if (strcmp(argv[i], "--params") == 0 && i + 1 < argc) {
+            char *s = argv[++i];
+            int k = 0;
+            while (k < 3 && *s) {
+                size_t used = infl_parse_double(s, &params[k++]);
+                if (!used) break;
+                s += used;
+                if (*s == ',') s++;
+            }
+        } else if (strcmp(argv[i], "--resolution") == 0 && i + 1 < argc) resolution = 1.0 / atof(argv[++i]);
+        else if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = atoi(argv[++i]);
+    }
+    if (family) {
+        run(family, params, resolution, repeat);
+        return 0;
+    }
+    {
+        double cosine[3] = {0.18367346938775508, 0, 0}, ell[3] = {36, 0.1, 0.32}, dash[3] = {0.4, 0.6, 0};
+        double tubes[3] = {0, 0, 0}, vor[3] = {1, 0, 0}, star[3] = {0.3, 0, 0};
+        run("cosine", cosine, resolution, repeat);
+        run("tubes", tubes, resolution, repeat);
+        run("dash", dash, resolution, repeat);
+        run("elliptic_holes", ell, resolution, repeat);
+        run("voronoi", vor, resolution, repeat);
+        run("three_star", star, resolution, repeat);
+    }
+    return 0;
+}
