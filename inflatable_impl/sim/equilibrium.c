@@ -216,7 +216,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double force_scale = sqrt(infl__sim_free_dot(e, gext, gext, nvar));
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = opts->tolerance * force_scale;
-    double beta = 1e-4, beta_min = 1e-10, tau = 0;
+    double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
@@ -226,7 +226,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         stats->energy = energy;
         stats->iterations = it;
         if (opts->verbose)
-            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e\n", it, energy, gnorm / force_scale, tau);
+            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e\n", it, energy, gnorm / force_scale, tau, lm);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
@@ -245,16 +245,19 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         double dscale = 0;
         for (int32_t j = 0; j < nf; j++) dscale += fabs(e->hessian.values[e->hessian.col_ptr[j]]);
         dscale = dscale > 0 ? dscale / nf : 1;
-        tau = 0;
+        /* damping: tau starts at the Levenberg-Marquardt level lm (raised after short steps,
+           lowered after full ones); it damps the near-null hinge modes of fusing lines */
+        tau = lm;
         for (;;) {
             st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
             if (st == INFL_OK) break;
             if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
             tau = fmax(4 * tau, beta);
             beta = fmax(tau / 2, beta_min);
+            stats->failed_factorizations++;
             if (tau > 1e80) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: Hessian shift overflow"); goto done; }
         }
-        if (tau == 0) beta = fmax(beta / 2, beta_min);
+        if (tau == lm) beta = fmax(beta / 2, beta_min);
         stats->factor_seconds += infl__seconds() - t0;
         t0 = infl__seconds();
         for (int64_t i = 0; i < nvar; i++)
@@ -297,6 +300,8 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         } else {
             gd_fallbacks = 0;
         }
+        if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
+        else lm = fmax(4 * lm, 1e-8);
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         energy = infl__sim_energy_eval(e, x, g);
     }

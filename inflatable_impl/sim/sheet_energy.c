@@ -10,6 +10,14 @@
 #include <math.h>
 #include <string.h>
 
+void infl__sim_params_defaults(infl__sim_params *p) {
+    memset(p, 0, sizeof *p);
+    p->k = 300 * 0.075 / 6;
+    p->eps = 1e-8;
+    p->tension_field = 1;
+    p->wall_tension_field = 1;
+}
+
 typedef struct infl__sim_elem_job {
     infl__sim_energy *e;
     const double *x;
@@ -33,8 +41,9 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
         int state;
         double strain;
         double area = s->area[t];
+        int relaxed = par->tension_field && (par->wall_tension_field || !s->wall[t]);
         double energy = infl__sim_membrane_triangle(xl, s->grad_lambda + 6 * t, area, par->k, par->eps,
-                                                    par->tension_field, job->want_grad ? grad : NULL,
+                                                    relaxed, job->want_grad ? grad : NULL,
                                                     job->want_hess ? hess : NULL, &state, &strain);
         e->elem_state[el] = (int8_t)state;
         e->elem_strain[el] = strain;

@@ -60,9 +60,12 @@ typedef struct infl__sim_params {
     double k;              /* E t / 6, N/mm */
     double eps;            /* relaxed stiffness, default 1e-8 */
     int tension_field;     /* default 1 */
+    int wall_tension_field;/* 1: relaxation also in wall (fused-region) triangles (reference default) */
     double pressure;       /* MPa */
     double gravity[3];     /* weight per rest sheet area (both sheets together), N/mm^2, as a vector */
 } infl__sim_params;
+/* note: initialize with infl__sim_params_defaults, then set fields */
+void infl__sim_params_defaults(infl__sim_params *p);
 
 typedef struct infl__sim_energy {
     infl_ctx *ctx;
@@ -105,7 +108,7 @@ typedef struct infl__sim_newton_opts {
     int verbose;
 } infl__sim_newton_opts;
 typedef struct infl__sim_newton_stats {
-    int iterations, converged;
+    int iterations, converged, failed_factorizations;
     double gradient_rel, energy;
     double assembly_seconds, factor_seconds, solve_seconds;
     int64_t nnz_l;

@@ -16,6 +16,7 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->tension_field = 1;
     o->relaxed_stiffness_eps = 1e-8;
     o->start_bump = 0.5;
+    o->wall_tension_field = 1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -100,12 +101,28 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         for (int s = 0; s < 2; s++)
             for (int c = 0; c < 3; c++) fixed[3 * (int64_t)sheet.reduced[s][v] + c] = 1;
     }
-    if (!any_fixed) infl__sim_rigid_pins(&sheet, x, fixed);
+    if (opts.planar_fused) {
+        /* z of fused vertices held: removes the rotations about x and y and translation in z;
+           pin the in-plane rigid motions (a vertex in x, y; a far one in y) */
+        for (int32_t v = 0; v < sheet.num_vertices; v++)
+            if (sheet.fused[v]) fixed[3 * (int64_t)sheet.reduced[0][v] + 2] = 1;
+        if (!any_fixed) {
+            uint8_t *pins = INFL__NEW(ctx, uint8_t, (size_t)nvar);
+            if (!pins) { st = infl__no_memory(ctx, "simulate"); goto done; }
+            infl__sim_rigid_pins(&sheet, x, pins);
+            for (int64_t i = 0; i < nvar; i++)
+                if (pins[i] && i % 3 != 2) fixed[i] = 1;
+            infl__free(ctx, pins);
+        }
+    } else if (!any_fixed) {
+        infl__sim_rigid_pins(&sheet, x, fixed);
+    }
     infl__sim_params par;
-    memset(&par, 0, sizeof par);
+    infl__sim_params_defaults(&par);
     par.k = opts.young_mpa * opts.thickness_mm / 6.0;
     par.eps = opts.relaxed_stiffness_eps;
     par.tension_field = opts.tension_field;
+    par.wall_tension_field = opts.wall_tension_field;
     par.pressure = opts.pressure_kpa * 1e-3;
     if (opts.gravity != 0) {
         double gd = sqrt(opts.gravity_direction[0] * opts.gravity_direction[0] +
@@ -116,6 +133,9 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     st = infl__sim_energy_init(ctx, &energy, &sheet, &par, fixed);
     if (st != INFL_OK) goto done;
     infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0 };
+#ifdef INFL__SIM_TRACE
+    nopts.verbose = 1;
+#endif
     infl__sim_newton_stats stats;
     st = infl__sim_newton(&energy, x, &nopts, &stats);
     if (st != INFL_OK) goto done;

@@ -28,6 +28,15 @@ typedef struct infl_sim_opts {
     double relaxed_stiffness_eps; /* default 1e-8 (Hessian-only regularization, times k) */
     double start_bump;          /* automatic start: height of the tube-shaped bump relative to a
                                    circular cross-section of the local channel width; default 0.5 */
+    int planar_fused;           /* 1: hold the z of every fused vertex at its start value (the
+                                   top/bottom mirror-symmetric solution; removes the folding
+                                   instability of long fusing lines, for studies of cross-sections);
+                                   default 0 */
+    int wall_tension_field;     /* 1 (default, as the reference code): the tension-field relaxation
+                                   also applies in fused regions (triangles with three fused
+                                   vertices); 0: fused regions are plain neo-Hookean, i.e. they
+                                   resist compression (finite-width fused strips otherwise
+                                   carry no load and may shrink freely) */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {

@@ -16,7 +16,13 @@ typedef struct test_grid {
     uint8_t *fused;
 } test_grid;
 
+static inline test_grid test_grid_make_pattern(double x0, double y0, double w, double h, int nx, int ny, int alternate);
 static inline test_grid test_grid_make(double x0, double y0, double w, double h, int nx, int ny) {
+    return test_grid_make_pattern(x0, y0, w, h, nx, ny, 1);
+}
+/* alternate = 0: every cell split along the same diagonal (all interior vertices of valence 6,
+   equal lumped areas) */
+static inline test_grid test_grid_make_pattern(double x0, double y0, double w, double h, int nx, int ny, int alternate) {
     test_grid g;
     g.nv = (nx + 1) * (ny + 1);
     g.nt = 2 * nx * ny;
@@ -33,7 +39,7 @@ static inline test_grid test_grid_make(double x0, double y0, double w, double h,
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < nx; i++) {
             int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
-            if ((i + j) % 2 == 0) {
+            if (!alternate || (i + j) % 2 == 0) {
                 g.tris[3 * t] = a; g.tris[3 * t + 1] = b; g.tris[3 * t + 2] = d; t++;
                 g.tris[3 * t] = a; g.tris[3 * t + 1] = d; g.tris[3 * t + 2] = c; t++;
             } else {

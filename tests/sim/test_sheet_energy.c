@@ -141,7 +141,10 @@ static int test_se_setup(test_se_problem *p, double pressure, const double gravi
     for (int v = 0; v < p->g.nv; v++)
         if (p->g.xyz[3 * v] >= 2.9 && p->g.xyz[3 * v] <= 4.1) p->g.fused[v] = 1; /* strip x in [3,4] */
     if (infl__sim_sheet_create(p->ctx, p->g.nv, p->g.xyz, p->g.nt, p->g.tris, p->g.fused, &p->s) != INFL_OK) return 0;
-    infl__sim_params par = { 3.75, 1e-8, 1, pressure, { gravity[0], gravity[1], gravity[2] } };
+    infl__sim_params par;
+    infl__sim_params_defaults(&par);
+    par.pressure = pressure;
+    for (int c = 0; c < 3; c++) par.gravity[c] = gravity[c];
     if (infl__sim_energy_init(p->ctx, &p->e, &p->s, &par, NULL) != INFL_OK) return 0;
     int64_t n = 3 * (int64_t)p->s.num_reduced;
     p->x = calloc((size_t)n, sizeof(double));
