@@ -23,7 +23,9 @@ typedef struct infl__fab_points {
     double *xy;
 } infl__fab_points;
 
-/* fab_geom.c: polylines */
+/* fab_geom.c: polylines. Lengths use sqrt (correctly rounded), not hypot, so
+   results are identical on every platform. */
+double infl__fab_hypot(double dx, double dy);
 double infl__fab_length(const double *xy, int32_t n, int closed);
 void infl__fab_paths_free(infl_ctx *ctx, infl__fab_paths *ps);
 infl_status infl__fab_paths_push(infl_ctx *ctx, infl__fab_paths *ps, int32_t kind, int32_t source, int32_t closed,

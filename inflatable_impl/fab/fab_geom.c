@@ -4,11 +4,13 @@
 #include <math.h>
 #include <string.h>
 
+double infl__fab_hypot(double dx, double dy) { return sqrt(dx * dx + dy * dy); }
+
 double infl__fab_length(const double *xy, int32_t n, int closed) {
     double s = 0.0;
     int32_t k;
-    for (k = 0; k + 1 < n; k++) s += hypot(xy[2 * k + 2] - xy[2 * k], xy[2 * k + 3] - xy[2 * k + 1]);
-    if (closed && n > 1) s += hypot(xy[0] - xy[2 * n - 2], xy[1] - xy[2 * n - 1]);
+    for (k = 0; k + 1 < n; k++) s += infl__fab_hypot(xy[2 * k + 2] - xy[2 * k], xy[2 * k + 3] - xy[2 * k + 1]);
+    if (closed && n > 1) s += infl__fab_hypot(xy[0] - xy[2 * n - 2], xy[1] - xy[2 * n - 1]);
     return s;
 }
 
@@ -50,7 +52,7 @@ double infl__fab_seg_dist(const double *p, const double *a, const double *b, dou
     if (l2 > 0.0) u = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2;
     if (t) *t = u;
     c = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
-    return hypot(p[0] - (a[0] + c * dx), p[1] - (a[1] + c * dy));
+    return infl__fab_hypot(p[0] - (a[0] + c * dx), p[1] - (a[1] + c * dy));
 }
 
 void infl__fab_point_at(const double *xy, int32_t n, int closed, double s, double *p) {
@@ -60,7 +62,7 @@ void infl__fab_point_at(const double *xy, int32_t n, int closed, double s, doubl
     if (s < 0.0) s = 0.0;
     for (k = 0; k < segs; k++) {
         const double *a = xy + 2 * k, *b = xy + 2 * ((k + 1) % n);
-        double l = hypot(b[0] - a[0], b[1] - a[1]);
+        double l = infl__fab_hypot(b[0] - a[0], b[1] - a[1]);
         if (acc + l >= s && l > 0.0) {
             double t = (s - acc) / l;
             p[0] = a[0] + t * (b[0] - a[0]);
@@ -92,7 +94,7 @@ infl_status infl__fab_extract(infl_ctx *ctx, const double *xy, int32_t n, int cl
     m = 1;
     for (k = 0; k < segs; k++) {
         const double *a = xy + 2 * (k % n), *b = xy + 2 * ((k + 1) % n);
-        double l = hypot(b[0] - a[0], b[1] - a[1]);
+        double l = infl__fab_hypot(b[0] - a[0], b[1] - a[1]);
         double sb = acc + l; /* arclength of vertex b */
         if (sb > s0 && sb < s1) {
             o[2 * m] = b[0];

@@ -74,7 +74,7 @@ infl_status infl__fab_grid_add_path(infl__fab_grid *g, const double *xy, int32_t
     if (n == 1) return infl__fab_grid_add_piece(g, xy, xy, owner);
     for (k = 0; k < segs; k++) {
         const double *a = xy + 2 * k, *b = xy + 2 * ((k + 1) % n);
-        double l = hypot(b[0] - a[0], b[1] - a[1]);
+        double l = infl__fab_hypot(b[0] - a[0], b[1] - a[1]);
         int32_t pieces = (int32_t)ceil(l / g->cell), j;
         if (pieces < 1) pieces = 1;
         if (pieces > 1000000) pieces = 1000000;

@@ -8,7 +8,8 @@
       round), and a per-weld pass choosing direction / start vertex between its
       neighbours. 2-opt and Or-opt try only the K nearest welds of each weld.
    Every move is applied only when it shortens the tour by more than 1e-9 mm, so the
-   result is never longer than the greedy tour. */
+   result is never longer than the greedy tour. "Don't look" bits (Bentley 1992) skip
+   welds whose neighbourhood has not changed since a scan found nothing. */
 #include "fab.h"
 #include <math.h>
 #include <string.h>
@@ -25,7 +26,17 @@ typedef struct infl__fab_tsp {
     int32_t *pos;        /* pos[weld] = position in t */
     int32_t *rev, *start;/* per weld */
     int32_t *nbr;        /* K per weld, -1 padded; nbr of home at index m */
+    unsigned char *look2, *look_or; /* "don't look" bits: 0 once a scan found no move, 1 after a change nearby */
 } infl__fab_tsp;
+
+/* a move changed the edges at position k: look at the weld there again */
+static void infl__fab_wake(infl__fab_tsp *s, int32_t k) {
+    int32_t w;
+    if (k < 0 || k > s->m + 1) return;
+    w = s->t[k] < 0 ? s->m : s->t[k];
+    s->look2[w] = 1;
+    s->look_or[w] = 1;
+}
 
 static const double *infl__fab_entry(const infl__fab_tsp *s, int32_t k) {
     int32_t w = s->t[k];
@@ -45,7 +56,11 @@ static const double *infl__fab_exit(const infl__fab_tsp *s, int32_t k) {
     return s->rev[w] ? p->xy : p->xy + 2 * (p->n - 1);
 }
 
-static double infl__fab_d(const double *a, const double *b) { return hypot(a[0] - b[0], a[1] - b[1]); }
+/* sqrt is correctly rounded (IEEE 754) where hypot is not: same tour on every platform */
+static double infl__fab_d(const double *a, const double *b) {
+    double dx = a[0] - b[0], dy = a[1] - b[1];
+    return sqrt(dx * dx + dy * dy);
+}
 
 /* ---- candidate points in a grid (greedy and neighbour lists) */
 typedef struct infl__fab_pgrid {
@@ -257,6 +272,10 @@ static int infl__fab_try_2opt(infl__fab_tsp *s, int32_t a, int32_t b) {
     if (a < 1 || b > s->m || a > b) return 0;
     if (infl__fab_gain_2opt(s, a, b) > 1e-9) {
         infl__fab_reverse(s, a, b);
+        infl__fab_wake(s, a - 1);
+        infl__fab_wake(s, a);
+        infl__fab_wake(s, b);
+        infl__fab_wake(s, b + 1);
         return 1;
     }
     return 0;
@@ -265,15 +284,17 @@ static int infl__fab_try_2opt(infl__fab_tsp *s, int32_t a, int32_t b) {
 static int infl__fab_pass_2opt(infl__fab_tsp *s) {
     int32_t i, k, improved = 0;
     for (i = 0; i <= s->m; i++) {
-        int32_t w = s->t[i], *nb = s->nbr + (size_t)INFL__FAB_K * (size_t)(w < 0 ? s->m : w);
+        int32_t w = s->t[i], wi = w < 0 ? s->m : w, *nb = s->nbr + (size_t)INFL__FAB_K * (size_t)wi, hit = 0;
+        if (!s->look2[wi]) continue;
         for (k = 0; k < INFL__FAB_K && nb[k] >= 0; k++) {
-            int32_t j = s->pos[nb[k]], hit;
+            int32_t j = s->pos[nb[k]];
             if (j == i) continue;
             /* X(i)-X(j) adjacent, or E(i)-E(j) adjacent */
             hit = j > i ? infl__fab_try_2opt(s, i + 1, j) : infl__fab_try_2opt(s, j + 1, i);
             if (!hit && i >= 1) hit = j > i ? infl__fab_try_2opt(s, i, j - 1) : infl__fab_try_2opt(s, j, i - 1);
             if (hit) { improved = 1; break; }
         }
+        if (!hit) s->look2[wi] = 0;
     }
     return improved;
 }
@@ -312,12 +333,17 @@ static int infl__fab_try_oropt(infl__fab_tsp *s, int32_t a, int32_t b, int32_t p
     removal = infl__fab_d(xa, ea) + infl__fab_d(xb, eb) - infl__fab_d(xa, eb);
     fwd = infl__fab_d(xp, ea) + infl__fab_d(xb, ep) - infl__fab_d(xp, ep);
     bwd = infl__fab_d(xp, xb) + infl__fab_d(ea, ep) - infl__fab_d(xp, ep);
-    if (removal - fwd > 1e-9 && fwd <= bwd) {
-        infl__fab_move(s, a, b, p, 0);
-        return 1;
-    }
-    if (removal - bwd > 1e-9) {
-        infl__fab_move(s, a, b, p, 1);
+    if (removal - fwd > 1e-9 || removal - bwd > 1e-9) {
+        int flip = !(removal - fwd > 1e-9 && fwd <= bwd);
+        int32_t k, j;
+        infl__fab_wake(s, a - 1); /* old neighbours of the run and of the gap it goes to */
+        infl__fab_wake(s, b + 1);
+        infl__fab_wake(s, p);
+        infl__fab_wake(s, p + 1);
+        infl__fab_move(s, a, b, p, flip);
+        j = p < a ? p + 1 : p - (b - a); /* where the run now starts */
+        for (k = j - 1; k <= j + (b - a) + 1; k++) infl__fab_wake(s, k);
+        for (k = a - 1; k <= a + 1; k++) infl__fab_wake(s, k); /* around the closed gap */
         return 1;
     }
     return 0;
@@ -325,7 +351,9 @@ static int infl__fab_try_oropt(infl__fab_tsp *s, int32_t a, int32_t b, int32_t p
 
 static int infl__fab_pass_oropt(infl__fab_tsp *s) {
     int32_t a, len, k, improved = 0;
-    for (a = 1; a <= s->m; a++)
+    for (a = 1; a <= s->m; a++) {
+        int32_t wa = s->t[a], any = 0;
+        if (!s->look_or[wa]) continue;
         for (len = 1; len <= 3; len++) {
             int32_t b = a + len - 1, end, hit = 0;
             if (b > s->m) break;
@@ -336,8 +364,10 @@ static int infl__fab_pass_oropt(infl__fab_tsp *s) {
                     hit = infl__fab_try_oropt(s, a, b, j) || infl__fab_try_oropt(s, a, b, j - 1);
                 }
             }
-            if (hit) improved = 1;
+            if (hit) improved = any = 1;
         }
+        if (!any) s->look_or[wa] = 0;
+    }
     return improved;
 }
 
@@ -353,8 +383,14 @@ static int infl__fab_pass_ends(infl__fab_tsp *s) {
             double alt;
             s->rev[w] ^= 1;
             alt = infl__fab_d(P, infl__fab_entry(s, k)) + infl__fab_d(infl__fab_exit(s, k), N);
-            if (alt < cur - 1e-9) improved = 1;
-            else s->rev[w] ^= 1;
+            if (alt < cur - 1e-9) {
+                improved = 1;
+                infl__fab_wake(s, k - 1);
+                infl__fab_wake(s, k);
+                infl__fab_wake(s, k + 1);
+            } else {
+                s->rev[w] ^= 1;
+            }
             continue;
         }
         best = cur;
@@ -369,6 +405,9 @@ static int infl__fab_pass_ends(infl__fab_tsp *s) {
         if (bestv != s->start[w]) {
             s->start[w] = bestv;
             improved = 1;
+            infl__fab_wake(s, k - 1);
+            infl__fab_wake(s, k);
+            infl__fab_wake(s, k + 1);
         }
     }
     return improved;
@@ -462,7 +501,9 @@ infl_status infl__fab_order(infl_ctx *ctx, const infl__fab_paths *ps, const doub
         int32_t reps[INFL__FAB_MAX_REPS];
         double q[2 * INFL__FAB_MAX_REPS];
         s.nbr = INFL__NEW(ctx, int32_t, (size_t)INFL__FAB_K * ((size_t)m + 1));
-        if (!s.nbr) {
+        s.look2 = INFL__NEW(ctx, unsigned char, (size_t)m + 1);
+        s.look_or = INFL__NEW(ctx, unsigned char, (size_t)m + 1);
+        if (!s.nbr || !s.look2 || !s.look_or) {
             st = infl__no_memory(ctx, "toolpath neighbours");
             goto done;
         }
@@ -472,6 +513,8 @@ infl_status infl__fab_order(infl_ctx *ctx, const infl__fab_paths *ps, const doub
             infl__fab_knn(&g, ps, q, nr, k, s.nbr + (size_t)INFL__FAB_K * (size_t)k);
         }
         infl__fab_knn(&g, ps, home, 1, -1, s.nbr + (size_t)INFL__FAB_K * (size_t)m);
+        memset(s.look2, 1, (size_t)m + 1);
+        memset(s.look_or, 1, (size_t)m + 1);
         for (round = 0; round < INFL__FAB_MAX_ROUNDS; round++) {
             int improved = 0;
             if ((st = infl__progress(ctx, "toolpath", (double)round / INFL__FAB_MAX_ROUNDS)) != INFL_OK) goto done;
@@ -495,6 +538,8 @@ done:
     infl__free(ctx, s.rev);
     infl__free(ctx, s.start);
     infl__free(ctx, s.nbr);
+    infl__free(ctx, s.look2);
+    infl__free(ctx, s.look_or);
     if (st != INFL_OK) infl__fab_tour_free(ctx, tour);
     return st;
 }

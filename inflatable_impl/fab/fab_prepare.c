@@ -39,13 +39,13 @@ infl_status infl__fab_load(infl_ctx *ctx, const infl_curve_set *curves, const in
                 break;
             }
             /* drop points that repeat the previous one (closer than max_segment_mm) */
-            if (m > 0 && hypot(x - tmp[2 * m - 2], y - tmp[2 * m - 1]) <= o->max_segment_mm) continue;
+            if (m > 0 && infl__fab_hypot(x - tmp[2 * m - 2], y - tmp[2 * m - 1]) <= o->max_segment_mm) continue;
             tmp[2 * m] = x;
             tmp[2 * m + 1] = y;
             m++;
         }
         if (st != INFL_OK) break;
-        if (cv->closed && m > 2 && hypot(tmp[0] - tmp[2 * m - 2], tmp[1] - tmp[2 * m - 1]) <= o->max_segment_mm) m--;
+        if (cv->closed && m > 2 && infl__fab_hypot(tmp[0] - tmp[2 * m - 2], tmp[1] - tmp[2 * m - 1]) <= o->max_segment_mm) m--;
         if ((st = infl__fab_paths_push(ctx, out, cv->kind, c, cv->closed && m > 2, tmp, m)) != INFL_OK) break;
     }
     infl__free(ctx, tmp);
@@ -118,7 +118,7 @@ typedef struct infl__fab_cover_query {
    it), running within 30 degrees of the sample's direction */
 static int infl__fab_cover_visit(void *user, const double *seg, int32_t owner) {
     infl__fab_cover_query *q = (infl__fab_cover_query *)user;
-    double t, d = infl__fab_seg_dist(q->p, seg, seg + 2, &t), dx = seg[2] - seg[0], dy = seg[3] - seg[1], l = hypot(dx, dy);
+    double t, d = infl__fab_seg_dist(q->p, seg, seg + 2, &t), dx = seg[2] - seg[0], dy = seg[3] - seg[1], l = infl__fab_hypot(dx, dy);
     (void)owner;
     if (!(d < q->distance) || t < 0.0 || t > 1.0 || l <= 0.0) return 0;
     return fabs(dx * q->dir[0] + dy * q->dir[1]) >= 0.8660254037844386 * l;
@@ -193,7 +193,7 @@ infl_status infl__fab_merge(infl_ctx *ctx, infl__fab_paths *ps, double distance,
         memset(covered, 0, (size_t)nsamples);
         for (k = 0; k < segs && L > 0.0; k++) {
             const double *a = p->xy + 2 * k, *b = p->xy + 2 * ((k + 1) % p->n);
-            double l = hypot(b[0] - a[0], b[1] - a[1]), dir[2];
+            double l = infl__fab_hypot(b[0] - a[0], b[1] - a[1]), dir[2];
             if (l <= 0.0) continue;
             dir[0] = (b[0] - a[0]) / l;
             dir[1] = (b[1] - a[1]) / l;
@@ -344,7 +344,7 @@ infl_status infl__fab_teardrops(infl_ctx *ctx, infl__fab_paths *ps, double size,
             const double *e = side ? p->xy + 2 * (p->n - 1) : p->xy;
             const double *q = side ? p->xy + 2 * (p->n - 2) : p->xy + 2;
             infl__fab_free_query fq;
-            double t[2], l = hypot(e[0] - q[0], e[1] - q[1]);
+            double t[2], l = infl__fab_hypot(e[0] - q[0], e[1] - q[1]);
             fq.p = e;
             fq.r = weld_width;
             fq.self = k;
