@@ -500,7 +500,8 @@ static void infl__nd_node_fm(infl__nd *nd, const infl__ndg *g, int32_t *part) {
     int32_t n = g->n, v, pass, s;
     int64_t pw[3] = {0, 0, 0}, maxw;
     infl__ndheap h[2];
-    int32_t *log = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (2 * (size_t)n + 2));
+    int64_t log_cap = 4 * (int64_t)n + 16;
+    int32_t *log = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)log_cap);
     char *locked = INFL__NEW(ctx, char, (size_t)n + 1);
     for (s = 0; s < 2; s++) {
         h[s].heap = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n + 1);
@@ -546,6 +547,7 @@ static void infl__nd_node_fm(infl__nd *nd, const infl__ndg *g, int32_t *part) {
                 }
             }
             if (pick < 0) break;
+            if (nlog + 2 + (g->xadj[pick + 1] - g->xadj[pick]) > log_cap) break; /* move log full */
             /* apply: pick -> side, its neighbours on the other side -> separator */
             infl__ndheap_remove(&h[0], pick);
             infl__ndheap_remove(&h[1], pick);
