@@ -164,16 +164,16 @@ write_out:
         }
         if (out[0] == 0 && out[1] == 0 && out[2] == 0) {
             /* boundary vertex, direction outside its fan: the vertex tangent plane, true angles */
-            const double *n = c.vertex_normal + 3 * v, *q = mesh->vertices + 3 * infl__design_head(tri, start);
-            double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2], e1[3], len;
+            const double *nrm = c.vertex_normal + 3 * v, *q = mesh->vertices + 3 * infl__design_head(tri, start);
+            double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, dn = d[0] * nrm[0] + d[1] * nrm[1] + d[2] * nrm[2], e1[3], len;
             int k;
             ang -= 2 * INFL__DESIGN_PI; /* undo the two passes */
-            for (k = 0; k < 3; k++) d[k] -= dn * n[k];
+            for (k = 0; k < 3; k++) d[k] -= dn * nrm[k];
             len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
             for (k = 0; k < 3; k++) d[k] /= len;
-            e1[0] = n[1] * d[2] - n[2] * d[1];
-            e1[1] = n[2] * d[0] - n[0] * d[2];
-            e1[2] = n[0] * d[1] - n[1] * d[0];
+            e1[0] = nrm[1] * d[2] - nrm[2] * d[1];
+            e1[1] = nrm[2] * d[0] - nrm[0] * d[2];
+            e1[2] = nrm[0] * d[1] - nrm[1] * d[0];
             for (k = 0; k < 3; k++) out[k] = cos(ang) * d[k] + sin(ang) * e1[k];
         }
     }

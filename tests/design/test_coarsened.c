@@ -235,26 +235,37 @@ static void test_cap_needs_varying_contraction(void) {
     infl_ctx *ctx = NULL;
     infl_mesh target;
     infl_material_model *model;
+    infl_coarsened_opts opts;
     infl_coarsened_result r;
+    infl_flat_frames fr;
     int32_t t;
-    double pmin = 1, pmax = 0;
+    double smin = INFINITY, smax = 0;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     grid_patch(ctx, 12, 1, 200.0, &target);
     model = synthetic_model(ctx);
-    CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r));
+    infl_coarsened_defaults(&opts);
+    opts.bend_weight = 0;
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, &opts, &r));
+    for (t = 0; t < r.num_triangles; t++) CHECK(r.triangle_params[t] >= 0 && r.triangle_params[t] <= 1); /* bounds */
+    /* Gauss: no uniform stretch reproduces a sphere's metric, so the flat map's
+       larger singular value must vary over the sheet */
+    CHECK_OK(infl_flat_frames_compute(ctx, &target, r.flat_positions, NULL, 0, &fr, NULL));
     for (t = 0; t < r.num_triangles; t++) {
-        pmin = fmin(pmin, r.triangle_params[t]);
-        pmax = fmax(pmax, r.triangle_params[t]);
-        CHECK(r.triangle_params[t] >= 0 && r.triangle_params[t] <= 1); /* bounds hold */
+        double s1 = fmax(fr.sigma[2 * t], fr.sigma[2 * t + 1]);
+        smin = fmin(smin, s1);
+        smax = fmax(smax, s1);
     }
-    CHECK_MSG(pmax - pmin > 0.05, "a doubly curved target needs a non-uniform pattern: p in [%.3g, %.3g]", pmin, pmax);
+    CHECK_MSG(smax - smin > 0.02, "sigma1 in [%.4g, %.4g]", smin, smax);
     CHECK_MSG(r.fit_energy < r.fit_energy_initial, "E_fit %.3g after vs %.3g at the start (local-global map, nearest samples)",
               r.fit_energy, r.fit_energy_initial);
     CHECK_MSG(r.fit_error_rms < 0.02, "rms stretch mismatch %.3g", r.fit_error_rms);
+    printf("    cap: E_fit %.3g (start %.3g), rms %.3g, sigma1 in [%.4g, %.4g], %d iterations\n", r.fit_energy,
+           r.fit_energy_initial, r.fit_error_rms, smin, smax, r.iterations);
+    infl_flat_frames_free(ctx, &fr);
     /* deterministic */
     {
         infl_coarsened_result r2;
-        CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r2));
+        CHECK_OK(infl_coarsened_design(ctx, &target, model, &opts, &r2));
         CHECK(memcmp(r.flat_positions, r2.flat_positions, sizeof(double) * 2 * (size_t)r.num_vertices) == 0);
         infl_coarsened_result_free(ctx, &r2);
     }

@@ -226,6 +226,72 @@ static void test_frames_and_overlap_check(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* an annular sector around the z axis with a wavy height: its near-isometric flattening
+   turns by more than 2 pi, so the two ends overlap */
+static void make_wavy_sector(infl_ctx *ctx, double amplitude, infl_mesh *m) {
+    int32_t v;
+    tm_grid(ctx, 4, 160, 1.0, 1.3, 0, 0.9 * 2 * 3.141592653589793, m);
+    for (v = 0; v < m->num_vertices; v++) {
+        double *p = m->vertices + 3 * v, r = p[0], th = p[1];
+        p[0] = r * cos(th);
+        p[1] = r * sin(th);
+        p[2] = amplitude * (r - 1.0) * sin(5 * th);
+    }
+}
+
+static void test_overlap_repair(void) {
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    double one[2] = {1, 1};
+    infl_stretch_hull h = {1, one};
+    infl_flatten_result r;
+    infl_flatten_opts o;
+    REQUIRE(ctx);
+    make_wavy_sector(ctx, 1.0, &m);
+    infl_flatten_defaults(&o);
+    o.repair_overlap = 0;
+    CHECK_OK(infl_flatten(ctx, &m, &h, &o, &r));
+    CHECK(r.overlap_before.overlapping);
+    CHECK(r.overlap_before.boundary_intersections > 0);
+    printf("    wavy sector: before repair %d flipped, %d boundary crossings, E_fit %.3e\n",
+           r.overlap_before.flipped_triangles, r.overlap_before.boundary_intersections, r.fit_energy);
+    infl_flatten_result_free(ctx, &r);
+    CHECK_OK(infl_flatten(ctx, &m, &h, NULL, &r));
+    CHECK(r.repaired);
+    CHECK(r.overlap_before.overlapping);
+    CHECK(!r.overlap_after.overlapping);
+    CHECK(r.overlap_after.flipped_triangles == 0 && r.overlap_after.boundary_intersections == 0);
+    {
+        infl_overlap_report rep;
+        CHECK_OK(infl_flat_overlap_check(ctx, &m, r.flat_positions, &rep));
+        CHECK(!rep.overlapping);
+    }
+    printf("    wavy sector: after repair E_fit %.3e, %.3f s\n", r.fit_energy, r.seconds);
+    CHECK(r.fit_energy < 0.05);
+    infl_flatten_result_free(ctx, &r);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
+static void test_hull_binds(void) {
+    /* a spherical cap cannot be flattened isometrically: with the hull {(1,1)} E_fit > 0 */
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    double one[2] = {1, 1};
+    infl_stretch_hull h = {1, one};
+    infl_flatten_result r;
+    int32_t t;
+    REQUIRE(ctx);
+    REQUIRE(tm_spherical_cap(ctx, 16, 0.6, 1.0, &m));
+    CHECK_OK(infl_flatten(ctx, &m, &h, NULL, &r));
+    CHECK(r.fit_energy > 1e-5);
+    for (t = 0; t < m.num_triangles; t++) CHECK(r.frames.target_sigma[2 * t] == 1 && r.frames.target_sigma[2 * t + 1] == 1);
+    infl_flatten_result_free(ctx, &r);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static void test_bad_input(void) {
     infl_ctx *ctx = ctx_new();
     infl_mesh m;
@@ -253,6 +319,8 @@ static const infl_test TESTS[] = {
     TEST(test_developable_isometric),
     TEST(test_spherical_cap_and_saddle),
     TEST(test_frames_and_overlap_check),
+    TEST(test_overlap_repair),
+    TEST(test_hull_binds),
     TEST(test_bad_input),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
