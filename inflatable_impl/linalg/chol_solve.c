@@ -4,13 +4,15 @@
 #include "sparse.h"
 #include <string.h>
 
-/* y := L^-1 y in the elimination order, nrhs columns of length n (ldy = n). */
-static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y) {
+/* y := L^-1 y in the elimination order, nrhs columns of length n (ldy = n);
+   t is a workspace of max_nu doubles. Per supernode: dense triangle on its own
+   rows, then L21 x_s (gemv) scattered into the rows below. */
+static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y, double *t) {
     int32_t s, n = c->n;
     for (s = 0; s < c->nsuper; s++) {
         int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
-        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
-        const int32_t *rows = c->rows + c->super_rowptr[s];
+        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
+        const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
         const double *l = c->values + c->super_valptr[s];
         int32_t r, j, i;
         for (r = 0; r < nrhs; r++) {
@@ -20,28 +22,35 @@ static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y) 
                 double v = xs[j] / lj[j];
                 xs[j] = v;
                 for (i = j + 1; i < nc; i++) xs[i] -= lj[i] * v;
-                for (i = nc; i < nr; i++) x[rows[i]] -= lj[i] * v;
+            }
+            if (nu > 0) {
+                for (i = 0; i < nu; i++) t[i] = 0.0;
+                infl__dense_gemv_n(nu, nc, l + nc, nr, xs, t);
+                for (i = 0; i < nu; i++) x[rows[i]] -= t[i];
             }
         }
     }
 }
 
-/* y := L^-T y */
-static void infl__chol_backward(const infl_cholesky *c, int32_t nrhs, double *y) {
+/* y := L^-T y: gather the rows below, x_s -= L21^T x_below, dense triangle */
+static void infl__chol_backward(const infl_cholesky *c, int32_t nrhs, double *y, double *t) {
     int32_t s, n = c->n;
     for (s = c->nsuper - 1; s >= 0; s--) {
         int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
-        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
-        const int32_t *rows = c->rows + c->super_rowptr[s];
+        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
+        const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
         const double *l = c->values + c->super_valptr[s];
         int32_t r, j, i;
         for (r = 0; r < nrhs; r++) {
             double *x = y + (size_t)r * n, *xs = x + f;
+            if (nu > 0) {
+                for (i = 0; i < nu; i++) t[i] = x[rows[i]];
+                infl__dense_gemv_t(nu, nc, l + nc, nr, t, xs);
+            }
             for (j = nc - 1; j >= 0; j--) {
                 const double *lj = l + (size_t)j * nr;
                 double v = xs[j];
                 for (i = j + 1; i < nc; i++) v -= lj[i] * xs[i];
-                for (i = nc; i < nr; i++) v -= lj[i] * x[rows[i]];
                 xs[j] = v / lj[j];
             }
         }
@@ -59,13 +68,14 @@ static infl_status infl__chol_solve_check(infl_ctx *ctx, const infl_cholesky *c,
 static infl_status infl__chol_solve_mode(infl_ctx *ctx, const infl_cholesky *c, int32_t nrhs, const double *b,
                                          double *x, int mode) {
     int32_t n, r, k;
-    double *y;
+    double *y, *t;
     infl_status st = infl__chol_solve_check(ctx, c, nrhs, b, x);
     if (st != INFL_OK) return st;
     n = c->n;
     if (n == 0 || nrhs == 0) return INFL_OK;
-    y = INFL__NEW(ctx, double, (size_t)n * (size_t)nrhs);
+    y = (double *)infl__alloc(ctx, sizeof(double) * ((size_t)n * (size_t)nrhs + (size_t)c->max_nu + 1));
     if (!y) return infl__no_memory(ctx, "cholesky solve");
+    t = y + (size_t)n * (size_t)nrhs;
     for (r = 0; r < nrhs; r++) {
         const double *br = b + (size_t)r * n;
         double *yr = y + (size_t)r * n;
@@ -73,8 +83,8 @@ static infl_status infl__chol_solve_mode(infl_ctx *ctx, const infl_cholesky *c, 
         else
             for (k = 0; k < n; k++) yr[k] = br[c->perm[k]];
     }
-    if (mode != 2) infl__chol_forward(c, nrhs, y);
-    if (mode != 1) infl__chol_backward(c, nrhs, y);
+    if (mode != 2) infl__chol_forward(c, nrhs, y, t);
+    if (mode != 1) infl__chol_backward(c, nrhs, y, t);
     for (r = 0; r < nrhs; r++) {
         double *xr = x + (size_t)r * n;
         const double *yr = y + (size_t)r * n;

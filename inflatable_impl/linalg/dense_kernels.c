@@ -196,6 +196,48 @@ INFL__DK_AVX2 static int infl__dk_panel_avx2(int m, int j0, int jb, double *a, i
     return -1;
 }
 
+
+/* y (m) += A x, A m x n (lda) */
+INFL__DK_AVX2 static void infl__dk_gemv_n_avx2(int m, int n, const double *a, int lda, const double *x, double *y) {
+    int j = 0, i;
+    for (; j + 4 <= n; j += 4) {
+        const double *a0 = a + (size_t)j * lda, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
+        __m256d x0 = _mm256_set1_pd(x[j]), x1 = _mm256_set1_pd(x[j + 1]), x2 = _mm256_set1_pd(x[j + 2]),
+                x3 = _mm256_set1_pd(x[j + 3]);
+        for (i = 0; i + 4 <= m; i += 4) {
+            __m256d acc = _mm256_loadu_pd(y + i);
+            acc = _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), x0, acc);
+            acc = _mm256_fmadd_pd(_mm256_loadu_pd(a1 + i), x1, acc);
+            acc = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + i), x2, acc);
+            acc = _mm256_fmadd_pd(_mm256_loadu_pd(a3 + i), x3, acc);
+            _mm256_storeu_pd(y + i, acc);
+        }
+        for (; i < m; i++) y[i] += a0[i] * x[j] + a1[i] * x[j + 1] + a2[i] * x[j + 2] + a3[i] * x[j + 3];
+    }
+    for (; j < n; j++) {
+        const double *a0 = a + (size_t)j * lda;
+        __m256d x0 = _mm256_set1_pd(x[j]);
+        for (i = 0; i + 4 <= m; i += 4)
+            _mm256_storeu_pd(y + i, _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), x0, _mm256_loadu_pd(y + i)));
+        for (; i < m; i++) y[i] += a0[i] * x[j];
+    }
+}
+
+/* y (n) -= A^T x, A m x n (lda) */
+INFL__DK_AVX2 static void infl__dk_gemv_t_avx2(int m, int n, const double *a, int lda, const double *x, double *y) {
+    int j, i;
+    for (j = 0; j < n; j++) {
+        const double *a0 = a + (size_t)j * lda;
+        __m256d acc = _mm256_setzero_pd();
+        double s, t[4];
+        for (i = 0; i + 4 <= m; i += 4) acc = _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), _mm256_loadu_pd(x + i), acc);
+        _mm256_storeu_pd(t, acc);
+        s = (t[0] + t[1]) + (t[2] + t[3]);
+        for (; i < m; i++) s += a0[i] * x[i];
+        y[j] -= s;
+    }
+}
+
 static int infl__dk_have_avx2(void) {
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
@@ -318,6 +360,35 @@ int infl__dense_potrf_panel(int m, int n, double *a, int lda) {
         }
     }
     return -1;
+}
+
+void infl__dense_gemv_n(int m, int n, const double *a, int lda, const double *x, double *y) {
+    int i, j;
+    if (m <= 0 || n <= 0) return;
+#if INFL__DK_X86
+    if (infl__dk_have_avx2()) {
+        infl__dk_gemv_n_avx2(m, n, a, lda, x, y);
+        return;
+    }
+#endif
+    for (j = 0; j < n; j++)
+        for (i = 0; i < m; i++) y[i] += a[(size_t)j * lda + i] * x[j];
+}
+
+void infl__dense_gemv_t(int m, int n, const double *a, int lda, const double *x, double *y) {
+    int i, j;
+    if (m <= 0 || n <= 0) return;
+#if INFL__DK_X86
+    if (infl__dk_have_avx2()) {
+        infl__dk_gemv_t_avx2(m, n, a, lda, x, y);
+        return;
+    }
+#endif
+    for (j = 0; j < n; j++) {
+        double s = 0.0;
+        for (i = 0; i < m; i++) s += a[(size_t)j * lda + i] * x[i];
+        y[j] -= s;
+    }
 }
 
 int infl__dense_potrf(int n, double *a, int lda) { return infl__dense_potrf_panel(n, n, a, lda); }

@@ -47,6 +47,9 @@ int infl__dense_potrf_panel(int m, int n, double *a, int lda);
 void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb);
 /* c (n x n lower, ldc) -= a a^T, a n x k (lda). */
 void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc);
+/* y (m) += A x and y (n) -= A^T x, A m x n (lda) */
+void infl__dense_gemv_n(int m, int n, const double *a, int lda, const double *x, double *y);
+void infl__dense_gemv_t(int m, int n, const double *a, int lda, const double *x, double *y);
 /* c (m x n, ldc) -= a b^T, a m x k (lda), b n x k (ldb). */
 void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                          double *c, int ldc);

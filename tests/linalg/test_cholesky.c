@@ -408,7 +408,99 @@ static void test_fem_grid_residual(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* 5-point Laplacian + shift on a k x k grid with randomly permuted labels;
+   bad >= 0 makes that vertex's diagonal negative */
+static void grid_matrix(infl_ctx *ctx, int32_t k, uint64_t seed, int32_t bad, infl_sparse *a) {
+    infl__rng rng;
+    int32_t nv = k * k, i, j, cnt = 0, *lab = malloc(sizeof(int32_t) * (size_t)nv);
+    int32_t *ri = malloc(sizeof(int32_t) * (size_t)nv * 3), *ci = malloc(sizeof(int32_t) * (size_t)nv * 3);
+    double *v = malloc(sizeof(double) * (size_t)nv * 3);
+    infl__rng_seed(&rng, seed);
+    for (i = 0; i < nv; i++) lab[i] = i;
+    for (i = nv - 1; i > 0; i--) {
+        int32_t r = (int32_t)(infl__rng_next(&rng) % (uint64_t)(i + 1)), t = lab[i];
+        lab[i] = lab[r];
+        lab[r] = t;
+    }
+    for (j = 0; j < k; j++)
+        for (i = 0; i < k; i++) {
+            int32_t id = lab[j * k + i];
+            ri[cnt] = id; ci[cnt] = id; v[cnt] = id == bad ? -1.0 : 4.01; cnt++;
+            if (i + 1 < k) { ri[cnt] = lab[j * k + i + 1]; ci[cnt] = id; v[cnt] = -1.0; cnt++; }
+            if (j + 1 < k) { ri[cnt] = lab[(j + 1) * k + i]; ci[cnt] = id; v[cnt] = -1.0; cnt++; }
+        }
+    if (infl_sparse_from_triplets(ctx, nv, nv, cnt, ri, ci, v, 1, a) != INFL_OK) memset(a, 0, sizeof *a);
+    free(lab); free(ri); free(ci); free(v);
+}
+
+/* the subtree-parallel factorization gives the same factor as the serial one,
+   and reports the same failing column */
+static void test_threads_match_serial(void) {
+    infl_ctx *c1 = NULL, *c2 = NULL;
+    infl_ctx_config cfg;
+    infl_sparse a;
+    int ord;
+    infl_ctx_config_defaults(&cfg);
+    cfg.num_threads = 1;
+    REQUIRE(infl_ctx_create(&c1, &cfg) == INFL_OK);
+    cfg.num_threads = 3;
+    REQUIRE(infl_ctx_create(&c2, &cfg) == INFL_OK);
+    grid_matrix(c1, 90, 11, -1, &a);
+    REQUIRE(a.col_ptr);
+    for (ord = INFL_ORDER_AMD; ord <= INFL_ORDER_NESTED_DISSECTION; ord++) {
+        infl_cholesky *f1 = NULL, *f2 = NULL;
+        infl_cholesky_opts o;
+        int32_t n = a.num_rows, i;
+        double *b = malloc(sizeof(double) * (size_t)n), *x1 = malloc(sizeof(double) * (size_t)n),
+               *x2 = malloc(sizeof(double) * (size_t)n);
+        int64_t nv;
+        infl_cholesky_defaults(&o);
+        o.ordering = ord;
+        CHECK_OK(infl_cholesky_analyze(c1, &a, &o, &f1));
+        CHECK_OK(infl_cholesky_analyze(c2, &a, &o, &f2));
+        REQUIRE(f1 && f2);
+        CHECK(f2->ntasks >= 2);
+        CHECK_OK(infl_cholesky_factor(c1, f1, &a, 0.0));
+        CHECK_OK(infl_cholesky_factor(c2, f2, &a, 0.0));
+        nv = f1->super_valptr[f1->nsuper];
+        CHECK(nv == f2->super_valptr[f2->nsuper]);
+        CHECK(memcmp(f1->values, f2->values, sizeof(double) * (size_t)nv) == 0);
+        for (i = 0; i < n; i++) b[i] = 1.0 + 0.001 * i;
+        CHECK_OK(infl_cholesky_solve(c2, f2, 1, b, x2));
+        CHECK_OK(infl_cholesky_solve(c1, f1, 1, b, x1));
+        for (i = 0; i < n; i++) CHECK(x1[i] == x2[i]);
+        infl_cholesky_free(c1, f1);
+        infl_cholesky_free(c2, f2);
+        free(b); free(x1); free(x2);
+    }
+    infl_sparse_free(c1, &a);
+    /* failures: several bad vertices, the first one in elimination order wins */
+    {
+        int32_t bad;
+        for (bad = 0; bad < 8100; bad += 1013) {
+            infl_cholesky *f1 = NULL, *f2 = NULL;
+            infl_cholesky_stats s1, s2;
+            grid_matrix(c1, 90, 11, bad, &a);
+            CHECK_OK(infl_cholesky_analyze(c1, &a, NULL, &f1));
+            CHECK_OK(infl_cholesky_analyze(c2, &a, NULL, &f2));
+            CHECK_STATUS(infl_cholesky_factor(c1, f1, &a, 0.0), INFL_ERR_NOT_POSITIVE_DEFINITE);
+            CHECK_STATUS(infl_cholesky_factor(c2, f2, &a, 0.0), INFL_ERR_NOT_POSITIVE_DEFINITE);
+            infl_cholesky_get_stats(f1, &s1);
+            infl_cholesky_get_stats(f2, &s2);
+            CHECK(s1.failed_column == bad);
+            CHECK(s2.failed_column == bad);
+            CHECK(s1.failed_step == s2.failed_step);
+            infl_cholesky_free(c1, f1);
+            infl_cholesky_free(c2, f2);
+            infl_sparse_free(c1, &a);
+        }
+    }
+    infl_ctx_destroy(c1);
+    infl_ctx_destroy(c2);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_threads_match_serial),
     TEST(test_dense_comparison_natural),
     TEST(test_dense_comparison_amd),
     TEST(test_dense_comparison_nd),
