@@ -11,9 +11,9 @@
 void infl_coarsened_defaults(infl_coarsened_opts *opts) {
     if (!opts) return;
     memset(opts, 0, sizeof *opts);
-    opts->bend_weight = 1e-2;
-    opts->orientation_weight = 1e-3;
-    opts->smoothness_weight = 1e-3;
+    opts->bend_weight = 1e-5;
+    opts->orientation_weight = 1e-6;
+    opts->smoothness_weight = 1e-6;
     opts->continuation_steps = 2;
     opts->max_iterations = 300;
     opts->init_grid = 24;

@@ -2,9 +2,9 @@
    Included by design_public.h. */
 
 typedef struct infl_coarsened_opts {
-    double bend_weight;          /* w_b of eq. (9) (E_bend made dimensionless by q_ref kappa_ref^2), default 1e-2 */
-    double orientation_weight;   /* w_phi of eq. (12), default 1e-3 */
-    double smoothness_weight;    /* w_s of eq. (12) (parameters in units of the usable box), default 1e-3 */
+    double bend_weight;          /* w_b of eq. (9) (E_bend made dimensionless by q_ref kappa_ref^2), default 1e-5 (E_fit of good designs is 1e-5..1e-3) */
+    double orientation_weight;   /* w_phi of eq. (12), default 1e-6 */
+    double smoothness_weight;    /* w_s of eq. (12) (parameters in units of the usable box), default 1e-6 */
     int continuation_steps;      /* regularization starts 10^steps times larger, /10 per stage; default 2 */
     int max_iterations;          /* L-BFGS-B iterations per stage, default 300 */
     infl_flatten_opts flatten;   /* the local-global initialization */
