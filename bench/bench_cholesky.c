@@ -3,7 +3,8 @@
    general), analyses and factors it (one thread unless --threads), solves with
    b = ones and prints one JSON line: n, nnz_a, nnz_l, supernodes, order_s,
    symbolic_s, factor_s (best of 3 numeric factorizations), solve_s (best of 3),
-   residual = ||Ax - b|| / ||b||, plus nnz_l_stored, flops and the ordering used.
+   residual = ||Ax - b|| / ||b||, plus nnz_l_stored, flops, the ordering used and
+   the process CPU times of factor and solve (best of 3; stable on a shared machine).
    Exit status 1 on a reported error (message on stderr), 2 on bad usage. */
 #include "../inflatable.h"
 #include <math.h>
@@ -17,6 +18,12 @@ static double bench_now(void) {
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+/* process CPU time: stable when the machine is shared (one thread: = busy time) */
+static double bench_now_cpu(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
 int main(int argc, char **argv) {
     const char *path = NULL, *case_name = NULL, *order_name = "auto";
@@ -28,7 +35,7 @@ int main(int argc, char **argv) {
     infl_cholesky_opts opts;
     infl_cholesky_stats st;
     infl_status s;
-    double best_factor = INFINITY, best_solve = INFINITY, t0, res = 0.0, nb = 0.0;
+    double best_factor = INFINITY, best_solve = INFINITY, best_factor_cpu = INFINITY, best_solve_cpu = INFINITY, c0, t0, res = 0.0, nb = 0.0;
     double *b, *x, *ax;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
@@ -71,13 +78,16 @@ int main(int argc, char **argv) {
     }
     for (rep = 0; rep < 3; rep++) {
         t0 = bench_now();
+        c0 = bench_now_cpu();
         s = infl_cholesky_factor(ctx, chol, &a, 0.0);
         if (s != INFL_OK) {
             fprintf(stderr, "%s\n", infl_ctx_message(ctx));
             return 1;
         }
         t0 = bench_now() - t0;
+        c0 = bench_now_cpu() - c0;
         if (t0 < best_factor) best_factor = t0;
+        if (c0 < best_factor_cpu) best_factor_cpu = c0;
     }
     b = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
     x = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
@@ -86,8 +96,11 @@ int main(int argc, char **argv) {
     for (i = 0; i < a.num_rows; i++) b[i] = 1.0;
     for (rep = 0; rep < 3; rep++) {
         t0 = bench_now();
+        c0 = bench_now_cpu();
         s = infl_cholesky_solve(ctx, chol, 1, b, x);
         t0 = bench_now() - t0;
+        c0 = bench_now_cpu() - c0;
+        if (c0 < best_solve_cpu) best_solve_cpu = c0;
         if (s != INFL_OK) {
             fprintf(stderr, "%s\n", infl_ctx_message(ctx));
             return 1;
@@ -102,12 +115,12 @@ int main(int argc, char **argv) {
     infl_cholesky_get_stats(chol, &st);
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"inflatable\",\"threads\":%d,\"n\":%d,\"nnz_a\":%lld,"
            "\"nnz_l\":%lld,\"nnz_l_stored\":%lld,\"supernodes\":%d,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"residual\":%.3e}\n",
+           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e}\n",
            case_name, threads, (int)st.n, (long long)st.nnz_a, (long long)st.nnz_l, (long long)st.nnz_l_stored,
            (int)st.supernodes, st.flops,
            st.ordering_used == INFL_ORDER_AMD ? "amd" : st.ordering_used == INFL_ORDER_NESTED_DISSECTION ? "nd"
            : st.ordering_used == INFL_ORDER_NATURAL ? "natural" : "given",
-           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, sqrt(res / nb));
+           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb));
     free(b);
     free(x);
     free(ax);

@@ -14,6 +14,12 @@ static double peer_now(void) {
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+/* process CPU time: stable when the machine is shared (one thread: = busy time) */
+static double peer_now_cpu(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
 
 int main(int argc, char **argv) {
     cholmod_common cm;
@@ -22,7 +28,7 @@ int main(int argc, char **argv) {
     cholmod_dense *b, *x = NULL, *r;
     FILE *f;
     const char *path = NULL, *case_name = NULL, *ordname, *order = "default";
-    double t0, t_analyze, best_factor = INFINITY, best_solve = INFINITY, one[2] = {1, 0}, mone[2] = {-1, 0};
+    double t0, t_analyze, best_factor = INFINITY, best_solve = INFINITY, best_factor_cpu = INFINITY, best_solve_cpu = INFINITY, c0, one[2] = {1, 0}, mone[2] = {-1, 0};
     double res, nb;
     int i, rep;
     for (i = 1; i < argc; i++) {
@@ -55,17 +61,23 @@ int main(int argc, char **argv) {
     if (!L) { fprintf(stderr, "cholmod_analyze failed\n"); return 1; }
     for (rep = 0; rep < 3; rep++) {
         t0 = peer_now();
+        c0 = peer_now_cpu();
         cholmod_factorize(A, L, &cm);
         t0 = peer_now() - t0;
+        c0 = peer_now_cpu() - c0;
+        if (c0 < best_factor_cpu) best_factor_cpu = c0;
         if (cm.status != CHOLMOD_OK) { fprintf(stderr, "cholmod_factorize status %d\n", cm.status); return 1; }
         if (t0 < best_factor) best_factor = t0;
     }
     b = cholmod_ones(A->nrow, 1, A->xtype, &cm);
     for (rep = 0; rep < 3; rep++) {
-        t0 = peer_now();
         if (x) cholmod_free_dense(&x, &cm);
+        t0 = peer_now();
+        c0 = peer_now_cpu();
         x = cholmod_solve(CHOLMOD_A, L, b, &cm);
         t0 = peer_now() - t0;
+        c0 = peer_now_cpu() - c0;
+        if (c0 < best_solve_cpu) best_solve_cpu = c0;
         if (t0 < best_solve) best_solve = t0;
     }
     r = cholmod_copy_dense(b, &cm);
@@ -81,9 +93,9 @@ int main(int argc, char **argv) {
     }
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"cholmod\",\"threads\":1,\"n\":%d,\"nnz_a\":%ld,"
            "\"nnz_l\":%.0f,\"nnz_l_stored\":%ld,\"supernodes\":%ld,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"residual\":%.3e}\n",
+           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e}\n",
            case_name, (int)A->nrow, (long)cholmod_nnz(A, &cm), cm.lnz, (long)L->xsize, (long)L->nsuper, cm.fl, ordname,
-           t_analyze, best_factor, best_solve, res / nb);
+           t_analyze, best_factor, best_solve, best_factor_cpu, best_solve_cpu, res / nb);
     cholmod_free_dense(&r, &cm);
     cholmod_free_dense(&x, &cm);
     cholmod_free_dense(&b, &cm);

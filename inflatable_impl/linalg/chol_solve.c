@@ -14,15 +14,10 @@ static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y, 
         int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
         const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
         const double *l = c->values + c->super_valptr[s];
-        int32_t r, j, i;
+        int32_t r, i;
         for (r = 0; r < nrhs; r++) {
             double *x = y + (size_t)r * n, *xs = x + f;
-            for (j = 0; j < nc; j++) {
-                const double *lj = l + (size_t)j * nr;
-                double v = xs[j] / lj[j];
-                xs[j] = v;
-                for (i = j + 1; i < nc; i++) xs[i] -= lj[i] * v;
-            }
+            infl__dense_trsv_ln(nc, l, nr, xs);
             if (nu > 0) {
                 for (i = 0; i < nu; i++) t[i] = 0.0;
                 infl__dense_gemv_n(nu, nc, l + nc, nr, xs, t);
@@ -40,19 +35,14 @@ static void infl__chol_backward(const infl_cholesky *c, int32_t nrhs, double *y,
         int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
         const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
         const double *l = c->values + c->super_valptr[s];
-        int32_t r, j, i;
+        int32_t r, i;
         for (r = 0; r < nrhs; r++) {
             double *x = y + (size_t)r * n, *xs = x + f;
             if (nu > 0) {
                 for (i = 0; i < nu; i++) t[i] = x[rows[i]];
                 infl__dense_gemv_t(nu, nc, l + nc, nr, t, xs);
             }
-            for (j = nc - 1; j >= 0; j--) {
-                const double *lj = l + (size_t)j * nr;
-                double v = xs[j];
-                for (i = j + 1; i < nc; i++) v -= lj[i] * xs[i];
-                xs[j] = v / lj[j];
-            }
+            infl__dense_trsv_lt(nc, l, nr, xs);
         }
     }
 }

@@ -223,10 +223,36 @@ INFL__DK_AVX2 static void infl__dk_gemv_n_avx2(int m, int n, const double *a, in
     }
 }
 
-/* y (n) -= A^T x, A m x n (lda) */
+/* y (n) -= A^T x, A m x n (lda); four columns share each load of x */
 INFL__DK_AVX2 static void infl__dk_gemv_t_avx2(int m, int n, const double *a, int lda, const double *x, double *y) {
-    int j, i;
-    for (j = 0; j < n; j++) {
+    int j = 0, i;
+    for (; j + 4 <= n; j += 4) {
+        const double *a0 = a + (size_t)j * lda, *a1 = a0 + lda, *a2 = a1 + lda, *a3 = a2 + lda;
+        __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, s3 = s0, h01, h23, sum;
+        double t[4];
+        for (i = 0; i + 4 <= m; i += 4) {
+            __m256d xv = _mm256_loadu_pd(x + i);
+            s0 = _mm256_fmadd_pd(_mm256_loadu_pd(a0 + i), xv, s0);
+            s1 = _mm256_fmadd_pd(_mm256_loadu_pd(a1 + i), xv, s1);
+            s2 = _mm256_fmadd_pd(_mm256_loadu_pd(a2 + i), xv, s2);
+            s3 = _mm256_fmadd_pd(_mm256_loadu_pd(a3 + i), xv, s3);
+        }
+        h01 = _mm256_hadd_pd(s0, s1); /* s0[0]+s0[1], s1[0]+s1[1], s0[2]+s0[3], s1[2]+s1[3] */
+        h23 = _mm256_hadd_pd(s2, s3);
+        sum = _mm256_add_pd(_mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
+        _mm256_storeu_pd(t, sum);
+        for (; i < m; i++) {
+            t[0] += a0[i] * x[i];
+            t[1] += a1[i] * x[i];
+            t[2] += a2[i] * x[i];
+            t[3] += a3[i] * x[i];
+        }
+        y[j] -= t[0];
+        y[j + 1] -= t[1];
+        y[j + 2] -= t[2];
+        y[j + 3] -= t[3];
+    }
+    for (; j < n; j++) {
         const double *a0 = a + (size_t)j * lda;
         __m256d acc = _mm256_setzero_pd();
         double s, t[4];
@@ -388,6 +414,40 @@ void infl__dense_gemv_t(int m, int n, const double *a, int lda, const double *x,
         double s = 0.0;
         for (i = 0; i < m; i++) s += a[(size_t)j * lda + i] * x[i];
         y[j] -= s;
+    }
+}
+
+/* x := L^-1 x and x := L^-T x for the n x n lower triangle (lda): blocks of 4
+   solved by scalar code, the rest by gemv */
+void infl__dense_trsv_ln(int n, const double *l, int lda, double *x) {
+    int j0, j, i;
+    for (j0 = 0; j0 < n; j0 += 4) {
+        int jb = n - j0 < 4 ? n - j0 : 4;
+        double neg[4];
+        for (j = j0; j < j0 + jb; j++) {
+            const double *lj = l + (size_t)j * lda;
+            double v = x[j] / lj[j];
+            x[j] = v;
+            for (i = j + 1; i < j0 + jb; i++) x[i] -= lj[i] * v;
+        }
+        if (j0 + jb < n) {
+            for (j = 0; j < jb; j++) neg[j] = -x[j0 + j];
+            infl__dense_gemv_n(n - j0 - jb, jb, l + (size_t)j0 * lda + j0 + jb, lda, neg, x + j0 + jb);
+        }
+    }
+}
+
+void infl__dense_trsv_lt(int n, const double *l, int lda, double *x) {
+    int j0, j, i;
+    for (j0 = ((n - 1) / 4) * 4; j0 >= 0; j0 -= 4) {
+        int jb = n - j0 < 4 ? n - j0 : 4;
+        if (j0 + jb < n) infl__dense_gemv_t(n - j0 - jb, jb, l + (size_t)j0 * lda + j0 + jb, lda, x + j0 + jb, x + j0);
+        for (j = j0 + jb - 1; j >= j0; j--) {
+            const double *lj = l + (size_t)j * lda;
+            double v = x[j];
+            for (i = j + 1; i < j0 + jb; i++) v -= lj[i] * x[i];
+            x[j] = v / lj[j];
+        }
     }
 }
 

@@ -50,6 +50,9 @@ void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int 
 /* y (m) += A x and y (n) -= A^T x, A m x n (lda) */
 void infl__dense_gemv_n(int m, int n, const double *a, int lda, const double *x, double *y);
 void infl__dense_gemv_t(int m, int n, const double *a, int lda, const double *x, double *y);
+/* x := L^-1 x, x := L^-T x (n x n lower, lda) */
+void infl__dense_trsv_ln(int n, const double *l, int lda, double *x);
+void infl__dense_trsv_lt(int n, const double *l, int lda, double *x);
 /* c (m x n, ldc) -= a b^T, a m x k (lda), b n x k (ldb). */
 void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                          double *c, int ldc);
