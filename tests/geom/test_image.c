@@ -56,6 +56,7 @@ static void test_raster_areas(void) {
     infl_image_draw_line(&img, -1e9, -5.0, -2e9, 3.0, 3.0, 0xffffffffu);
     infl_image_draw_line(&img, NAN, 1.0, 3.0, 3.0, 3.0, 0xffffffffu);
     CHECK(sum_alpha(&img) == 0.0);
+    infl_image_free(ctx, &img);
     CHECK_STATUS(infl_image_create(ctx, 0, 10, 0, &img), INFL_ERR_INVALID_ARGUMENT);
     CHECK(img.pixels == NULL);
     CHECK_OK(infl_image_create(ctx, 100, 80, 0x00000000u, &img));
