@@ -1,9 +1,174 @@
-/* inflatable simulate — not built yet: the issue that delivers it replaces this file. */
+/* inflatable simulate SHEET [--pressure KPA] [--young MPA] [--thickness MM]
+                             [--gravity N_PER_MM2] [--fix-outline] [--rest REST.obj] [--json] -o OUT.obj
+   Inflation equilibrium of a sheet (paper §4). SHEET is an SVG sheet (outline,
+   fusing curves, holes; meshed here) or a mesh (OBJ/PLY/...) with a per-vertex
+   "fused" attribute. OUT.obj holds the groups `g top` and `g bottom`, each with
+   the rest mesh's vertex count and order (the rest mesh is written by --rest). */
 #include "cli.h"
+#include <math.h>
+#include <string.h>
+
+static void infl_cmd_simulate_help(FILE *out) {
+    fprintf(out,
+            "usage: inflatable simulate SHEET [options] -o OUT.obj\n"
+            "\n"
+            "Inflate a sheet: two copies welded along the fusing curves, the outline and the hole\n"
+            "rims (incompressible neo-Hookean membrane with tension-field relaxation, Newton).\n"
+            "SHEET is an SVG sheet (mm; class=\"outline\", \"fuse\", \"hole\"), meshed here, or a\n"
+            "mesh file (.obj/.ply/.off/.stl, z = 0) with a per-vertex \"fused\" attribute.\n"
+            "\n"
+            "  --pressure KPA      inflation pressure (default 50)\n"
+            "  --young MPA         Young's modulus (default 300)\n"
+            "  --thickness MM      sheet thickness (default 0.075)\n"
+            "  --gravity N_PER_MM2 weight per rest sheet area, acting along -z (default 0)\n"
+            "  --fix-outline       hold the outline at its rest position (default: rigid-motion pins)\n"
+            "  --max-iter N        Newton iterations (default 200)\n"
+            "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
+            "  --max-edge MM       SVG input: longest mesh edge (default: bounding box / 60)\n"
+            "  --rest REST.obj     also write the rest mesh (vertex i = vertex i of both groups)\n"
+            "  --json              print energy, volume, iterations, max strain, seconds as JSON\n"
+            "  -j T                threads (default: all)\n"
+            "  -q                  no progress bar\n"
+            "  -o OUT.obj          inflated sheets: groups `g top` and `g bottom`\n"
+            "\n"
+            "Exit status: 0 success, 1 error or no convergence (OUT is still written), 2 bad usage.\n");
+}
+
+static int infl_cmd_simulate_is_svg(const char *path) {
+    size_t n = strlen(path);
+    return n >= 4 && (!strcmp(path + n - 4, ".svg") || !strcmp(path + n - 4, ".SVG"));
+}
+
+/* mesh an SVG sheet at a default resolution unless --max-edge is given */
+static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, double max_edge, infl_mesh *out) {
+    infl_curve_set cs;
+    infl_status st = infl_sheet_svg_read(ctx, path, &cs);
+    if (st) return st;
+    if (!(max_edge > 0)) {
+        double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+        for (int32_t c = 0; c < cs.num_curves; c++)
+            for (int32_t k = 0; k < cs.curves[c].num_points; k++)
+                for (int d = 0; d < 2; d++) {
+                    double v = cs.curves[c].points[2 * k + d];
+                    lo[d] = v < lo[d] ? v : lo[d];
+                    hi[d] = v > hi[d] ? v : hi[d];
+                }
+        double diag = hypot(hi[0] - lo[0], hi[1] - lo[1]);
+        max_edge = isfinite(diag) && diag > 0 ? diag / 60 : 1;
+    }
+    infl_sheet_mesh_opts mo;
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = max_edge;
+    st = infl_sheet_mesh(ctx, &cs, &mo, out);
+    infl_curve_set_free(ctx, &cs);
+    return st;
+}
 
 int infl_cmd_simulate(int argc, char **argv) {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "inflatable simulate: not available in this version yet (see README, Status)\n");
-    return INFL_CLI_ERROR;
+    const char *in = NULL, *outp = NULL, *restp = NULL, *v;
+    int json = 0, quiet = 0, threads = 0;
+    double max_edge = 0;
+    infl_sim_opts o;
+    infl_sim_defaults(&o);
+    for (int i = 1; i < argc; i++) {
+        if (infl_cli_is_help(argv[i])) { infl_cmd_simulate_help(stdout); return INFL_CLI_OK; }
+        if (infl_cli_opt(argc, argv, &i, "--pressure", &v)) {
+            if (!infl_cli_parse_double(v, &o.pressure_kpa) || !(o.pressure_kpa >= 0) || !isfinite(o.pressure_kpa))
+                return infl_cli_usage_error("simulate", "--pressure wants kPa >= 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--young", &v)) {
+            if (!infl_cli_parse_double(v, &o.young_mpa) || !(o.young_mpa > 0) || !isfinite(o.young_mpa))
+                return infl_cli_usage_error("simulate", "--young wants MPa > 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--thickness", &v)) {
+            if (!infl_cli_parse_double(v, &o.thickness_mm) || !(o.thickness_mm > 0) || !isfinite(o.thickness_mm))
+                return infl_cli_usage_error("simulate", "--thickness wants mm > 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--gravity", &v)) {
+            if (!infl_cli_parse_double(v, &o.gravity) || !isfinite(o.gravity))
+                return infl_cli_usage_error("simulate", "--gravity wants N/mm^2, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--max-iter", &v)) {
+            if (!infl_cli_parse_int(v, &o.max_iter) || o.max_iter < 0)
+                return infl_cli_usage_error("simulate", "--max-iter wants an integer >= 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--tolerance", &v)) {
+            if (!infl_cli_parse_double(v, &o.tolerance) || !(o.tolerance > 0))
+                return infl_cli_usage_error("simulate", "--tolerance wants a number > 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--max-edge", &v)) {
+            if (!infl_cli_parse_double(v, &max_edge) || !(max_edge > 0))
+                return infl_cli_usage_error("simulate", "--max-edge wants mm > 0, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "-j", &v)) {
+            if (!infl_cli_parse_int(v, &threads) || threads < 1)
+                return infl_cli_usage_error("simulate", "-j wants a thread count >= 1, not '%s'", v);
+        } else if (infl_cli_opt(argc, argv, &i, "--rest", &v)) {
+            restp = v;
+        } else if (infl_cli_opt(argc, argv, &i, "-o", &v)) {
+            outp = v;
+        } else if (!strcmp(argv[i], "--fix-outline")) {
+            o.fix_outline = 1;
+        } else if (!strcmp(argv[i], "--json")) {
+            json = 1;
+        } else if (!strcmp(argv[i], "-q")) {
+            quiet = 1;
+        } else if (argv[i][0] == '-' && argv[i][1]) {
+            return infl_cli_usage_error("simulate", "unknown or incomplete option '%s'", argv[i]);
+        } else if (!in) {
+            in = argv[i];
+        } else {
+            return infl_cli_usage_error("simulate", "more than one input file ('%s', '%s')", in, argv[i]);
+        }
+    }
+    if (!in) return infl_cli_usage_error("simulate", "no input SHEET (.svg or a mesh with a \"fused\" attribute)");
+    if (!outp) return infl_cli_usage_error("simulate", "no output file (-o OUT.obj)");
+    infl_ctx *ctx = infl_cli_context(quiet || json, threads);
+    if (!ctx) return INFL_CLI_ERROR;
+    infl_mesh rest;
+    memset(&rest, 0, sizeof rest);
+    infl_status st = infl_cmd_simulate_is_svg(in) ? infl_cmd_simulate_mesh_svg(ctx, in, max_edge, &rest)
+                                                  : infl_mesh_read(ctx, in, &rest);
+    if (!st && restp) st = infl_mesh_write(ctx, restp, &rest);
+    if (st) {
+        infl_cli_progress_done();
+        int r = infl_cli_fail("simulate", ctx, st);
+        infl_mesh_free(ctx, &rest);
+        infl_ctx_destroy(ctx);
+        return r;
+    }
+    infl_sim_result res;
+    st = infl_sheet_simulate(ctx, &rest, &o, &res);
+    infl_cli_progress_done();
+    int code = INFL_CLI_OK;
+    if (st != INFL_OK && st != INFL_ERR_NOT_CONVERGED) {
+        code = infl_cli_fail("simulate", ctx, st);
+        infl_mesh_free(ctx, &rest);
+        infl_ctx_destroy(ctx);
+        return code;
+    }
+    if (st == INFL_ERR_NOT_CONVERGED) code = infl_cli_fail("simulate", ctx, st);
+    infl_status wst = infl_sim_write_obj(ctx, outp, &rest, &res);
+    if (wst) code = infl_cli_fail("simulate", ctx, wst);
+    if (json) {
+        infl_cli_json j;
+        infl_cli_json_begin(&j, stdout);
+        infl_cli_json_string(&j, "output", outp);
+        infl_cli_json_int(&j, "vertices", rest.num_vertices);
+        infl_cli_json_int(&j, "triangles", rest.num_triangles);
+        infl_cli_json_int(&j, "variables", res.num_variables);
+        infl_cli_json_number(&j, "pressure_kpa", o.pressure_kpa);
+        infl_cli_json_number(&j, "energy", res.energy);
+        infl_cli_json_number(&j, "elastic_energy", res.elastic_energy);
+        infl_cli_json_number(&j, "volume", res.volume);
+        infl_cli_json_int(&j, "iterations", res.iterations);
+        infl_cli_json_bool(&j, "converged", res.converged);
+        infl_cli_json_number(&j, "gradient_rel", res.gradient_rel);
+        infl_cli_json_number(&j, "max_strain", res.max_strain);
+        infl_cli_json_number(&j, "seconds", res.seconds);
+        infl_cli_json_number(&j, "assembly_seconds", res.assembly_seconds);
+        infl_cli_json_number(&j, "factor_seconds", res.factor_seconds);
+        infl_cli_json_end(&j);
+    } else if (!wst) {
+        printf("%s: %d vertices, volume %.6g mm^3, max strain %.4f, %d Newton iterations%s, %.2f s\n", outp,
+               (int)rest.num_vertices, res.volume, res.max_strain, res.iterations,
+               res.converged ? "" : " (not converged)", res.seconds);
+    }
+    infl_sim_result_free(ctx, &res);
+    infl_mesh_free(ctx, &rest);
+    infl_ctx_destroy(ctx);
+    return code;
 }

@@ -1,0 +1,105 @@
+/* `inflatable simulate`: runs the built tool (BUILD/inflatable) on a sample sheet
+   (a pillow with a welded square inside) and checks the inflated OBJ groups, the
+   rest mesh correspondence, the JSON report and the exit statuses. */
+#include "../harness.h"
+#include "../../inflatable.h"
+#include <sys/wait.h>
+
+static char tool[1024] = "build/inflatable";
+
+static int test_sim_run(const char *args, const char *outfile) {
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "%s simulate %s >%s 2>/dev/null", tool, args, outfile ? outfile : "/dev/null");
+    int rc = system(cmd);
+    if (rc == -1 || !WIFEXITED(rc)) return -1;
+    return WEXITSTATUS(rc);
+}
+
+static char *test_sim_slurp(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
+    if (s) s[n] = 0;
+    fclose(f);
+    return s;
+}
+
+static void test_simulate_svg(void) {
+    char out[512], rest[512], json[512], args[2048];
+    infl_test_path(out, sizeof out, "sim_inflated.obj");
+    infl_test_path(rest, sizeof rest, "sim_rest.obj");
+    infl_test_path(json, sizeof json, "sim_report.json");
+    snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --rest %s --json -o %s",
+             rest, out);
+    CHECK(test_sim_run(args, json) == 0);
+    char *report = test_sim_slurp(json);
+    REQUIRE(report);
+    const char *keys[] = { "\"energy\"", "\"volume\"", "\"iterations\"", "\"max_strain\"", "\"seconds\"", "\"converged\":true" };
+    for (int k = 0; k < 6; k++) CHECK_MSG(strstr(report, keys[k]) != NULL, "JSON lacks %s: %s", keys[k], report);
+    free(report);
+    /* the inflated OBJ: g top, g bottom, each with the rest mesh's vertex count and order */
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    infl_mesh rm, im;
+    REQUIRE(infl_mesh_read(ctx, rest, &rm) == INFL_OK);
+    REQUIRE(infl_mesh_read(ctx, out, &im) == INFL_OK);
+    CHECK(im.num_vertices == 2 * rm.num_vertices);
+    CHECK(im.num_triangles == 2 * rm.num_triangles);
+    char *text = test_sim_slurp(out);
+    REQUIRE(text);
+    char *gt = strstr(text, "\ng top\n"), *gb = strstr(text, "\ng bottom\n");
+    CHECK(gt && gb && gt < gb);
+    free(text);
+    int fused = -1;
+    for (int k = 0; k < rm.num_attributes; k++)
+        if (!strcmp(rm.attributes[k].name, "fused")) fused = k;
+    REQUIRE(fused >= 0);
+    int n = rm.num_vertices, nf = 0;
+    double zmax = 0;
+    for (int v = 0; v < n; v++) {
+        const double *t = im.vertices + 3 * v, *b = im.vertices + 3 * (n + v);
+        double d = fabs(t[0] - b[0]) + fabs(t[1] - b[1]) + fabs(t[2] - b[2]);
+        if (rm.attributes[fused].values[v] != 0) { CHECK(d == 0); nf++; }
+        zmax = fmax(zmax, t[2] - b[2]);
+    }
+    CHECK(nf > 20);
+    CHECK(zmax > 1.0); /* inflated */
+    /* the volume of the written surfaces is positive and matches infl_sheet_volume */
+    double vol = 0;
+    CHECK_OK(infl_sheet_volume(ctx, &rm, im.vertices, im.vertices + 3 * n, &vol));
+    CHECK(vol > 100);
+    infl_mesh_free(ctx, &rm);
+    infl_mesh_free(ctx, &im);
+    /* a rest mesh with fused marks is accepted as SHEET too */
+    snprintf(args, sizeof args, "%s --pressure 30 -q -o %s", rest, out);
+    CHECK(test_sim_run(args, NULL) == 0);
+    infl_ctx_destroy(ctx);
+}
+
+static void test_simulate_usage_and_errors(void) {
+    char out[512], args[1024];
+    infl_test_path(out, sizeof out, "sim_bad.obj");
+    CHECK(test_sim_run("--help", NULL) == 0);
+    CHECK(test_sim_run("", NULL) == 2);                                        /* no input */
+    CHECK(test_sim_run("tests/cli/data/simulate_pillow.svg", NULL) == 2);      /* no -o */
+    snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure -3 -o %s", out);
+    CHECK(test_sim_run(args, NULL) == 2);
+    snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --bogus -o %s", out);
+    CHECK(test_sim_run(args, NULL) == 2);
+    snprintf(args, sizeof args, "tests/cli/data/does_not_exist.svg -o %s", out);
+    CHECK(test_sim_run(args, NULL) == 1);
+}
+
+static const infl_test TESTS[] = {
+    TEST(test_simulate_svg),
+    TEST(test_simulate_usage_and_errors),
+};
+int main(int argc, char **argv) {
+    const char *p = strstr(argv[0], "/tests/cli/");
+    if (p) snprintf(tool, sizeof tool, "%.*s/inflatable", (int)(p - argv[0]), argv[0]);
+    return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS));
+}
