@@ -12,11 +12,18 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/resource.h>
 
 static double bench_now(void) {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+/* peak resident memory of the process, MB */
+static double bench_rss_mb(void) {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_maxrss / 1024.0;
 }
 /* process CPU time: stable when the machine is shared (one thread: = busy time) */
 static double bench_now_cpu(void) {
@@ -115,12 +122,12 @@ int main(int argc, char **argv) {
     infl_cholesky_get_stats(chol, &st);
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"inflatable\",\"threads\":%d,\"n\":%d,\"nnz_a\":%lld,"
            "\"nnz_l\":%lld,\"nnz_l_stored\":%lld,\"supernodes\":%d,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e}\n",
+           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f}\n",
            case_name, threads, (int)st.n, (long long)st.nnz_a, (long long)st.nnz_l, (long long)st.nnz_l_stored,
            (int)st.supernodes, st.flops,
            st.ordering_used == INFL_ORDER_AMD ? "amd" : st.ordering_used == INFL_ORDER_NESTED_DISSECTION ? "nd"
            : st.ordering_used == INFL_ORDER_NATURAL ? "natural" : "given",
-           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb));
+           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb), bench_rss_mb());
     free(b);
     free(x);
     free(ax);

@@ -8,11 +8,18 @@
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
+#include <sys/resource.h>
 
 static double peer_now(void) {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+/* peak resident memory of the process, MB */
+static double peer_rss_mb(void) {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_maxrss / 1024.0;
 }
 /* process CPU time: stable when the machine is shared (one thread: = busy time) */
 static double peer_now_cpu(void) {
@@ -93,9 +100,9 @@ int main(int argc, char **argv) {
     }
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"cholmod\",\"threads\":1,\"n\":%d,\"nnz_a\":%ld,"
            "\"nnz_l\":%.0f,\"nnz_l_stored\":%ld,\"supernodes\":%ld,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e}\n",
+           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f}\n",
            case_name, (int)A->nrow, (long)cholmod_nnz(A, &cm), cm.lnz, (long)L->xsize, (long)L->nsuper, cm.fl, ordname,
-           t_analyze, best_factor, best_solve, best_factor_cpu, best_solve_cpu, res / nb);
+           t_analyze, best_factor, best_solve, best_factor_cpu, best_solve_cpu, res / nb, peer_rss_mb());
     cholmod_free_dense(&r, &cm);
     cholmod_free_dense(&x, &cm);
     cholmod_free_dense(&b, &cm);
