@@ -5,19 +5,20 @@
 #include <string.h>
 
 double infl__tri_min_angle_deg(const double *a, const double *b, const double *c) {
-    double e[3][2] = {{b[0] - a[0], b[1] - a[1]}, {c[0] - b[0], c[1] - b[1]}, {a[0] - c[0], a[1] - c[1]}};
-    double l[3], m = 1e300;
-    int i;
-    for (i = 0; i < 3; i++) l[i] = sqrt(e[i][0] * e[i][0] + e[i][1] * e[i][1]);
+    /* the smallest angle is opposite the shortest edge */
+    const double *p[3] = {a, b, c};
+    double l[3];
+    int i, s;
     for (i = 0; i < 3; i++) {
-        /* angle between edges i and i+2 at their shared vertex */
-        const double *u = e[i], *w = e[(i + 2) % 3];
-        double cr = fabs(u[0] * w[1] - u[1] * w[0]), dt = -(u[0] * w[0] + u[1] * w[1]);
-        double ang = atan2(cr, dt);
-        (void)l;
-        if (ang < m) m = ang;
+        const double *u = p[(i + 1) % 3], *w = p[(i + 2) % 3];
+        l[i] = (u[0] - w[0]) * (u[0] - w[0]) + (u[1] - w[1]) * (u[1] - w[1]);
     }
-    return m * 180.0 / 3.14159265358979323846;
+    s = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);
+    {
+        const double *o = p[s], *u = p[(s + 1) % 3], *w = p[(s + 2) % 3];
+        double ux = u[0] - o[0], uy = u[1] - o[1], wx = w[0] - o[0], wy = w[1] - o[1];
+        return atan2(fabs(ux * wy - uy * wx), ux * wx + uy * wy) * (180.0 / 3.14159265358979323846);
+    }
 }
 
 void infl__mesh2d_free(infl_ctx *ctx, infl__mesh2d *m) {

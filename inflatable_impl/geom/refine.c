@@ -437,14 +437,22 @@ infl_status infl__cdt_refine(infl__cdt *c, const infl__refine_opts *opts) {
     if (!status && r.failed == 1) status = infl__no_memory(c->ctx, "refinement");
     if (!status && r.failed == 2)
         status = infl__error(c->ctx, INFL_ERR_INTERNAL, "refine: periodic partner of a side subsegment is missing");
-    /* report triangles left below the bound (input angles) */
+    /* report triangles left below the bound (input angles): sin^2 of the smallest angle */
     if (!status && theta > 0) {
         int32_t small = 0;
+        double lim = r.sin2 * (1.0 - 1e-9);
         for (t = 0; t < c->nt; t++) {
+            const int32_t *v = c->tv + 3 * t;
+            const double *p0, *p1, *p2;
+            double l0, l1, l2, cr, q2;
             if (c->tdead[t]) continue;
-            if (infl__tri_min_angle_deg(c->xy + 2 * c->tv[3 * t], c->xy + 2 * c->tv[3 * t + 1],
-                                        c->xy + 2 * c->tv[3 * t + 2]) < theta - 1e-9)
-                small++;
+            p0 = c->xy + 2 * v[0]; p1 = c->xy + 2 * v[1]; p2 = c->xy + 2 * v[2];
+            l0 = (p1[0] - p2[0]) * (p1[0] - p2[0]) + (p1[1] - p2[1]) * (p1[1] - p2[1]);
+            l1 = (p2[0] - p0[0]) * (p2[0] - p0[0]) + (p2[1] - p0[1]) * (p2[1] - p0[1]);
+            l2 = (p0[0] - p1[0]) * (p0[0] - p1[0]) + (p0[1] - p1[1]) * (p0[1] - p1[1]);
+            cr = (p1[0] - p0[0]) * (p2[1] - p0[1]) - (p1[1] - p0[1]) * (p2[0] - p0[0]);
+            q2 = cr * cr / (l0 * l1 * l2 / fmin(l0, fmin(l1, l2)));
+            if (q2 < lim) small++;
         }
         c->report.small_input_angles = small;
     }
