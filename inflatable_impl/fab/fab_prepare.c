@@ -45,6 +45,7 @@ infl_status infl__fab_load(infl_ctx *ctx, const infl_curve_set *curves, const in
             m++;
         }
         if (st != INFL_OK) break;
+        if (m == 0) continue; /* no points: nothing to weld or report */
         if (cv->closed && m > 2 && infl__fab_hypot(tmp[0] - tmp[2 * m - 2], tmp[1] - tmp[2 * m - 1]) <= o->max_segment_mm) m--;
         if ((st = infl__fab_paths_push(ctx, out, cv->kind, c, cv->closed && m > 2, tmp, m)) != INFL_OK) break;
     }
@@ -289,6 +290,27 @@ typedef struct infl__fab_free_query {
     int32_t self;
 } infl__fab_free_query;
 
+/* does the path come back within r of its end point `side` (0 first, 1 last), more
+   than 2r of arclength away from that end (a hairpin, a spiral)? */
+static int infl__fab_self_near(const infl__fab_path *p, int side, double r) {
+    const double *e = side ? p->xy + 2 * (p->n - 1) : p->xy;
+    double along = 0.0;
+    int32_t k;
+    for (k = 0; k + 1 < p->n; k++) {
+        int32_t i = side ? p->n - 1 - k : k, j = side ? i - 1 : i + 1;
+        const double *a = p->xy + 2 * i, *b = p->xy + 2 * j;
+        double l = infl__fab_hypot(b[0] - a[0], b[1] - a[1]);
+        if (along + l > 2.0 * r) {
+            double t0 = along >= 2.0 * r ? 0.0 : (2.0 * r - along) / l, q[2];
+            q[0] = a[0] + t0 * (b[0] - a[0]);
+            q[1] = a[1] + t0 * (b[1] - a[1]);
+            if (infl__fab_seg_dist(e, q, b, NULL) < r) return 1;
+        }
+        along += l;
+    }
+    return 0;
+}
+
 static int infl__fab_free_visit(void *user, const double *seg, int32_t owner) {
     infl__fab_free_query *q = (infl__fab_free_query *)user;
     if (owner == q->self) return 0;
@@ -348,7 +370,8 @@ infl_status infl__fab_teardrops(infl_ctx *ctx, infl__fab_paths *ps, double size,
             fq.p = e;
             fq.r = weld_width;
             fq.self = k;
-            end_free[side] = !infl__fab_grid_near(&grid, e, weld_width, infl__fab_free_visit, &fq) && l > 0.0;
+            end_free[side] = !infl__fab_grid_near(&grid, e, weld_width, infl__fab_free_visit, &fq) && l > 0.0 &&
+                             !infl__fab_self_near(p, side, weld_width);
             if (!end_free[side]) continue;
             t[0] = (e[0] - q[0]) / l;
             t[1] = (e[1] - q[1]) / l;

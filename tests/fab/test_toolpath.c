@@ -547,6 +547,40 @@ static void test_deterministic_and_cancel(void) {
     infl_ctx_destroy(ctx);
 }
 
+static void test_degenerate_curves(void) {
+    infl_ctx *ctx = new_ctx();
+    set_builder b = {{0, NULL}, 0};
+    infl_toolpath_opts o;
+    infl_toolpath tp;
+    double one[2] = {50, 50}, same[6] = {60, 60, 60, 60, 60, 60}, two_closed[4] = {10, 10, 40, 10};
+    double hairpin[6] = {100, 100, 200, 100, 100, 101};
+    int k;
+    REQUIRE(ctx);
+    add_curve(&b, INFL_CURVE_FUSE, 0, one, 0);        /* no points */
+    add_curve(&b, INFL_CURVE_FUSE, 0, one, 1);        /* one point */
+    add_curve(&b, INFL_CURVE_FUSE, 1, same, 3);       /* all points equal */
+    add_curve(&b, INFL_CURVE_HOLE, 1, two_closed, 2); /* "closed" with two points: welded as a segment */
+    add_curve(&b, INFL_CURVE_FUSE, 0, hairpin, 3);    /* folds back 1 mm beside itself: not merged with itself */
+    add_circle(&b, INFL_CURVE_HOLE, 300, 300, 20, 48);
+    add_circle(&b, INFL_CURVE_HOLE, 300, 300, 20, 48); /* the same hole twice: one weld */
+    infl_toolpath_defaults(&o);
+    o.inlet_gap_mm = 10; /* no outline: no gap, no error */
+    CHECK_OK(infl_toolpath_plan(ctx, &b.set, &o, &tp));
+    CHECK(tp.num_inlet_gaps == 0);
+    CHECK(tp.num_pruned == 2); /* the one-point and the all-equal curve; the empty one is ignored */
+    CHECK(tp.num_teardrops == 0); /* the hairpin's ends touch its own weld */
+    CHECK(tp.num_merged == 1);
+    CHECK(tp.num_paths == 3);
+    for (k = 0; k < tp.num_paths; k++) {
+        CHECK(tp.paths[k].num_points >= 2);
+        if (tp.paths[k].source == 4) CHECK_NEAR(path_len(&tp.paths[k]), 100 + hypot(100, 1), 1e-9);
+    }
+    CHECK_NEAR(tp.travel_length_mm, recompute_travel(&tp), 1e-6);
+    infl_toolpath_free(ctx, &tp);
+    free_set(&b);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_defaults),
@@ -559,6 +593,7 @@ int main(int argc, char **argv) {
         TEST(test_order_vs_references),
         TEST(test_input_order_kept_when_asked),
         TEST(test_deterministic_and_cancel),
+        TEST(test_degenerate_curves),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
