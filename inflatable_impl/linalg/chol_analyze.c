@@ -274,10 +274,10 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
                 int32_t tc = c->task_of[ch] < 0 ? c->ntasks : c->task_of[ch];
                 if (tc == t && c->uoffset[ch] < base) base = c->uoffset[ch];
             }
-            need = top[t] + nu * nu;
+            need = top[t] + (int64_t)INFL__CHOL_PACKED(nu);
             if (need > c->stack_size[t]) c->stack_size[t] = need;
             c->uoffset[s] = base; /* final place after the move down */
-            top[t] = base + nu * nu;
+            top[t] = base + (int64_t)INFL__CHOL_PACKED(nu);
         }
         infl__free(ctx, top);
     }

@@ -38,7 +38,7 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
     int32_t *relpos = r->relpos[worker], *loc = r->loc[worker];
     int32_t k, q, fail;
     for (k = 0; k < nr; k++) relpos[rows[k]] = k;
-    for (k = 0; k < nu; k++) memset(u + (size_t)k * nu + k, 0, sizeof(double) * (size_t)(nu - k));
+    memset(u, 0, sizeof(double) * INFL__CHOL_PACKED(nu));
     /* extend-add the children's update matrices */
     for (q = c->child_ptr[s]; q < c->child_ptr[s + 1]; q++) {
         int32_t ch = c->child_list[q];
@@ -51,13 +51,13 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
         if (tc == t && c->uoffset[ch] < base) base = c->uoffset[ch];
         for (ii = 0; ii < cnu; ii++) loc[ii] = relpos[crows[ii]];
         for (jj = 0; jj < cnu; jj++) {
-            const double *src = cu + (size_t)jj * cnu;
+            const double *src = cu + INFL__CHOL_PCOL(cnu, jj); /* packed column jj, indexed by row */
             int32_t tj = loc[jj];
             if (tj < nc) {
                 double *dst = ls + (size_t)tj * nr;
                 for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
             } else {
-                double *dst = u + (size_t)(tj - nc) * nu - nc;
+                double *dst = u + INFL__CHOL_PCOL(nu, tj - nc) - nc;
                 for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
             }
         }
@@ -65,10 +65,10 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
     fail = infl__dense_potrf_panel(nr, nc, ls, nr);
     if (fail >= 0) return f + fail;
     if (nu > 0) {
-        infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, nu);
-        if (base != top) memmove(stack + base, u, sizeof(double) * (size_t)nu * (size_t)nu);
+        infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, 0);
+        if (base != top) memmove(stack + base, u, sizeof(double) * INFL__CHOL_PACKED(nu));
     }
-    r->top[t] = base + (int64_t)nu * nu;
+    r->top[t] = base + (int64_t)INFL__CHOL_PACKED(nu);
     return -1;
 }
 

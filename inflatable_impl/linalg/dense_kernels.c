@@ -29,9 +29,14 @@ void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *inf
 #define INFL__DK_BLAS_MIN 48 /* blocks with fewer columns stay in the bundled kernels */
 #endif
 
+/* start of column j of an n x n lower matrix: square (ldc) or packed (ldc = 0) */
+static double *infl__dk_col(double *c, int n, int ldc, int j) {
+    return ldc > 0 ? c + (size_t)j * ldc : c + (size_t)j * (size_t)(2 * n - j - 1) / 2;
+}
+
 /* ---- portable micro-kernel: C (mb x nb) -= A (mb x k) B (nb x k)^T, mb <= 8, nb <= 4 */
-static void infl__dk_tile_c(int mb, int nb, int k, const double *a, int lda, const double *b, int ldb, double *c,
-                            int ldc) {
+static void infl__dk_tile_c(int mb, int nb, int k, const double *a, int lda, const double *b, int ldb,
+                            double *const *cp) {
     double acc[4][8] = {{0}};
     int p, i, j;
     for (p = 0; p < k; p++) {
@@ -42,12 +47,12 @@ static void infl__dk_tile_c(int mb, int nb, int k, const double *a, int lda, con
         }
     }
     for (j = 0; j < nb; j++)
-        for (i = 0; i < mb; i++) c[(size_t)j * ldc + i] -= acc[j][i];
+        for (i = 0; i < mb; i++) cp[j][i] -= acc[j][i];
 }
 
 #if INFL__DK_X86
-INFL__DK_AVX2 static void infl__dk_tile8x4_avx2(int k, const double *a, int lda, const double *b, int ldb, double *c,
-                                                int ldc) {
+INFL__DK_AVX2 static void infl__dk_tile8x4_avx2(int k, const double *a, int lda, const double *b, int ldb,
+                                                double *const *cp) {
     __m256d c00 = _mm256_setzero_pd(), c01 = c00, c02 = c00, c03 = c00;
     __m256d c10 = c00, c11 = c00, c12 = c00, c13 = c00;
     int p;
@@ -69,7 +74,7 @@ INFL__DK_AVX2 static void infl__dk_tile8x4_avx2(int k, const double *a, int lda,
     }
 #define INFL__DK_STORE(col, lo, hi)                                                     \
     do {                                                                                \
-        double *cc = c + (size_t)(col) * ldc;                                           \
+        double *cc = cp[col];                                                           \
         _mm256_storeu_pd(cc, _mm256_sub_pd(_mm256_loadu_pd(cc), lo));                   \
         _mm256_storeu_pd(cc + 4, _mm256_sub_pd(_mm256_loadu_pd(cc + 4), hi));           \
     } while (0)
@@ -80,8 +85,8 @@ INFL__DK_AVX2 static void infl__dk_tile8x4_avx2(int k, const double *a, int lda,
 #undef INFL__DK_STORE
 }
 
-INFL__DK_AVX2 static void infl__dk_tile4x4_avx2(int k, const double *a, int lda, const double *b, int ldb, double *c,
-                                                int ldc) {
+INFL__DK_AVX2 static void infl__dk_tile4x4_avx2(int k, const double *a, int lda, const double *b, int ldb,
+                                                double *const *cp) {
     __m256d c0 = _mm256_setzero_pd(), c1 = c0, c2 = c0, c3 = c0;
     int p;
     for (p = 0; p < k; p++) {
@@ -92,15 +97,15 @@ INFL__DK_AVX2 static void infl__dk_tile4x4_avx2(int k, const double *a, int lda,
         c2 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + 2), c2);
         c3 = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + 3), c3);
     }
-    _mm256_storeu_pd(c, _mm256_sub_pd(_mm256_loadu_pd(c), c0));
-    _mm256_storeu_pd(c + ldc, _mm256_sub_pd(_mm256_loadu_pd(c + ldc), c1));
-    _mm256_storeu_pd(c + 2 * (size_t)ldc, _mm256_sub_pd(_mm256_loadu_pd(c + 2 * (size_t)ldc), c2));
-    _mm256_storeu_pd(c + 3 * (size_t)ldc, _mm256_sub_pd(_mm256_loadu_pd(c + 3 * (size_t)ldc), c3));
+    _mm256_storeu_pd(cp[0], _mm256_sub_pd(_mm256_loadu_pd(cp[0]), c0));
+    _mm256_storeu_pd(cp[1], _mm256_sub_pd(_mm256_loadu_pd(cp[1]), c1));
+    _mm256_storeu_pd(cp[2], _mm256_sub_pd(_mm256_loadu_pd(cp[2]), c2));
+    _mm256_storeu_pd(cp[3], _mm256_sub_pd(_mm256_loadu_pd(cp[3]), c3));
 }
 
 /* 8 x nb and 4 x nb tiles with nb < 4 */
 INFL__DK_AVX2 static void infl__dk_tile8xn_avx2(int nb, int k, const double *a, int lda, const double *b, int ldb,
-                                                double *c, int ldc) {
+                                                double *const *cp) {
     __m256d lo[3], hi[3];
     int p, j;
     for (j = 0; j < 3; j++) lo[j] = hi[j] = _mm256_setzero_pd();
@@ -114,28 +119,41 @@ INFL__DK_AVX2 static void infl__dk_tile8xn_avx2(int nb, int k, const double *a, 
         }
     }
     for (j = 0; j < nb; j++) {
-        double *cc = c + (size_t)j * ldc;
+        double *cc = cp[j];
         _mm256_storeu_pd(cc, _mm256_sub_pd(_mm256_loadu_pd(cc), lo[j]));
         _mm256_storeu_pd(cc + 4, _mm256_sub_pd(_mm256_loadu_pd(cc + 4), hi[j]));
     }
 }
 
+/* one tile C(i0.., j0..) -= A(i0.., :) B(j0.., :)^T with column pointers cp */
+INFL__DK_AVX2 static void infl__dk_tile_avx2(int mb, int nb, int k, const double *ai, int lda, const double *bj,
+                                             int ldb, double *const *cp) {
+    if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, ldb, cp);
+    else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, ldb, cp);
+    else if (mb >= 4 && nb == 4) {
+        infl__dk_tile4x4_avx2(k, ai, lda, bj, ldb, cp);
+        if (mb > 4) {
+            double *cp4[4];
+            cp4[0] = cp[0] + 4;
+            cp4[1] = cp[1] + 4;
+            cp4[2] = cp[2] + 4;
+            cp4[3] = cp[3] + 4;
+            infl__dk_tile_c(mb - 4, 4, k, ai + 4, lda, bj, ldb, cp4);
+        }
+    } else infl__dk_tile_c(mb, nb, k, ai, lda, bj, ldb, cp);
+}
+
 /* C (m x n) -= A B^T by tiles; row strips outer so that the A strip stays in cache */
 INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                                              double *c, int ldc) {
-    int i0, j0;
+    int i0, j0, j;
     for (i0 = 0; i0 < m; i0 += 8) {
         int mb = m - i0 < 8 ? m - i0 : 8;
         for (j0 = 0; j0 < n; j0 += 4) {
             int nb = n - j0 < 4 ? n - j0 : 4;
-            const double *ai = a + i0, *bj = b + j0;
-            double *cij = c + (size_t)j0 * ldc + i0;
-            if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, ldb, cij, ldc);
-            else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, ldb, cij, ldc);
-            else if (mb >= 4 && nb == 4) {
-                infl__dk_tile4x4_avx2(k, ai, lda, bj, ldb, cij, ldc);
-                if (mb > 4) infl__dk_tile_c(mb - 4, 4, k, ai + 4, lda, bj, ldb, cij + 4, ldc);
-            } else infl__dk_tile_c(mb, nb, k, ai, lda, bj, ldb, cij, ldc);
+            double *cp[4];
+            for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
+            infl__dk_tile_avx2(mb, nb, k, a + i0, lda, b + j0, ldb, cp);
         }
     }
 }
@@ -149,19 +167,18 @@ INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int 
         for (j0 = 0; j0 < i0 + mb; j0 += 4) {
             int nb = n - j0 < 4 ? n - j0 : 4;
             const double *ai = a + i0, *bj = a + j0;
-            double *cij = c + (size_t)j0 * ldc + i0;
+            double *cp[4];
+            for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
             if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
-                if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, lda, cij, ldc);
-                else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, lda, cij, ldc);
-                else infl__dk_tile_c(mb, nb, k, ai, lda, bj, lda, cij, ldc);
+                infl__dk_tile_avx2(mb, nb, k, ai, lda, bj, lda, cp);
             } else {
-                double t[32];
+                double t[32], *tp[4];
                 for (i = 0; i < 32; i++) t[i] = 0.0;
-                if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, lda, t, 8);
-                else infl__dk_tile_c(mb, nb, k, ai, lda, bj, lda, t, 8);
+                for (j = 0; j < 4; j++) tp[j] = t + 8 * j;
+                infl__dk_tile_avx2(mb, nb, k, ai, lda, bj, lda, tp);
                 for (j = 0; j < nb; j++)
                     for (i = 0; i < mb; i++)
-                        if (i0 + i >= j0 + j) cij[(size_t)j * ldc + i] += t[j * 8 + i];
+                        if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
             }
         }
     }
@@ -272,17 +289,20 @@ static int infl__dk_have_avx2(void) {
 /* ---- portable versions */
 static void infl__dk_gemm_c(int m, int n, int k, const double *a, int lda, const double *b, int ldb, double *c,
                             int ldc) {
-    int i0, j0;
+    int i0, j0, j;
     for (i0 = 0; i0 < m; i0 += 8)
-        for (j0 = 0; j0 < n; j0 += 4)
-            infl__dk_tile_c(m - i0 < 8 ? m - i0 : 8, n - j0 < 4 ? n - j0 : 4, k, a + i0, lda, b + j0, ldb,
-                            c + (size_t)j0 * ldc + i0, ldc);
+        for (j0 = 0; j0 < n; j0 += 4) {
+            double *cp[4];
+            int nb = n - j0 < 4 ? n - j0 : 4;
+            for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
+            infl__dk_tile_c(m - i0 < 8 ? m - i0 : 8, nb, k, a + i0, lda, b + j0, ldb, cp);
+        }
 }
 
 static void infl__dk_syrk_c(int n, int k, const double *a, int lda, double *c, int ldc) {
     int j, p, i;
     for (j = 0; j < n; j++) {
-        double *cj = c + (size_t)j * ldc;
+        double *cj = infl__dk_col(c, n, ldc, j);
         for (p = 0; p < k; p++) {
             const double *ap = a + (size_t)p * lda;
             double ajp = ap[j];
@@ -332,7 +352,7 @@ void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const do
 void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc) {
     if (n <= 0 || k <= 0) return;
 #if defined(INFL_USE_BLAS) && INFL_USE_BLAS
-    if (k >= INFL__DK_BLAS_MIN && n >= INFL__DK_BLAS_MIN) {
+    if (ldc > 0 && k >= INFL__DK_BLAS_MIN && n >= INFL__DK_BLAS_MIN) {
         double mone = -1.0, one = 1.0;
         dsyrk_("L", "N", &n, &k, &mone, a, &lda, &one, c, &ldc);
         return;

@@ -45,7 +45,8 @@ int infl__dense_potrf(int n, double *a, int lda);
 int infl__dense_potrf_panel(int m, int n, double *a, int lda);
 /* b (m x n, ldb) := b * L^-T with L = lower n x n (lda). */
 void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb);
-/* c (n x n lower, ldc) -= a a^T, a n x k (lda). */
+/* c (n x n lower, ldc) -= a a^T, a n x k (lda); ldc = 0: c is packed by columns
+   (column j holds rows j..n-1 and starts at j (2n - j - 1) / 2). */
 void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc);
 /* y (m) += A x and y (n) -= A^T x, A m x n (lda) */
 void infl__dense_gemv_n(int m, int n, const double *a, int lda, const double *x, double *y);
@@ -56,6 +57,10 @@ void infl__dense_trsv_lt(int n, const double *l, int lda, double *x);
 /* c (m x n, ldc) -= a b^T, a m x k (lda), b n x k (ldb). */
 void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                          double *c, int ldc);
+
+/* Update matrices are packed lower triangles: size and start of column j. */
+#define INFL__CHOL_PACKED(nu) ((size_t)(nu) * ((size_t)(nu) + 1) / 2)
+#define INFL__CHOL_PCOL(nu, j) ((size_t)(j) * (size_t)(2 * (nu) - (j) - 1) / 2)
 
 /* The analysis and factor (opaque in the public header). Columns are in the
    elimination order (fill-reducing ordering composed with the etree postorder);
