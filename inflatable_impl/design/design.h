@@ -53,6 +53,10 @@ void infl__design_triangle_jacobian(const double *uv, const int32_t *tri, int32_
 /* Cholesky helper: factor a symmetric lower-stored matrix (analyze + factor). */
 infl_status infl__design_factor(infl_ctx *ctx, const infl_sparse *a, double shift, infl_cholesky **out);
 
+/* Signed SVD J = U diag(s) V^T, U and V rotations, s[0] >= |s[1]|, s[1] < 0 iff det J < 0,
+   trigonometry-free (flatten_local_global.c). */
+void infl__design_svd2_rot(const double j[4], double u[4], double s[2], double v[4]);
+
 /* Hull projection (flatten_local_global.c): closest point of a convex polygon. */
 void infl__design_hull_project(const double *points, int32_t n, const double p[2], double out[2]);
 

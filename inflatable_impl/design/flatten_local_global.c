@@ -83,11 +83,39 @@ typedef struct infl__design_local {
     double u[4], v[4], sigma[2], target[2];
 } infl__design_local;
 
+/* Signed SVD of a 2x2 J = U diag(s) V^T with rotations U, V (s[1] < 0 when det J < 0),
+   without trigonometry: J = Q R(a2) + R_ diag(1,-1) R(-a1) splits into its conformal and
+   anticonformal parts; U = R((a1 + a2) / 2), V = R(-a2) U. */
+void infl__design_svd2_rot(const double j[4], double u[4], double s[2], double v[4]) {
+    double e = 0.5 * (j[0] + j[3]), f = 0.5 * (j[0] - j[3]), g = 0.5 * (j[2] + j[1]), h = 0.5 * (j[2] - j[1]);
+    double q = sqrt(e * e + h * h), r = sqrt(f * f + g * g), c2, s2, cu, su;
+    if (!(q > 0)) { infl__sd_svd2_signed(j, u, s, v); return; }
+    s[0] = q + r;
+    s[1] = q - r;
+    c2 = e / q;
+    s2 = h / q;
+    if (r > 1e-300) {
+        double c1 = f / r, s1 = g / r, zx = c1 * c2 - s1 * s2, zy = s1 * c2 + c1 * s2; /* e^{i(a1 + a2)} */
+        cu = sqrt(fmax(0.5 * (1 + zx), 0));
+        su = sqrt(fmax(0.5 * (1 - zx), 0));
+        if (zy < 0) su = -su;
+    } else {
+        cu = 1;
+        su = 0;
+    }
+    u[0] = cu; u[1] = -su; u[2] = su; u[3] = cu;
+    /* V = R(-a2) U = R((a1 - a2) / 2) */
+    {
+        double cv = c2 * cu + s2 * su, sv = c2 * su - s2 * cu;
+        v[0] = cv; v[1] = -sv; v[2] = sv; v[3] = cv;
+    }
+}
+
 /* SVD with rotations U, V (sigma[1] < 0 when flipped), optional axis swap, projection. */
 static void infl__design_local_step(const double jac[4], const infl_stretch_hull *hull, int allow_swap,
                                     infl__design_local *out) {
     double u[4], v[4], s[2], t[2], t2[2], s2[2];
-    infl__sd_svd2_signed(jac, u, s, v);
+    infl__design_svd2_rot(jac, u, s, v);
     if (!hull) {
         t[0] = s[0]; t[1] = s[1];
     } else {
@@ -97,7 +125,7 @@ static void infl__design_local_step(const double jac[4], const infl_stretch_hull
     memcpy(out->v, v, sizeof v);
     out->sigma[0] = s[0]; out->sigma[1] = s[1];
     out->target[0] = t[0]; out->target[1] = t[1];
-    if (hull && allow_swap) {
+    if (hull && allow_swap && (t[0] != s[0] || t[1] != s[1])) {
         double d1 = (s[0] - t[0]) * (s[0] - t[0]) + (s[1] - t[1]) * (s[1] - t[1]), d2;
         s2[0] = s[1]; s2[1] = s[0];
         infl__design_hull_project(hull->points, hull->num_points, s2, t2);
@@ -159,30 +187,60 @@ static infl_status infl__design_frames_alloc(infl_ctx *ctx, int32_t nt, infl_fla
     return INFL_OK;
 }
 
-/* Fill the local-step part of the frames from uv (area/basis/grad already set). */
-static double infl__design_frames_update(const infl_mesh *target, const double *uv, const infl_stretch_hull *hull,
-                                         int allow_swap, infl_flat_frames *f) {
-    int32_t t;
-    double total = 0, area = 0;
-    for (t = 0; t < f->num_triangles; t++) {
+/* Fill the local-step part of the frames from uv (area/basis/grad already set); with
+   full = 1 also the frame angles and surface directions. */
+typedef struct infl__design_frames_job {
+    const infl_mesh *target;
+    const double *uv;
+    const infl_stretch_hull *hull;
+    int allow_swap, full;
+    infl_flat_frames *f;
+} infl__design_frames_job;
+
+static void infl__design_frames_range(void *user, int64_t begin, int64_t end, int worker) {
+    const infl__design_frames_job *job = (const infl__design_frames_job *)user;
+    infl_flat_frames *f = job->f;
+    int64_t t;
+    (void)worker;
+    for (t = begin; t < end; t++) {
         infl__design_local l;
-        double *b = f->basis + 6 * t, ang;
+        double *b = f->basis + 6 * t;
         int k;
-        infl__design_triangle_jacobian(uv, target->triangles, t, f->grad_basis + 6 * t, f->jacobian + 4 * t);
-        infl__design_local_step(f->jacobian + 4 * t, hull, allow_swap, &l);
+        infl__design_triangle_jacobian(job->uv, job->target->triangles, (int32_t)t, f->grad_basis + 6 * t,
+                                       f->jacobian + 4 * t);
+        infl__design_local_step(f->jacobian + 4 * t, job->hull, job->allow_swap, &l);
         memcpy(f->u + 4 * t, l.u, sizeof l.u);
         memcpy(f->v + 4 * t, l.v, sizeof l.v);
         f->sigma[2 * t] = l.sigma[0];
         f->sigma[2 * t + 1] = l.sigma[1];
         f->target_sigma[2 * t] = l.target[0];
         f->target_sigma[2 * t + 1] = l.target[1];
-        ang = atan2(l.u[2], l.u[0]);
-        if (ang > INFL__DESIGN_PI / 2) ang -= INFL__DESIGN_PI;
-        if (ang <= -INFL__DESIGN_PI / 2) ang += INFL__DESIGN_PI;
-        f->frame_angle[t] = ang;
-        for (k = 0; k < 3; k++) f->surface_dir[3 * t + k] = l.v[0] * b[k] + l.v[2] * b[3 + k];
         f->fit_error[t] = (l.sigma[0] - l.target[0]) * (l.sigma[0] - l.target[0]) +
                           (l.sigma[1] - l.target[1]) * (l.sigma[1] - l.target[1]);
+        if (job->full) {
+            double ang = atan2(l.u[2], l.u[0]);
+            if (ang > INFL__DESIGN_PI / 2) ang -= INFL__DESIGN_PI;
+            if (ang <= -INFL__DESIGN_PI / 2) ang += INFL__DESIGN_PI;
+            f->frame_angle[t] = ang;
+            for (k = 0; k < 3; k++) f->surface_dir[3 * t + k] = l.v[0] * b[k] + l.v[2] * b[3 + k];
+        }
+    }
+}
+
+static double infl__design_frames_update(infl_ctx *ctx, const infl_mesh *target, const double *uv,
+                                         const infl_stretch_hull *hull, int allow_swap, int full,
+                                         infl_flat_frames *f) {
+    infl__design_frames_job job;
+    int32_t t;
+    double total = 0, area = 0;
+    job.target = target;
+    job.uv = uv;
+    job.hull = hull;
+    job.allow_swap = allow_swap;
+    job.full = full;
+    job.f = f;
+    infl__parallel_for(ctx, f->num_triangles, 2048, infl__design_frames_range, &job);
+    for (t = 0; t < f->num_triangles; t++) {
         total += f->area[t] * f->fit_error[t];
         area += f->area[t];
     }
@@ -208,7 +266,7 @@ infl_status infl_flat_frames_compute(infl_ctx *ctx, const infl_mesh *target, con
     for (t = 0; t < target->num_triangles; t++)
         out->area[t] = infl__design_triangle_frame(target->vertices, target->triangles, t, out->basis + 6 * t,
                                                    out->grad_basis + 6 * t);
-    e = infl__design_frames_update(target, uv, hull, allow_axis_swap, out);
+    e = infl__design_frames_update(ctx, target, uv, hull, allow_axis_swap, 1, out);
     if (fit_energy) *fit_energy = e;
     return INFL_OK;
 }
@@ -307,7 +365,7 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
     if (st != INFL_OK) goto done;
     st = infl__design_factor(ctx, &lap, 0.0, &chol);
     if (st != INFL_OK) goto done;
-    energy = infl__design_frames_update(target, uv, hull, o.allow_axis_swap, &r.frames);
+    energy = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 0, &r.frames);
     r.fit_energy_initial = energy;
     prev_energy = energy;
     for (r.iterations = 0; r.iterations < o.max_iterations;) {
@@ -345,7 +403,7 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
                 uv[2 * v + 1] = rhs[(size_t)nfree + free_index[v]];
             }
         r.iterations++;
-        energy = infl__design_frames_update(target, uv, hull, o.allow_axis_swap, &r.frames);
+        energy = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 0, &r.frames);
         if ((r.iterations & 15) == 0) {
             st = infl__progress(ctx, "flatten", (double)r.iterations / (double)o.max_iterations);
             if (st != INFL_OK) goto done;
@@ -368,9 +426,10 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
             st = infl_flat_repair(ctx, target, hull, &ro, uv, &r.overlap_after);
             if (st != INFL_OK) goto done;
             r.repaired = 1;
-            r.fit_energy = infl__design_frames_update(target, uv, hull, o.allow_axis_swap, &r.frames);
+            r.fit_energy = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 0, &r.frames);
         }
     }
+    r.fit_energy = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 1, &r.frames);
     r.flat_positions = uv;
     uv = NULL;
     r.seconds = infl__seconds() - t0;

@@ -75,6 +75,35 @@ static double similarity_residual(const double *p3, const double *uv, int32_t n)
     return res / sqrt(ar * ar + ai * ai);
 }
 
+
+static void test_svd2_rotations(void) {
+    infl__rng rng;
+    int trial;
+    double worst = 0;
+    infl__rng_seed(&rng, 11);
+    for (trial = 0; trial < 2000; trial++) {
+        double j[4], u[4], s[2], v[4], r[4], us[2], uu[4], vv[4];
+        int k;
+        for (k = 0; k < 4; k++) j[k] = 4 * infl__rng_uniform(&rng) - 2;
+        if (trial % 7 == 0) { j[2] = -j[1]; j[3] = j[0]; }        /* conformal: s0 = s1 */
+        if (trial % 11 == 0) { j[2] = j[1]; j[3] = -j[0]; }       /* anticonformal */
+        infl__design_svd2_rot(j, u, s, v);
+        for (k = 0; k < 4; k++) {
+            int row = k / 2, col = k % 2;
+            r[k] = u[2 * row] * s[0] * v[2 * col] + u[2 * row + 1] * s[1] * v[2 * col + 1];
+            worst = fmax(worst, fabs(r[k] - j[k]));
+        }
+        CHECK_NEAR(u[0] * u[3] - u[1] * u[2], 1, 1e-12);
+        CHECK_NEAR(v[0] * v[3] - v[1] * v[2], 1, 1e-12);
+        CHECK(s[0] >= fabs(s[1]) - 1e-14);
+        CHECK((s[1] < 0) == (j[0] * j[3] - j[1] * j[2] < 0) || fabs(s[1]) < 1e-12);
+        infl__sd_svd2_signed(j, uu, us, vv);
+        CHECK_NEAR(s[0], us[0], 1e-12);
+        CHECK_NEAR(s[1], us[1], 1e-12);
+    }
+    CHECK_MSG(worst < 1e-12, "reconstruction error %g", worst);
+}
+
 static void test_lscm_planar_similarity(void) {
     infl_ctx *ctx = ctx_new();
     infl_mesh m;
@@ -315,6 +344,7 @@ static void test_bad_input(void) {
 
 static const infl_test TESTS[] = {
     TEST(test_hull_projection),
+    TEST(test_svd2_rotations),
     TEST(test_lscm_planar_similarity),
     TEST(test_developable_isometric),
     TEST(test_spherical_cap_and_saddle),
