@@ -219,7 +219,12 @@ static infl_status infl__ply_value(infl__ply_reader *r, int type, const infl__pl
     return INFL_OK;
 }
 
-static int64_t infl__ply_where(const infl__ply_reader *r) { return r->format == INFL__PLY_ASCII ? r->line : (int64_t)(r->p - r->data); }
+/* where the next item starts: its line (ascii, after skipping blank space) or byte offset */
+static int64_t infl__ply_where(infl__ply_reader *r) {
+    if (r->format != INFL__PLY_ASCII) return (int64_t)(r->p - r->data);
+    while (r->p < r->end && (infl__ply_space(*r->p) || *r->p == '\n')) r->line += *r->p++ == '\n';
+    return r->line;
+}
 
 /* roles and attributes of the vertex and face properties */
 static infl_status infl__ply_assign_roles(infl__ply_reader *r, infl__ply_element *e, int is_vertex, int read_attributes) {
