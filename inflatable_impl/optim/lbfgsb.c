@@ -42,14 +42,14 @@ typedef struct infl__lb_mem {
 
 static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, void **block) {
     size_t nn = (size_t)n, mm = (size_t)m;
-    size_t nd = nn * (2 * mm + 6) + 10 * mm * mm + 6 * 2 * mm + 8 * mm;
-    size_t bytes, ni = 2 * nn + mm, nb = 3 * nn;
+    size_t nd = nn * (2 * mm + 6) + 8 + 10 * mm * mm + 6 * 2 * mm + 8 * mm;
+    size_t bytes, ni = 2 * nn + mm, nb = 3 * nn + 64;
     double *dp;
     int32_t *ip;
     int8_t *bp;
     if (nn > ((size_t)-1 / 16) / (2 * mm + 8)) return infl__error(ctx, INFL_ERR_NO_MEMORY, "lbfgsb: n = %d, m = %d too large", n, m);
     bytes = nd * sizeof(double) + ni * sizeof(int32_t) + nb + 16;
-    *block = infl__calloc(ctx, 1, bytes);
+    *block = infl__alloc(ctx, bytes);   /* not zeroed: stale pair slots are never used */
     if (!*block) return infl__no_memory(ctx, "lbfgsb workspace");
     dp = (double *)*block;
     lb->w = dp; dp += nn * 2 * mm;
@@ -58,7 +58,7 @@ static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, voi
     lb->z = dp; dp += nn;
     lb->t = dp; dp += nn;
     lb->gold = dp; dp += nn;
-    lb->rz = dp; dp += nn;
+    lb->rz = dp; dp += nn + 8;   /* + slack of the Cauchy heap (see lbfgsb_cauchy.c) */
     lb->sy = dp; dp += mm * mm;
     lb->ss = dp; dp += mm * mm;
     lb->zyy = dp; dp += mm * mm;

@@ -4,29 +4,39 @@
    increasing order from a binary heap; on each segment the model's first and second
    derivatives f', f'' are updated in O(m^2) with p = W^T d and c = W^T (x(t) - x). */
 
-/* min-heap on brk_t with the variable index alongside */
-static void infl__lb_heap_sift(double *key, int32_t *val, int size, int i) {
+/* Breakpoint min-heap: 4-ary, nodes of 16 bytes placed so that the four children of a
+   node share one 64-byte cache line (one miss per level when popping from a large heap). */
+typedef struct infl__lb_node {
+    double t;
+    int32_t var, pad;
+} infl__lb_node;
+
+static void infl__lb_heap_sift(infl__lb_node *h, int size, int i) {
+    infl__lb_node x = h[i];
     for (;;) {
-        int l = 2 * i + 1, r = l + 1, s = i;
-        if (l < size && key[l] < key[s]) s = l;
-        if (r < size && key[r] < key[s]) s = r;
-        if (s == i) return;
-        { double tk = key[i]; key[i] = key[s]; key[s] = tk; }
-        { int32_t tv = val[i]; val[i] = val[s]; val[s] = tv; }
-        i = s;
+        int c = 4 * i + 1, k, best;
+        double bt;
+        if (c >= size) break;
+        best = c;
+        bt = h[c].t;
+        for (k = c + 1; k < c + 4 && k < size; k++)
+            if (h[k].t < bt) { bt = h[k].t; best = k; }
+        if (!(bt < x.t)) break;
+        h[i] = h[best];
+        i = best;
     }
+    h[i] = x;
 }
-static void infl__lb_heap_build(double *key, int32_t *val, int size) {
+static void infl__lb_heap_build(infl__lb_node *h, int size) {
     int i;
-    for (i = size / 2 - 1; i >= 0; i--) infl__lb_heap_sift(key, val, size, i);
+    for (i = (size - 2) / 4; i >= 0; i--) infl__lb_heap_sift(h, size, i);
 }
 /* Remove the minimum of a heap of size elements. */
-static void infl__lb_heap_pop(double *key, int32_t *val, int size, double *kmin, int32_t *vmin) {
-    *kmin = key[0];
-    *vmin = val[0];
-    key[0] = key[size - 1];
-    val[0] = val[size - 1];
-    infl__lb_heap_sift(key, val, size - 1, 0);
+static void infl__lb_heap_pop(infl__lb_node *h, int size, double *tmin, int32_t *vmin) {
+    *tmin = h[0].t;
+    *vmin = h[0].var;
+    h[0] = h[size - 1];
+    if (size > 1) infl__lb_heap_sift(h, size - 1, 0);
 }
 
 /* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
@@ -47,11 +57,19 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     double *xcp = lb->z, *dc = lb->d, *bt = lb->rz, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
     double *ps = lb->slotv;
     int32_t *bi = lb->brk;
+    /* the heap lives in lb->t and lb->gold (2n doubles, unused until the line search),
+       shifted so that node 1 starts a cache line; the slack reaches into lb->rz (unused) */
+    infl__lb_node *heap = (infl__lb_node *)(void *)lb->t;
     int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter;
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
     memcpy(xcp, x, sizeof(double) * (size_t)n);
     lb->nseg = 0;
     lb->tsum = 0.0;
+    {
+        uintptr_t addr = ((uintptr_t)(void *)lb->t + 15u) & ~(uintptr_t)15u;
+        while ((addr + sizeof(infl__lb_node)) % 64 != 0) addr += sizeof(infl__lb_node);
+        heap = (infl__lb_node *)addr;
+    }
     for (j = 0; j < col2; j++) c[j] = 0.0;
     if (sbgnrm <= 0.0) return 0;
     memset(ps, 0, sizeof(double) * (size_t)m2);
@@ -120,10 +138,12 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             } else {
                 if (iter == 2) {
                     /* the first breakpoint is used: heap the others */
+                    int b;
                     if (ibkmin != nbreak - 1) { bt[ibkmin] = bt[nbreak - 1]; bi[ibkmin] = bi[nbreak - 1]; }
-                    infl__lb_heap_build(bt, bi, nleft);
+                    for (b = 0; b < nleft; b++) { heap[b].t = bt[b]; heap[b].var = bi[b]; heap[b].pad = 0; }
+                    infl__lb_heap_build(heap, nleft);
                 }
-                infl__lb_heap_pop(bt, bi, nleft, &tj, &ibp);
+                infl__lb_heap_pop(heap, nleft, &tj, &ibp);
             }
             dt = tj - tj0;
             if (dtm < dt) break;  /* the minimizer lies inside this segment */

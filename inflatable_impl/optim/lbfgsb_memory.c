@@ -79,13 +79,13 @@ static void infl__lb_update_slots(infl__lb *lb) {
     for (k = 0; k < lb->col; k++) lb->slot[k] = (lb->head + k) % lb->m;
 }
 
-/* Forget all pairs (B = I). The W rows are zeroed so unused slots contribute nothing. */
+/* Forget all pairs (B = I). While col < m the pairs are in slots 0..col-1 (head = 0);
+   other slots hold stale values that no result depends on. */
 static void infl__lb_reset_memory(infl__lb *lb) {
     lb->col = 0;
     lb->head = 0;
     lb->theta = 1.0;
     lb->kvalid = 0;
-    memset(lb->w, 0, sizeof(double) * (size_t)lb->n * (size_t)(2 * lb->m));
 }
 
 /* T = theta S^T S + L D^{-1} L^T = J J^T (BLNZ eq. 3.4's middle matrix factorization). */

@@ -85,7 +85,11 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         int i = lb->ind[ii], nb = lb->nbd[i];
         const double *wi = lb->w + (size_t)i * (size_t)m2;
         double dk = -g[i] - th * (z[i] - x[i]), zk;
-        for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
+        if (col == m) {
+            for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
+        } else {   /* slots 0..col-1 only (head = 0); the others may hold stale values */
+            for (j = 0; j < col; j++) dk += wi[j] * bsl[j] + wi[m + j] * bsl[m + j];
+        }
         dk /= th;
         if (!isfinite(dk)) return -3;
         rz[ii] = dk;
