@@ -61,6 +61,7 @@ typedef struct infl__homog_cell {
     double *trip_val;        /* num_trip */
     infl_cholesky *chol;     /* analysis of the u block (lazily), reused by every solve */
     double *hum_buf;         /* 3nu x 5 */
+    double sym_penalty;      /* > 0: add mu |antisymmetric part|^2 / 2 to the u block (solver only) */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -91,7 +92,11 @@ typedef struct infl__homog_solve_opts {
     uint8_t fixed_macro[INFL__HOMOG_NM];
     double grad_tol;
     int max_iterations;
+    int top_bottom_symmetric; /* project every iterate onto the states symmetric under the
+                                 exchange of the sheets (z -> -z); planar stage only */
 } infl__homog_solve_opts;
+/* The projection (keeps the pinned node where it is). */
+void infl__homog_symmetrize(const infl__homog_cell *cell, double *x);
 typedef struct infl__homog_solve_info {
     int iterations;
     int converged;

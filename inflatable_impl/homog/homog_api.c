@@ -70,9 +70,10 @@ static void infl__happi_center_height(const infl__homog_cell *c, double *x) {
 }
 
 #define INFL__HAPI_NPROFILE 1000
-/* k_b below -1e-4 k_b,max is buckling (§6.3); above, round-off or a (near-)mechanism such as the
-   hinge-connected rings of straight tubes (k_b ~ -1e-5 k_b,max from discretization) */
-#define INFL__HAPI_BUCKLE_REL 1e-4
+#define INFL__HAPI_PI_CONTINUE 0.03
+/* k_b below -1e-3 k_b,max is buckling (§6.3); above, round-off or a (near-)mechanism such as the
+   hinge lines of straight tubes and pillows (k_b ~ -1e-5 .. -5e-4 k_b,max from discretization) */
+#define INFL__HAPI_BUCKLE_REL 1e-3
 
 infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, const infl_homog_opts *opts_in,
                                  infl_homog_result *result) {
@@ -118,7 +119,21 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
         /* stage 1: planar equilibrium (kappa, alpha held) */
         so.fixed_macro[INFL__HOMOG_KAPPA] = 1;
         so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
+        so.top_bottom_symmetric = 1;
         x[nu3 + INFL__HOMOG_KAPPA] = 0.0;
+        if (attempt == 0 && pi < INFL__HAPI_PI_CONTINUE) {
+            /* small pressures: continuation from Pi = 0.05 (the flat start is far from the
+               nearly inextensible equilibrium and the slack Hessian is nearly singular) */
+            double pc = 0.05;
+            while (pc > pi) {
+                cell.pressure = 6.0 * pc;
+                st = infl__homog_solve(ctx, &cell, x, &so, &si);
+                r.newton_iterations += si.iterations;
+                if (st) goto done;
+                pc /= 3.0;
+            }
+            cell.pressure = 6.0 * pi;
+        }
         st = infl__homog_solve(ctx, &cell, x, &so, &si);
         r.newton_iterations += si.iterations;
         if (st) goto done;
@@ -148,6 +163,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
             x[nu3 + INFL__HOMOG_KAPPA] = 0.5;
             so.fixed_macro[INFL__HOMOG_KAPPA] = 0;
             so.fixed_macro[INFL__HOMOG_ALPHA] = 0;
+            so.top_bottom_symmetric = 0;
             st = infl__homog_solve(ctx, &cell, x, &so, &si);
             r.newton_iterations += si.iterations;
             if (st) goto done;

@@ -82,11 +82,18 @@ static int infl__hcell_element(const infl__homog_cell *c, int64_t e, int32_t sv[
     e -= nt;
     if (e < c->num_caps) { sv[0] = c->caps[3 * e]; sv[1] = c->caps[3 * e + 1]; sv[2] = c->caps[3 * e + 2]; return 3; }
     e -= c->num_caps;
+    if (e < 2 * (int64_t)c->nv) {
+        sv[0] = (int32_t)e;
+        return 1;
+    }
+    /* top/bottom pair of a mesh vertex (the symmetry penalty of the solver) */
+    e -= 2 * (int64_t)c->nv;
     sv[0] = (int32_t)e;
-    return 1;
+    sv[1] = c->nv + (int32_t)e;
+    return 2;
 }
 static int64_t infl__hcell_num_elements(const infl__homog_cell *c) {
-    return 2 * (int64_t)c->nt + c->num_caps + 2 * (int64_t)c->nv;
+    return 2 * (int64_t)c->nt + c->num_caps + 3 * (int64_t)c->nv;
 }
 
 void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *c) {
@@ -239,27 +246,40 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
                         infl__free(ctx, caps);
                         goto done;
                     }
-                    /* quad v1t -> v0t -> v0b -> v1b, outward normal */
-                    caps[3 * c->num_caps] = v1; caps[3 * c->num_caps + 1] = v0; caps[3 * c->num_caps + 2] = nv + v0;
-                    c->num_caps++;
-                    caps[3 * c->num_caps] = v1; caps[3 * c->num_caps + 1] = nv + v0; caps[3 * c->num_caps + 2] = nv + v1;
-                    c->num_caps++;
+                    /* quad v1t -> v0t -> v0b -> v1b (outward normal), split along the diagonal from the
+                       top copy of the vertex with the smaller node: the same rule on the opposite side
+                       picks the image diagonal, so the caps of opposite sides are images of each other
+                       (required by the proof of §5.2; with arbitrary diagonals non-planar quads change
+                       the volume) */
+                    int32_t *cp = caps + 3 * c->num_caps;
+                    if (c->node_of[v1] < c->node_of[v0]) {
+                        cp[0] = v1; cp[1] = v0; cp[2] = nv + v0;
+                        cp[3] = v1; cp[4] = nv + v0; cp[5] = nv + v1;
+                    } else {
+                        cp[0] = v0; cp[1] = nv + v0; cp[2] = nv + v1;
+                        cp[3] = nv + v1; cp[4] = v1; cp[5] = v0;
+                    }
+                    c->num_caps += 2;
                 }
             }
             k = j;
         }
         c->caps = caps;
     }
-    /* pin: the non-fused vertex nearest the vertex centroid (top sheet) */
+    /* pin (rigid translation): the fused vertex nearest the vertex centroid; a fused vertex
+       lies on the mid-plane of every state symmetric under the exchange of the sheets, so the
+       pin does not conflict with that symmetry (the reference pins a non-fused top vertex;
+       the choice is a gauge) */
     {
         double mx = 0, my = 0;
-        for (i = 0; i < nv; i++) { mx += c->rest[2 * i]; my += c->rest[2 * i + 1]; }
+        int any_fused = 0, any_air = 0;
+        for (i = 0; i < nv; i++) { mx += c->rest[2 * i]; my += c->rest[2 * i + 1]; any_fused |= c->fused[i]; any_air |= !c->fused[i]; }
         mx /= nv; my /= nv;
         best = INFINITY;
         c->pin_node = -1;
-        for (i = 0; i < nv; i++) {
+        for (i = 0; i < nv && any_air; i++) {
             double dx = c->rest[2 * i] - mx, dy = c->rest[2 * i + 1] - my;
-            if (!c->fused[i] && dx * dx + dy * dy < best) { best = dx * dx + dy * dy; c->pin_node = c->node_of[i]; }
+            if ((c->fused[i] || !any_fused) && dx * dx + dy * dy < best) { best = dx * dx + dy * dy; c->pin_node = c->node_of[i]; }
         }
         if (c->pin_node < 0) {
             st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cell mesh: every vertex is fused (no air channel)");
@@ -571,6 +591,24 @@ double infl__homog_cell_energy(infl__homog_cell *c, const double *x, double *gra
                 for (b = 0; b < INFL__HOMOG_NM; b++) hess->hmm[5 * a + b] += t8[8 * (3 + a) + 3 + b];
         }
         for (e = 0; e < c->num_trip; e++) c->trip_val[e] *= inv_a0;
+        if (c->sym_penalty > 0) {
+            /* mu/2 [(dx_t - dx_b)^2 + (dy_t - dy_b)^2 + (dz_t + dz_b)^2]; fused: mu/2 (2 dz)^2 */
+            for (i = 0; i < c->nv; i++) {
+                int64_t tk = c->elem_trip[ne + 2 * (int64_t)c->nv + i];
+                int32_t sv2[2] = {i, c->nv + i};
+                int p, q, ci, cj;
+                for (p = 0; p < 2; p++)
+                    for (ci = 0; ci < 3; ci++)
+                        for (q = 0; q < 2; q++)
+                            for (cj = 0; cj < 3; cj++) {
+                                int32_t ga = 3 * c->node_of[sv2[p]] + ci, gb = 3 * c->node_of[sv2[q]] + cj;
+                                double v = 0.0;
+                                if (ga < gb) continue;
+                                if (ci == cj) v = (p == q) ? 1.0 : (ci == 2 ? 1.0 : -1.0);
+                                c->trip_val[tk++] = c->sym_penalty * v;
+                            }
+            }
+        }
         for (e = 0; e < (int64_t)nu3 * INFL__HOMOG_NM; e++) hess->hum[e] *= inv_a0;
         for (e = 0; e < 25; e++) hess->hmm[e] *= inv_a0;
         (void)nel;

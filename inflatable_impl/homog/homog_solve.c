@@ -36,6 +36,34 @@ void infl__homog_apply_pin(infl__homog_cell *c, infl__homog_hess *hess) {
         }
 }
 
+void infl__homog_symmetrize(const infl__homog_cell *c, double *x) {
+    double zc = 0.0, pin_old[3], d[3];
+    int32_t i, k, count = 0;
+    const int32_t *nt = c->node_of, *nb = c->node_of + c->nv;
+    for (k = 0; k < 3; k++) pin_old[k] = x[3 * c->pin_node + k];
+    /* mid-plane height: mean of (z_top + z_bot) / 2 */
+    for (i = 0; i < c->nv; i++) {
+        zc += 0.5 * (x[3 * nt[i] + 2] + x[3 * nb[i] + 2]);
+        count++;
+    }
+    zc /= count;
+    for (i = 0; i < c->nv; i++) {
+        double *a = x + 3 * nt[i], *b = x + 3 * nb[i];
+        if (nt[i] == nb[i]) {
+            a[2] = zc;
+        } else {
+            double mx = 0.5 * (a[0] + b[0]), my = 0.5 * (a[1] + b[1]), hz = 0.5 * (a[2] - b[2]);
+            a[0] = b[0] = mx;
+            a[1] = b[1] = my;
+            a[2] = zc + hz;
+            b[2] = zc - hz;
+        }
+    }
+    for (k = 0; k < 3; k++) d[k] = pin_old[k] - x[3 * c->pin_node + k];
+    for (i = 0; i < c->nu; i++)
+        for (k = 0; k < 3; k++) x[3 * i + k] += d[k];
+}
+
 infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *c, double shift) {
     infl_status st;
     if (!c->chol) {
@@ -92,10 +120,17 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     xt = INFL__NEW(ctx, double, n);
     d2 = INFL__NEW(ctx, double, n);
     if (!g || !rhs || !d || !xt || !d2) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
+    if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
     for (it = 0; it < opts->max_iterations; it++) {
         double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
         int ok = 0, tries;
+        /* in the symmetric stage the antisymmetric directions get a penalty: the Newton step
+           from a symmetric iterate is then the step of the symmetric subspace (the energy is
+           invariant under the exchange of the sheets), which is positive definite even where
+           antisymmetric (hinge) modes are unstable */
+        c->sym_penalty = opts->top_bottom_symmetric ? 1.0 : 0.0;
         e = infl__homog_cell_energy(c, x, g, &hs);
+        c->sym_penalty = 0.0;
         if (!isfinite(e)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "homogenization: energy not finite"); goto done; }
         for (k = 0; k < 3; k++) g[3 * c->pin_node + k] = 0.0;
         for (i = 0; i < INFL__HOMOG_NM; i++)
@@ -209,6 +244,7 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
         if (getenv("INFL_HOMOG_DEBUG"))
             fprintf(stderr, "homog newton %d: E %.15g |g| %.3e step %.3e tau %.2e dmax %.3e ls %d\n", it, e, gnorm, step, tau, dmax, (int)k);
         memcpy(x, xt, sizeof(double) * (size_t)n);
+        if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
         info->iterations++;
         tau = tau > 1e-10 ? tau / INFL__HSOLVE_GROW : 0.0;
     }
