@@ -25,7 +25,7 @@ static void infl_cmd_gcode_help(FILE *out) {
             "  --weld-width MM       width of a weld (2.3)\n"
             "  --min-length MM       prune shorter curves (3 x weld width)\n"
             "  --merge MM            merge parallel pieces closer than this (weld width; 0: off)\n"
-            "  --teardrop MM         teardrop width (2 x weld width)\n"
+            "  --teardrop MM         teardrop centre-line width (weld width: a filled drop)\n"
             "  --no-teardrops        no teardrops at open curve ends\n"
             "  --inlet MM[@F]        leave an inlet gap of MM in the outline seam, centred at the\n"
             "                        fraction F of the outline's length (0)\n"

@@ -91,7 +91,7 @@ infl_status infl_toolpath_plan(infl_ctx *ctx, const infl_curve_set *curves, cons
     if ((st = infl__fab_check_opts(ctx, &o)) != INFL_OK) return st;
     min_len = o.min_curve_length_mm < 0.0 ? 3.0 * o.weld_width_mm : o.min_curve_length_mm;
     merge_d = o.merge_distance_mm < 0.0 ? o.weld_width_mm : o.merge_distance_mm;
-    drop = o.teardrop_size_mm < 0.0 ? 2.0 * o.weld_width_mm : o.teardrop_size_mm;
+    drop = o.teardrop_size_mm < 0.0 ? o.weld_width_mm : o.teardrop_size_mm;
     memset(&pruned, 0, sizeof pruned);
     memset(&merged, 0, sizeof merged);
     memset(&tour, 0, sizeof tour);

@@ -375,6 +375,16 @@ infl_status infl__fab_teardrops(infl_ctx *ctx, infl__fab_paths *ps, double size,
             if (!end_free[side]) continue;
             t[0] = (e[0] - q[0]) / l;
             t[1] = (e[1] - q[1]) / l;
+            {
+                /* the drop's circle (centre e + 2r t) must keep clear of other welds, or it
+                   would join them (and close a channel): then no teardrop */
+                double centre[2];
+                centre[0] = e[0] + size * t[0];
+                centre[1] = e[1] + size * t[1];
+                fq.p = centre;
+                fq.r = 0.5 * size + weld_width;
+                if (infl__fab_grid_near(&grid, centre, fq.r, infl__fab_free_visit, &fq)) continue;
+            }
             nl[side] = infl__fab_teardrop_points(e, t, 0.5 * size, loops[side]);
         }
         if (!nl[0] && !nl[1]) continue;

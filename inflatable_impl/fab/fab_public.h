@@ -30,7 +30,8 @@ typedef struct infl_toolpath_opts {
     double min_curve_length_mm;  /* shorter curves are pruned; < 0: 3 x weld width (default) */
     double merge_distance_mm;    /* parallel pieces closer than this merge; < 0: weld width (default); 0: off */
     int teardrops;               /* 1 (default): teardrop loops at free open ends of fusing curves */
-    double teardrop_size_mm;     /* width of the teardrop centre line; < 0: 2 x weld width (default) */
+    double teardrop_size_mm;     /* width of the teardrop's centre line; < 0: the weld width (default: a filled
+                                    drop twice the weld width wide) */
     double inlet_gap_mm;         /* gap left open in the outline seam for the air inlet; 0 (default): none */
     double inlet_position;       /* where the gap is centred, fraction of the outline's length from its first point */
     int rotate;                  /* 0: keep the sheet's orientation; 1 (default): search angles when it does not fit */

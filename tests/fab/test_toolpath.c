@@ -187,11 +187,15 @@ static void test_teardrops(void) {
     add_segment(&b, 100, 100, 200, 100); /* both ends free */
     add_segment(&b, 100, 200, 200, 200);
     add_segment(&b, 150, 202, 150, 260); /* its lower end touches the line y=200: no teardrop there */
+    add_segment(&b, 230, 100, 300, 100); /* its right end is 4 mm from the next line: the drop would touch it */
+    add_segment(&b, 304, 80, 304, 120);
     infl_toolpath_defaults(&o);
     o.optimize_order = 0;
     CHECK_OK(infl_toolpath_plan(ctx, &b.set, &o, &tp));
-    CHECK(tp.num_teardrops == 5);
-    REQUIRE(tp.num_paths == 3);
+    CHECK(tp.num_teardrops == 5 + 1 + 2);
+    REQUIRE(tp.num_paths == 5);
+    CHECK_NEAR(tp.paths[3].points[2 * tp.paths[3].num_points - 2] - tp.offset_mm[0], 300.0, 1e-9);
+    CHECK_NEAR(tp.paths[3].points[2 * tp.paths[3].num_points - 4] - tp.offset_mm[0], 230.0, 1e-9); /* no loop */
     p = &tp.paths[0];
     /* the weld still starts and ends at the segment's ends, loops added around them */
     CHECK_NEAR(p->points[0] - tp.offset_mm[0], 100.0, 1e-9);
@@ -202,12 +206,12 @@ static void test_teardrops(void) {
         if (x < minx) minx = x;
         if (x > maxx) maxx = x;
     }
-    /* teardrop of width 2 x 2.3 = 4.6 mm: circle radius 2.3 centred 4.6 mm beyond the end */
-    CHECK_NEAR(maxd, 2.3, 1e-9);
-    CHECK_NEAR(minx, 100.0 - 6.9, 1e-9);
-    CHECK_NEAR(maxx, 200.0 + 6.9, 1e-9);
+    /* teardrop of centre-line width 2.3 mm: circle radius 1.15 centred 2.3 mm beyond the end */
+    CHECK_NEAR(maxd, 1.15, 1e-9);
+    CHECK_NEAR(minx, 100.0 - 3.45, 1e-9);
+    CHECK_NEAR(maxx, 200.0 + 3.45, 1e-9);
     /* weld length = 100 + 2 x (two tangents 2 sqrt(3) r + arc of 240 deg) */
-    CHECK_NEAR(path_len(p), 100.0 + 2 * (2 * sqrt(3.0) * 2.3 + 2.3 * 4.18879020478639), 0.12); /* arc as 16 chords */
+    CHECK_NEAR(path_len(p), 100.0 + 2 * (2 * sqrt(3.0) * 1.15 + 1.15 * 4.18879020478639), 0.06); /* arc as 16 chords */
     infl_toolpath_free(ctx, &tp);
     free_set(&b);
     infl_ctx_destroy(ctx);
