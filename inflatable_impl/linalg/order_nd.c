@@ -17,11 +17,13 @@
 #define INFL__ND_LEAF 120
 #endif
 #define INFL__ND_COARSEST 100
-#define INFL__ND_TRIES 4
+#ifndef INFL__ND_TRIES
+#define INFL__ND_TRIES 10
+#endif
 #define INFL__ND_FM_PASSES 6
 #define INFL__ND_FM_STALL 80
 #ifndef INFL__ND_IMBALANCE
-#define INFL__ND_IMBALANCE 0.08
+#define INFL__ND_IMBALANCE 0.2
 #endif
 
 typedef struct infl__ndg {
