@@ -25,75 +25,85 @@ static uint32_t infl__cdt_hilbert(uint32_t x, uint32_t y) {
 
 /* LSD radix sort of (key, index) pairs by key */
 static int infl__cdt_radix(infl_ctx *ctx, uint64_t *a, size_t n) {
-    uint64_t *b = INFL__NEW(ctx, uint64_t, n ? n : 1);
+    uint64_t *b = (uint64_t *)infl__alloc(ctx, (n ? n : 1) * sizeof(uint64_t)), *src = a, *dst = b;
     int pass;
     if (!b) return 0;
     for (pass = 0; pass < 4; pass++) {
         size_t cnt[257] = {0}, i;
         int sh = 32 + 8 * pass;
-        for (i = 0; i < n; i++) cnt[((a[i] >> sh) & 255) + 1]++;
+        uint64_t *t;
+        for (i = 0; i < n; i++) cnt[((src[i] >> sh) & 255) + 1]++;
         for (i = 1; i < 257; i++) cnt[i] += cnt[i - 1];
-        for (i = 0; i < n; i++) b[cnt[(a[i] >> sh) & 255]++] = a[i];
-        memcpy(a, b, n * sizeof *a);
+        for (i = 0; i < n; i++) dst[cnt[(src[i] >> sh) & 255]++] = src[i];
+        t = src; src = dst; dst = t;
     }
+    /* after an even number of passes the result is back in a */
     infl__free(ctx, b);
     return 1;
 }
 
 /* ---- near-duplicate merge: map[i] = representative input index */
+static size_t infl__cdt_hslot(int64_t cx, int64_t cy, size_t mask) {
+    uint64_t k = (uint64_t)cx * 0x9E3779B97F4A7C15ull ^ ((uint64_t)cy + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
+    return (size_t)(k ^ (k >> 29)) & mask;
+}
+
+/* cells of size 2 tol: the tol-disk around a point meets at most 2x2 cells */
 static infl_status infl__cdt_merge(infl_ctx *ctx, int32_t n, const double *pts, double tol, const double *bb,
                                    int32_t *map, int32_t *merged) {
-    size_t hcap = 16, i;
-    int64_t *keys;
+    size_t hcap = 16, i, mask;
+    int64_t *kx, *ky;
     int32_t *head, *next;
-    double cell = tol > 0 ? tol : 1e-300;
-    while (hcap < 2 * (size_t)n) hcap <<= 1;
-    keys = INFL__NEW(ctx, int64_t, hcap);
-    head = INFL__NEW(ctx, int32_t, hcap);
-    next = INFL__NEW(ctx, int32_t, n ? n : 1);
-    if (!keys || !head || !next) {
-        infl__free(ctx, keys); infl__free(ctx, head); infl__free(ctx, next);
+    double cell = 2.0 * (tol > 0 ? tol : 1e-300);
+    while (hcap < 4 * (size_t)n) hcap <<= 1;
+    mask = hcap - 1;
+    kx = (int64_t *)infl__alloc(ctx, hcap * sizeof(int64_t));
+    ky = (int64_t *)infl__alloc(ctx, hcap * sizeof(int64_t));
+    head = (int32_t *)infl__alloc(ctx, hcap * sizeof(int32_t));
+    next = (int32_t *)infl__alloc(ctx, (n ? (size_t)n : 1) * sizeof(int32_t));
+    if (!kx || !ky || !head || !next) {
+        infl__free(ctx, kx); infl__free(ctx, ky); infl__free(ctx, head); infl__free(ctx, next);
         return infl__no_memory(ctx, "CDT merge table");
     }
     for (i = 0; i < hcap; i++) head[i] = -1;
     *merged = 0;
     for (i = 0; i < (size_t)n; i++) {
-        double x = pts[2 * i], y = pts[2 * i + 1];
-        int64_t cx = (int64_t)floor((x - bb[0]) / cell), cy = (int64_t)floor((y - bb[1]) / cell);
-        int64_t dx, dy;
+        double x = pts[2 * i], y = pts[2 * i + 1], fx = (x - bb[0]) / cell, fy = (y - bb[1]) / cell;
+        int64_t cx = (int64_t)floor(fx), cy = (int64_t)floor(fy);
+        int64_t ox = fx - (double)cx < 0.5 ? -1 : 1, oy = fy - (double)cy < 0.5 ? -1 : 1;
+        int q;
         int32_t found = -1;
         map[i] = (int32_t)i;
-        for (dx = -1; dx <= 1 && found < 0; dx++)
-            for (dy = -1; dy <= 1 && found < 0; dy++) {
-                int64_t key = ((cx + dx) * 73856093) ^ ((cy + dy) * 19349663);
-                size_t h = (size_t)((uint64_t)key * 0x9E3779B97F4A7C15ull >> 20) & (hcap - 1);
-                while (head[h] >= 0) {
-                    if (keys[h] == key) {
-                        int32_t j;
-                        for (j = head[h]; j >= 0; j = next[j]) {
-                            double ex = pts[2 * j] - x, ey = pts[2 * j + 1] - y;
-                            if (ex * ex + ey * ey <= tol * tol) { found = j; break; }
-                        }
-                        if (found >= 0) break;
+        for (q = 0; q < 4 && found < 0; q++) {
+            int64_t ax = cx + ((q & 1) ? ox : 0), ay = cy + ((q & 2) ? oy : 0);
+            size_t h = infl__cdt_hslot(ax, ay, mask);
+            while (head[h] >= 0) {
+                if (kx[h] == ax && ky[h] == ay) {
+                    int32_t j;
+                    for (j = head[h]; j >= 0; j = next[j]) {
+                        double ex = pts[2 * j] - x, ey = pts[2 * j + 1] - y;
+                        if (ex * ex + ey * ey <= tol * tol) { found = j; break; }
                     }
-                    h = (h + 1) & (hcap - 1);
+                    break;
                 }
+                h = (h + 1) & mask;
             }
+        }
         if (found >= 0) {
             map[i] = found;
             (*merged)++;
             continue;
         }
         {
-            int64_t key = (cx * 73856093) ^ (cy * 19349663);
-            size_t h = (size_t)((uint64_t)key * 0x9E3779B97F4A7C15ull >> 20) & (hcap - 1);
-            while (head[h] >= 0 && keys[h] != key) h = (h + 1) & (hcap - 1);
-            keys[h] = key;
+            size_t h = infl__cdt_hslot(cx, cy, mask);
+            while (head[h] >= 0 && !(kx[h] == cx && ky[h] == cy)) h = (h + 1) & mask;
+            kx[h] = cx;
+            ky[h] = cy;
             next[i] = head[h];
             head[h] = (int32_t)i;
         }
     }
-    infl__free(ctx, keys); infl__free(ctx, head); infl__free(ctx, next);
+    infl__free(ctx, kx); infl__free(ctx, ky); infl__free(ctx, head); infl__free(ctx, next);
     return INFL_OK;
 }
 
@@ -448,7 +458,7 @@ infl_status infl__cdt_build(infl_ctx *ctx, const infl__pslg *in, infl__cdt *c) {
     map = INFL__NEW(ctx, int32_t, n ? n : 1);
     vid = INFL__NEW(ctx, int32_t, n ? n : 1);
     order = INFL__NEW(ctx, uint64_t, n ? n : 1);
-    if (!map || !vid || !order || !infl__cdt_reserve_v(c, (size_t)n + 3)) { status = infl__no_memory(ctx, "CDT"); goto done; }
+    if (!map || !vid || !order || !infl__cdt_reserve_v(c, (size_t)n + 3) || infl__cdt_reserve_t(c, 2 * (size_t)n + 8) != 1) { status = infl__no_memory(ctx, "CDT"); goto done; }
     status = infl__cdt_merge(ctx, n, in->points, c->tol, bb, map, &c->report.merged_points);
     if (status) goto done;
     /* super-triangle */
@@ -480,6 +490,9 @@ infl_status infl__cdt_build(infl_ctx *ctx, const infl__pslg *in, infl__cdt *c) {
         for (i = 0; i < m; i++) {
             int32_t p = (int32_t)(order[i] & 0xffffffffu), v;
             int existing;
+#if defined(__GNUC__)
+            if (i + 16 < m) __builtin_prefetch(in->points + 2 * (order[i + 16] & 0xffffffffu));
+#endif
             v = infl__cdt_insert_point(c, in->points[2 * p], in->points[2 * p + 1], INFL__CDT_V_INPUT, &st, &existing);
             if (v == -1) { status = infl__no_memory(ctx, "CDT points"); goto done; }
             if (v < 0) { status = infl__error(ctx, INFL_ERR_INTERNAL, "CDT: point %d could not be located", (int)p); goto done; }

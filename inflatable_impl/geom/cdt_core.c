@@ -46,11 +46,9 @@ static int32_t infl__cdt_add_vertex(infl__cdt *c, double x, double y, int type) 
     return v;
 }
 
-static int32_t infl__cdt_new_tri(infl__cdt *c) {
-    int32_t t;
-    if (c->nt >= (INT32_MAX - 8) / 3) return -1;
-    if ((size_t)c->nt + 1 > c->cap_t) {
-        size_t cap = c->cap_t, need = (size_t)c->nt + 1;
+static int infl__cdt_reserve_t(infl__cdt *c, size_t need) {
+    if (need > c->cap_t) {
+        size_t cap = c->cap_t;
         if (!infl__grow(c->ctx, (void **)&c->tv, 3 * sizeof(int32_t), &cap, need)) return -1;
         cap = c->cap_t;
         if (!infl__grow(c->ctx, (void **)&c->tn, 3 * sizeof(int32_t), &cap, need)) return -1;
@@ -62,6 +60,13 @@ static int32_t infl__cdt_new_tri(infl__cdt *c) {
         if (!infl__grow(c->ctx, (void **)&c->tstamp, sizeof(int32_t), &cap, need)) return -1;
         c->cap_t = cap;
     }
+    return 1;
+}
+
+static int32_t infl__cdt_new_tri(infl__cdt *c) {
+    int32_t t;
+    if (c->nt >= (INT32_MAX - 8) / 3) return -1;
+    if ((size_t)c->nt + 1 > c->cap_t && infl__cdt_reserve_t(c, (size_t)c->nt + 1) != 1) return -1;
     t = c->nt++;
     c->tdead[t] = 0;
     c->tstamp[t] = 0;
