@@ -30,6 +30,8 @@ static void infl_cmd_gcode_help(FILE *out) {
             "  --inlet MM[@F]        leave an inlet gap of MM in the outline seam, centred at the\n"
             "                        fraction F of the outline's length (0)\n"
             "  --no-rotate           keep the sheet's orientation (fail if it does not fit)\n"
+            "  --mirror              mirror y first: a sheet drawn in an SVG editor (y down) is\n"
+            "                        welded as it looks on screen (default: coordinates as written)\n"
             "  --keep-order          weld in the file's order and directions\n"
             "  --air                 air assist on (M8) during the program\n"
             "  --rapid MM_MIN        rapid speed for the time estimate (6000)\n"
@@ -165,6 +167,7 @@ int infl_cmd_gcode(int argc, char **argv) {
 #undef INFL_CMD_GCODE_NUM
         else if (!strcmp(a, "--no-teardrops")) o.teardrops = 0;
         else if (!strcmp(a, "--no-rotate")) o.rotate = 0;
+        else if (!strcmp(a, "--mirror")) o.mirror_y = 1;
         else if (!strcmp(a, "--keep-order")) o.optimize_order = 0;
         else if (!strcmp(a, "--air")) o.air_assist = 1;
         else if (!strcmp(a, "--json")) json = 1;

@@ -261,43 +261,143 @@ int32_t infl__design_line_field_branch(const infl__design_connection *c, const i
     return (int32_t)lround(sum / (2 * INFL__DESIGN_PI));
 }
 
+/* Jacobi eigen-decomposition of a small symmetric k x k matrix h (destroyed): eigenvalues
+   ascending in lam, eigenvectors the columns of w (row-major k x k). */
+static void infl__design_small_eigen(int k, double *h, double *lam, double *w) {
+    int i, j, p, q, sweep;
+    for (i = 0; i < k * k; i++) w[i] = (i % (k + 1) == 0) ? 1 : 0;
+    for (sweep = 0; sweep < 60; sweep++) {
+        double off = 0, diag = 0;
+        for (i = 0; i < k; i++)
+            for (j = 0; j < k; j++) {
+                if (i == j) diag += h[i * k + j] * h[i * k + j];
+                else off += h[i * k + j] * h[i * k + j];
+            }
+        if (off <= 1e-32 * diag || off == 0) break;
+        for (p = 0; p < k; p++)
+            for (q = p + 1; q < k; q++) {
+                double apq = h[p * k + q], theta, t, c, sn;
+                if (apq == 0) continue;
+                theta = (h[q * k + q] - h[p * k + p]) / (2 * apq);
+                t = (theta >= 0 ? 1 : -1) / (fabs(theta) + sqrt(theta * theta + 1));
+                c = 1 / sqrt(t * t + 1);
+                sn = t * c;
+                for (i = 0; i < k; i++) { /* columns p, q */
+                    double hip = h[i * k + p], hiq = h[i * k + q];
+                    h[i * k + p] = c * hip - sn * hiq;
+                    h[i * k + q] = sn * hip + c * hiq;
+                }
+                for (i = 0; i < k; i++) { /* rows p, q */
+                    double hpi = h[p * k + i], hqi = h[q * k + i];
+                    h[p * k + i] = c * hpi - sn * hqi;
+                    h[q * k + i] = sn * hpi + c * hqi;
+                }
+                for (i = 0; i < k; i++) {
+                    double wip = w[i * k + p], wiq = w[i * k + q];
+                    w[i * k + p] = c * wip - sn * wiq;
+                    w[i * k + q] = sn * wip + c * wiq;
+                }
+            }
+    }
+    for (i = 0; i < k; i++) lam[i] = h[i * k + i];
+    for (i = 0; i < k; i++) { /* selection sort ascending, columns with them */
+        int m = i;
+        for (j = i + 1; j < k; j++)
+            if (lam[j] < lam[m]) m = j;
+        if (m != i) {
+            double tmp = lam[i];
+            lam[i] = lam[m];
+            lam[m] = tmp;
+            for (j = 0; j < k; j++) { tmp = w[j * k + i]; w[j * k + i] = w[j * k + m]; w[j * k + m] = tmp; }
+        }
+    }
+}
+
+#define INFL__DESIGN_BLOCK 4
+
+/* Subspace (block inverse) iteration with Rayleigh-Ritz: the first Ritz vector converges
+   at the rate mu_1 / mu_(block+1), so pairs of (near-)equal eigenvalues (the complex
+   structure of a connection Laplacian) do not slow it down. */
 infl_status infl__design_smallest_eigen(infl_ctx *ctx, const infl_sparse *a, const double *b, int max_iter,
                                         double tol, uint64_t seed, double *x, infl__design_eigen_result *res) {
     int32_t n = a->num_rows, i;
     int64_t p;
-    double *ax = NULL, *bx = NULL, scale = 0, mu = 0, rnorm = INFINITY;
+    int k = n >= 4 * INFL__DESIGN_BLOCK ? INFL__DESIGN_BLOCK : 1, c, d;
+    double *y = NULL, *ay = NULL, *bx = NULL, scale = 0, mu = 0, rnorm = INFINITY;
+    double h[INFL__DESIGN_BLOCK * INFL__DESIGN_BLOCK], w[INFL__DESIGN_BLOCK * INFL__DESIGN_BLOCK], lam[INFL__DESIGN_BLOCK];
     infl_cholesky *chol = NULL;
     infl__rng rng;
     infl_status st;
     memset(res, 0, sizeof *res);
-    ax = INFL__NEW(ctx, double, n);
-    bx = INFL__NEW(ctx, double, n);
-    if (!ax || !bx) { st = infl__no_memory(ctx, "inverse iteration"); goto done; }
+    y = INFL__NEW(ctx, double, (size_t)n * k);
+    ay = INFL__NEW(ctx, double, (size_t)n * k);
+    bx = INFL__NEW(ctx, double, (size_t)n * k);
+    if (!y || !ay || !bx) { st = infl__no_memory(ctx, "inverse iteration"); goto done; }
     for (i = 0; i < n; i++)
         for (p = a->col_ptr[i]; p < a->col_ptr[i + 1]; p++)
             if (a->row_index[p] == i) scale = fmax(scale, a->values[p] / b[i]);
     st = infl__design_factor(ctx, a, 0.0, &chol);
     if (st != INFL_OK) goto done;
     infl__rng_seed(&rng, seed);
-    for (i = 0; i < n; i++) x[i] = infl__rng_uniform(&rng) - 0.5;
+    for (i = 0; i < n * k; i++) y[i] = infl__rng_uniform(&rng) - 0.5;
     for (res->iterations = 0; res->iterations < max_iter;) {
-        double norm = 0, xax = 0, r2 = 0;
-        for (i = 0; i < n; i++) bx[i] = b[i] * x[i];
-        st = infl_cholesky_solve(ctx, chol, 1, bx, x);
+        double r2 = 0;
+        for (c = 0; c < k; c++)
+            for (i = 0; i < n; i++) bx[(size_t)c * n + i] = b[i] * y[(size_t)c * n + i];
+        st = infl_cholesky_solve(ctx, chol, k, bx, y);
         if (st != INFL_OK) goto done;
         res->iterations++;
-        for (i = 0; i < n; i++) norm += b[i] * x[i] * x[i];
-        norm = sqrt(norm);
-        if (!(norm > 0) || !isfinite(norm)) {
-            st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "inverse iteration broke down (norm %g)", norm);
-            goto done;
+        /* B-orthonormalize the columns (modified Gram-Schmidt, twice) */
+        for (c = 0; c < k; c++) {
+            double *yc = y + (size_t)c * n, norm = 0;
+            int pass;
+            for (pass = 0; pass < 2; pass++)
+                for (d = 0; d < c; d++) {
+                    double *yd = y + (size_t)d * n, dot = 0;
+                    for (i = 0; i < n; i++) dot += yd[i] * b[i] * yc[i];
+                    for (i = 0; i < n; i++) yc[i] -= dot * yd[i];
+                }
+            for (i = 0; i < n; i++) norm += b[i] * yc[i] * yc[i];
+            norm = sqrt(norm);
+            if (!(norm > 0) || !isfinite(norm)) {
+                if (c == 0) {
+                    st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "inverse iteration broke down (norm %g)", norm);
+                    goto done;
+                }
+                for (i = 0; i < n; i++) yc[i] = infl__rng_uniform(&rng) - 0.5; /* refresh a lost direction */
+                c--;
+                continue;
+            }
+            for (i = 0; i < n; i++) yc[i] /= norm;
         }
-        for (i = 0; i < n; i++) x[i] /= norm;
-        infl_sparse_matvec(a, x, ax);
-        for (i = 0; i < n; i++) xax += x[i] * ax[i];
-        mu = xax;
+        /* Rayleigh-Ritz */
+        for (c = 0; c < k; c++) infl_sparse_matvec(a, y + (size_t)c * n, ay + (size_t)c * n);
+        for (c = 0; c < k; c++)
+            for (d = 0; d < k; d++) {
+                double dot = 0;
+                for (i = 0; i < n; i++) dot += y[(size_t)c * n + i] * ay[(size_t)d * n + i];
+                h[c * k + d] = dot;
+            }
+        for (c = 0; c < k; c++)
+            for (d = c + 1; d < k; d++) h[c * k + d] = h[d * k + c] = 0.5 * (h[c * k + d] + h[d * k + c]);
+        infl__design_small_eigen(k, h, lam, w);
+        /* rotate the block (y <- y W) and its image (ay <- ay W) */
         for (i = 0; i < n; i++) {
-            double r = ax[i] - mu * b[i] * x[i];
+            double row[INFL__DESIGN_BLOCK], arow[INFL__DESIGN_BLOCK];
+            for (c = 0; c < k; c++) {
+                double sy = 0, say = 0;
+                for (d = 0; d < k; d++) {
+                    sy += y[(size_t)d * n + i] * w[d * k + c];
+                    say += ay[(size_t)d * n + i] * w[d * k + c];
+                }
+                row[c] = sy;
+                arow[c] = say;
+            }
+            for (c = 0; c < k; c++) { y[(size_t)c * n + i] = row[c]; ay[(size_t)c * n + i] = arow[c]; }
+        }
+        mu = lam[0];
+        for (i = 0; i < n; i++) {
+            double r = ay[i] - mu * b[i] * y[i];
             r2 += r * r / b[i];
         }
         rnorm = sqrt(r2) / (scale > 0 ? scale : 1);
@@ -307,11 +407,13 @@ infl_status infl__design_smallest_eigen(infl_ctx *ctx, const infl_sparse *a, con
             if (st != INFL_OK) goto done;
         }
     }
+    memcpy(x, y, sizeof(double) * (size_t)n);
     res->eigenvalue = mu;
     res->residual = rnorm;
 done:
     infl_cholesky_free(ctx, chol);
-    infl__free(ctx, ax);
+    infl__free(ctx, y);
+    infl__free(ctx, ay);
     infl__free(ctx, bx);
     return st;
 }

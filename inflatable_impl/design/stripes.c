@@ -15,7 +15,7 @@ void infl_stripe_defaults(infl_stripe_opts *opts) {
     opts->field_kind = INFL_FIELD_VERTEX_ANGLE;
     opts->rotate = 0;
     opts->max_iterations = 300;
-    opts->tolerance = 1e-10;
+    opts->tolerance = 1e-8;
     opts->seed = 1234567;
     opts->spread_zeros = 1;
 }

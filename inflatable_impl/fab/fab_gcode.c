@@ -15,7 +15,10 @@
 
 double infl__fab_s_value(const infl_toolpath_opts *o) {
     double s_max = o->s_max > 0.0 ? o->s_max : (o->dialect == INFL_GCODE_MARLIN ? 255.0 : 1000.0);
-    return s_max * o->power_w / o->max_power_w;
+    double s = s_max * o->power_w / o->max_power_w;
+    /* whole S values when the scale has at least 100 steps (firmware PWM is coarser),
+       else three decimals (Smoothie-like 0..1 scales) */
+    return s_max >= 100.0 ? floor(s + 0.5) : floor(s * 1000.0 + 0.5) / 1000.0;
 }
 
 typedef struct infl__fab_gw {
@@ -56,7 +59,7 @@ static void infl__fab_fix(char *out, size_t cap, double v, int decimals) {
 }
 
 static void infl__fab_s_text(char *out, size_t cap, double s) {
-    infl__fab_fix(out, cap, s, fabs(s - floor(s + 0.5)) < 1e-9 ? 0 : 2);
+    infl__fab_fix(out, cap, s, fabs(s - floor(s + 0.5)) < 1e-9 ? 0 : 3);
 }
 
 static void infl__fab_header(infl__fab_gw *w, const infl_toolpath *tp) {

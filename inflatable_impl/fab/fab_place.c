@@ -82,6 +82,9 @@ infl_status infl__fab_place(infl_ctx *ctx, infl__fab_paths *ps, const infl_toolp
     *rotation_deg = 0.0;
     offset[0] = offset[1] = 0.0;
     for (i = 0; i < ps->n; i++) total += (size_t)ps->p[i].n;
+    if (o->mirror_y)
+        for (i = 0; i < ps->n; i++)
+            for (k = 0; k < (size_t)ps->p[i].n; k++) ps->p[i].xy[2 * k + 1] = -ps->p[i].xy[2 * k + 1];
     if (total == 0) {
         offset[0] = offset[1] = o->margin_mm;
         return INFL_OK;

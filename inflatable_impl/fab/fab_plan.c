@@ -54,6 +54,7 @@ static infl_status infl__fab_check_opts(infl_ctx *ctx, const infl_toolpath_opts 
     INFL__FAB_POS(dialect, 0, 2)
     INFL__FAB_POS(decimals, 0, 6)
     INFL__FAB_POS(max_segment_mm, 0.0, 10.0)
+    INFL__FAB_POS(mirror_y, 0, 1)
 #undef INFL__FAB_POS
     if (o->power_w > o->max_power_w)
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "toolpath: power %g W exceeds the laser's maximum %g W", o->power_w,

@@ -8,8 +8,8 @@
  *   infl_toolpath_render / write_preview_png   picture of welds and travel moves;
  *   infl_sheet_svg_write, infl_sheet_dxf_write   curves as SVG / DXF (mm).
  * Coordinates: the sheet curves' frame is mapped to the bed by a rotation about the
- * origin followed by a translation (no mirroring); bed X along its width, Y along its
- * height, origin at the bed corner. Defaults are the paper's machine (DESIGN §5). */
+ * origin followed by a translation (mirrored first only if opts.mirror_y); bed X along
+ * its width, Y along its height, origin at the bed corner. Defaults are the paper's machine (DESIGN §5). */
 
 typedef enum infl_gcode_dialect {
     INFL_GCODE_GRBL = 0,     /* Grbl 1.1 laser mode ($32=1), M4 dynamic power, S 0..$30 */
@@ -41,6 +41,8 @@ typedef struct infl_toolpath_opts {
     int air_assist;              /* 1: M8 at the start, M9 at the end; default 0 */
     int decimals;                /* decimals of coordinates, default 3 */
     double max_segment_mm;       /* points closer than this to the previous one are dropped; default 0.01 */
+    int mirror_y;                /* 1: mirror the sheet (y -> -y) before placing it, for curves drawn in a y-down
+                                    frame (SVG editors) to come out as drawn; default 0 (coordinates as they are) */
 } infl_toolpath_opts;
 
 void infl_toolpath_defaults(infl_toolpath_opts *opts);
@@ -68,7 +70,7 @@ typedef struct infl_toolpath {
     int32_t num_inlet_gaps;
     double *pruned_locations;       /* xy per pruned curve (its midpoint), sheet frame */
     double *merged_locations;       /* xy per merged piece (its midpoint), sheet frame */
-    double rotation_deg;            /* sheet frame -> bed: rotate by this (counter-clockwise) ... */
+    double rotation_deg;            /* sheet frame -> bed: (mirror if opts.mirror_y,) rotate by this (ccw) ... */
     double offset_mm[2];            /* ... then translate by this */
     double bounds_mm[4];            /* xmin, ymin, xmax, ymax of every weld point on the bed */
     infl_toolpath_opts opts;        /* the options used (the writers read them) */

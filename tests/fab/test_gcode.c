@@ -264,7 +264,7 @@ static void test_rules_every_dialect(void) {
         run_checker(&tp, mem.data);
         if (dialect == 0) CHECK(strstr(mem.data, "$32=1") != NULL && strstr(mem.data, "\nM4 S1000\n") != NULL);
         if (dialect == 1) CHECK(strstr(mem.data, "(inflatable") == mem.data && strstr(mem.data, "\nM3 S1000\n") != NULL);
-        if (dialect == 2) CHECK(strstr(mem.data, "\nM3 S127.50\n") != NULL);
+        if (dialect == 2) CHECK(strstr(mem.data, "\nM3 S128\n") != NULL); /* 9 W of 18 W on 0..255, whole steps */
         free(file);
         infl__buf_free(&mem);
         infl_toolpath_free(ctx, &tp);

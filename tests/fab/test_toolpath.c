@@ -94,6 +94,9 @@ static void test_defaults(void) {
     o.power_w = 9.0;
     o.s_max = 1000.0;
     CHECK(infl__fab_s_value(&o) == 500.0);
+    o.s_max = 1.0; /* a 0..1 scale keeps three decimals */
+    o.power_w = 10.0;
+    CHECK(infl__fab_s_value(&o) == 0.556);
 }
 
 static void test_prune_and_merge_report(void) {
@@ -585,6 +588,32 @@ static void test_degenerate_curves(void) {
     infl_ctx_destroy(ctx);
 }
 
+static void test_mirror(void) {
+    infl_ctx *ctx = new_ctx();
+    set_builder b = {{0, NULL}, 0};
+    infl_toolpath_opts o;
+    infl_toolpath tp;
+    const infl_weld_path *p;
+    REQUIRE(ctx);
+    add_segment(&b, 0, 0, 100, 0);
+    add_segment(&b, 0, 0, 0, 50); /* an L: mirrored, the short arm points down, then placed */
+    infl_toolpath_defaults(&o);
+    o.teardrops = 0;
+    o.merge_distance_mm = 0;
+    o.optimize_order = 0;
+    o.mirror_y = 1;
+    CHECK_OK(infl_toolpath_plan(ctx, &b.set, &o, &tp));
+    REQUIRE(tp.num_paths == 2);
+    p = &tp.paths[1];
+    /* y -> -y, then the box starts at the margin: the arm runs from y = 60 down to 10 */
+    CHECK_NEAR(p->points[1], 60.0, 1e-9);
+    CHECK_NEAR(p->points[3], 10.0, 1e-9);
+    CHECK_NEAR(tp.paths[0].points[1], 60.0, 1e-9);
+    infl_toolpath_free(ctx, &tp);
+    free_set(&b);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_defaults),
@@ -598,6 +627,7 @@ int main(int argc, char **argv) {
         TEST(test_input_order_kept_when_asked),
         TEST(test_deterministic_and_cancel),
         TEST(test_degenerate_curves),
+        TEST(test_mirror),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
