@@ -178,7 +178,7 @@ typedef struct infl_stripe_opts {
     double rotate;                /* radians added to the field (pi/2: the orthogonal family), default 0 */
     const double *vertex_frequency; /* optional per-vertex frequency (cycles per unit length) */
     int max_iterations;           /* inverse iterations, default 300 */
-    double tolerance;             /* residual ||A x - mu B x||_{B^-1} <= tolerance * scale, default 1e-10 */
+    double tolerance;             /* residual ||A x - mu B x||_{B^-1} <= tolerance * max_i(A_ii/B_ii), default 1e-8 */
     uint64_t seed;                /* start vector, default 1234567 */
     int spread_zeros;             /* 1 (default): spread a zero's 2 pi n jump over the corners (as Knöppel) */
 } infl_stripe_opts;
