@@ -76,6 +76,9 @@ infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a,
 /* Matrix Market coordinate files: real, integer or pattern (values 1);
    general or symmetric (stored as the lower triangle). Errors name the line. */
 infl_status infl_sparse_read_mtx(infl_ctx *ctx, const char *path, infl_sparse *out);
+/* The same from memory (size bytes, need not be NUL-terminated); name is used in messages. */
+infl_status infl_sparse_read_mtx_memory(infl_ctx *ctx, const void *data, size_t size, const char *name,
+                                        infl_sparse *out);
 infl_status infl_sparse_write_mtx(infl_ctx *ctx, const char *path, const infl_sparse *a);
 
 /* Analysis of a symmetric matrix: a->symmetric = 1 (lower triangle stored) or a

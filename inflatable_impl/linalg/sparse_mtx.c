@@ -36,25 +36,38 @@ static int infl__mtx_at_eol(infl__mtx_cursor *c) {
 infl_status infl_sparse_read_mtx(infl_ctx *ctx, const char *path, infl_sparse *out) {
     char *text = NULL;
     size_t size = 0;
-    infl__mtx_cursor c;
-    int is_pattern = 0, is_symmetric = 0, field_ok = 0;
-    int64_t nrows = 0, ncols = 0, nnz = 0, k, consumed;
-    int32_t *ri = NULL, *ci = NULL;
-    double *vals = NULL;
     infl_status st;
-    const char *words[5];
-    size_t lens[5];
-    int nw = 0;
     if (!out) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "mtx: no output");
     memset(out, 0, sizeof *out);
     if (!path) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "mtx: no path");
     st = infl__read_file(ctx, path, 0, &text, &size);
     if (st != INFL_OK) return st;
+    st = infl_sparse_read_mtx_memory(ctx, text, size, path, out);
+    infl__free(ctx, text);
+    return st;
+}
+
+infl_status infl_sparse_read_mtx_memory(infl_ctx *ctx, const void *data, size_t size, const char *name,
+                                        infl_sparse *out) {
+    const char *text = (const char *)data, *path = name ? name : "<memory>";
+    infl__mtx_cursor c;
+    int is_pattern = 0, is_symmetric = 0, field_ok = 0;
+    int64_t nrows = 0, ncols = 0, nnz = 0, k, consumed;
+    int32_t *ri = NULL, *ci = NULL;
+    double *vals = NULL;
+    infl_status st = INFL_OK;
+    const char *words[5];
+    size_t lens[5];
+    int nw = 0;
+    if (!out) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "mtx: no output");
+    memset(out, 0, sizeof *out);
+    if (!text && size > 0) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "mtx: no data");
+    if (!text) text = "";
     c.p = text;
     c.end = text + size;
     c.line = 1;
     /* banner: %%MatrixMarket matrix coordinate <field> <symmetry> */
-    if (size < 14 || strncmp(text, "%%MatrixMarket", 14) != 0) {
+    if (size < 14 || memcmp(text, "%%MatrixMarket", 14) != 0) {
         st = infl__error(ctx, INFL_ERR_PARSE, "%s:1: not a Matrix Market file (no %%%%MatrixMarket banner)", path);
         goto done;
     }
@@ -127,6 +140,12 @@ infl_status infl_sparse_read_mtx(infl_ctx *ctx, const char *path, infl_sparse *o
                          (long long)nrows, (long long)ncols);
         goto done;
     }
+    /* dimensions: refuse sizes that would need giant arrays for a small file */
+    if (nrows > 16 * (int64_t)size + 1000000 || ncols > 16 * (int64_t)size + 1000000) {
+        st = infl__error(ctx, INFL_ERR_PARSE, "%s:%lld: %lld x %lld is too large for a file of %zu bytes", path,
+                         (long long)c.line, (long long)nrows, (long long)ncols, size);
+        goto done;
+    }
     /* every entry takes at least 4 bytes: refuse counts the file cannot hold */
     if (nnz > (int64_t)(size / 4) + 1) {
         st = infl__error(ctx, INFL_ERR_PARSE, "%s:%lld: %lld entries announced but the file has only %zu bytes", path,
@@ -187,7 +206,6 @@ done:
     infl__free(ctx, ri);
     infl__free(ctx, ci);
     infl__free(ctx, vals);
-    infl__free(ctx, text);
     return st;
 }
 
