@@ -1,8 +1,10 @@
 #!/bin/bash
 # Peer benchmark for bench_mesh2d: Gmsh (Debian package; 4.8 on bookworm) on the same
 # geometry (unit square, circular hole r = 0.25 in 400 segments) with the same size
-# field (uniform h), against our mesher at the same h (max edge h: more triangles) and at
-# the h that gives about Gmsh's triangle count. Prints JSON lines with both figures and
+# field (uniform h), against our mesher at the same h (max edge h, min angle 28: more
+# triangles) and at the h that gives about Gmsh's triangle count with min angle 33 (better
+# than Gmsh's minimum). Gmsh algorithm 5 (Delaunay) at both sizes, 6 (Frontal-Delaunay) at
+# the coarse one. Prints JSON lines with both figures and
 # the ratio of triangles per CPU second. Usage: bench/mesh2d_peer.sh [BUILD_DIR]
 set -e
 BUILD=${1:-${BUILD:-build}}
@@ -15,7 +17,9 @@ trap 'rm -rf "$tmp"' EXIT
 ver=$(gmsh --version 2>&1 | head -n 1)
 for h in 0.003 0.0014; do
     "$BUILD/bench_mesh2d" --geo "$tmp/sq.geo" "$h"
-    for alg in 5 6; do
+    algs="5 6"
+    [ "$h" = 0.0014 ] && algs="5"
+    for alg in $algs; do
         TIMEFORMAT='%R %U %S'
         { time gmsh "$tmp/sq.geo" -2 -nt 1 -string "Mesh.Algorithm=$alg;" -format msh2 -o "$tmp/out.msh" >"$tmp/gmsh.log" 2>&1 ; } 2>"$tmp/time"
         read -r wall user sys <"$tmp/time"
@@ -26,9 +30,9 @@ for h in 0.003 0.0014; do
         # ours: same h (max edge h), and h scaled to about Gmsh's triangle count
         same=$("$BUILD/bench_mesh2d" --square-hole 28 0 "$h" "square_hole_h$h")
         ntri=$(echo "$same" | sed -E 's/.*"triangles":([0-9]+).*/\1/')
-        scale=$(awk -v a="$ntri" -v b="$gtri" 'BEGIN { printf "%.6g", sqrt(a / b) }')
+        scale=$(awk -v a="$ntri" -v b="$gtri" 'BEGIN { printf "%.6g", 0.96 * sqrt(a / b) }')
         heq=$(awk -v h="$h" -v s="$scale" 'BEGIN { printf "%.6g", h * s }')
-        eq=$("$BUILD/bench_mesh2d" --square-hole 28 0 "$heq" "square_hole_heq$heq")
+        eq=$("$BUILD/bench_mesh2d" --square-hole 33 0 "$heq" "square_hole_q33_heq$heq")
         for ours in "$same" "$eq"; do
             otri=$(echo "$ours" | sed -E 's/.*"triangles":([0-9]+).*/\1/')
             ocpu=$(echo "$ours" | sed -E 's/.*"cpu_seconds":([0-9.]+).*/\1/')

@@ -170,7 +170,53 @@ static void test_random_segments(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* 10^5 random short segments (about 10^5 crossings) */
+static void test_1e5_random_segments(void) {
+    infl_ctx *ctx = ctx_new();
+    infl__rng rng;
+    int ns = 100000, i;
+    double *pts = (double *)malloc(sizeof(double) * 4 * (size_t)ns);
+    int32_t *segs = (int32_t *)malloc(sizeof(int32_t) * 2 * (size_t)ns);
+    infl__pslg in;
+    infl__cdt c;
+    infl__mesh2d m;
+    cdt_check_result r;
+    infl__rng_seed(&rng, 12);
+    for (i = 0; i < ns; i++) {
+        double x = infl__rng_uniform(&rng), y = infl__rng_uniform(&rng), a = 6.283 * infl__rng_uniform(&rng);
+        double l = 0.01 * infl__rng_uniform(&rng);
+        pts[4 * i] = x; pts[4 * i + 1] = y;
+        pts[4 * i + 2] = x + l * cos(a); pts[4 * i + 3] = y + l * sin(a);
+        segs[2 * i] = 2 * i; segs[2 * i + 1] = 2 * i + 1;
+    }
+    memset(&in, 0, sizeof in);
+    memset(&c, 0, sizeof c);
+    in.num_points = 2 * ns;
+    in.points = pts;
+    in.num_segments = ns;
+    in.segments = segs;
+    CHECK_OK(infl__cdt_build(ctx, &in, &c));
+    CHECK(c.report.crossings > 10000);
+    {
+        int32_t t;
+        for (t = 0; t < c.nt; t++) {
+            const int32_t *v = c.tv + 3 * t;
+            c.tdead[t] = (uint8_t)(v[0] < 3 || v[1] < 3 || v[2] < 3);
+        }
+    }
+    CHECK_OK(infl__cdt_extract(&c, NULL, NULL, &m));
+    r = cdt_check_mesh(&m);
+    CHECK(r.ccw_ok && r.manifold_ok && r.delaunay_ok);
+    infl__mesh2d_free(ctx, &m);
+    infl__cdt_free(&c);
+    free(pts);
+    free(segs);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_1e5_random_segments),
     TEST(test_random_points_delaunay),
     TEST(test_lattice_duplicates),
     TEST(test_constraints_and_holes),

@@ -301,7 +301,57 @@ static void test_size_function(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* random crossing segments inside a square, a point lattice, a tiny 6-point knot:
+   refinement terminates with a valid mesh */
+static void test_degenerate_refine(void) {
+    infl_ctx *ctx = ctx_new();
+    double sq[] = {0, 0, 1, 0, 1, 1, 0, 1};
+    geo g;
+    run_out o;
+    infl__rng rng;
+    int i, j;
+    memset(&g, 0, sizeof g);
+    g.pts = (double *)malloc(sizeof(double) * 2 * 2000);
+    g.segs = (int32_t *)malloc(sizeof(int32_t) * 2 * 2000);
+    geo_loop(&g, 4, sq);
+    infl__rng_seed(&rng, 99);
+    for (i = 0; i < 150; i++) {
+        double x = 0.05 + 0.9 * infl__rng_uniform(&rng), y = 0.05 + 0.9 * infl__rng_uniform(&rng);
+        double a = 6.283 * infl__rng_uniform(&rng), l = 0.2 * infl__rng_uniform(&rng);
+        double x2 = fmin(0.99, fmax(0.01, x + l * cos(a))), y2 = fmin(0.99, fmax(0.01, y + l * sin(a)));
+        g.pts[2 * g.np] = x; g.pts[2 * g.np + 1] = y; g.pts[2 * g.np + 2] = x2; g.pts[2 * g.np + 3] = y2;
+        g.segs[2 * g.ns] = g.np; g.segs[2 * g.ns + 1] = g.np + 1;
+        g.np += 2; g.ns++;
+    }
+    for (i = 1; i < 20; i++)
+        for (j = 1; j < 20; j++) { g.pts[2 * g.np] = i / 20.0; g.pts[2 * g.np + 1] = j / 20.0; g.np++; }
+    /* six points: nearly collinear triple, two crossing segments meeting near a vertex */
+    {
+        double six[] = {0.3, 0.3, 0.7, 0.3000000000001, 0.5, 0.29999999999995, 0.5, 0.1, 0.5, 0.5, 0.50000000001, 0.3};
+        int32_t b = g.np;
+        for (i = 0; i < 6; i++) { g.pts[2 * g.np] = six[2 * i]; g.pts[2 * g.np + 1] = six[2 * i + 1]; g.np++; }
+        g.segs[2 * g.ns] = b; g.segs[2 * g.ns + 1] = b + 1; g.ns++;
+        g.segs[2 * g.ns] = b + 3; g.segs[2 * g.ns + 1] = b + 4; g.ns++;
+        g.segs[2 * g.ns] = b + 2; g.segs[2 * g.ns + 1] = b + 5; g.ns++;
+    }
+    o = run(ctx, &g, 28, 0);
+    CHECK_OK(o.st);
+    if (!o.st) {
+        cdt_check_result r = cdt_check_mesh(&o.m);
+        CHECK(r.ccw_ok && r.manifold_ok && r.delaunay_ok && r.constrained_boundary_ok);
+        CHECK_REL(r.area, 1.0, 1e-12);
+        CHECK(o.rep.crossings > 10);
+        CHECK(r.min_angle >= 28 - 1e-9 || o.rep.small_input_angles > 0);
+    }
+    infl__mesh2d_free(ctx, &o.m);
+    free(g.pts);
+    free(g.segs);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_degenerate_refine),
     TEST(test_square_circle_hole),
     TEST(test_small_angle_wedges),
     TEST(test_hundred_holes),
