@@ -39,7 +39,90 @@ static int infl__sim_desc_cmp_key(const double *key, int32_t a, int32_t b) {
     return (key[a] < key[b]) - (key[a] > key[b]);
 }
 
-infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, double *x) {
+/* In-plane positions of the tube model: a flat distance d from the wall maps to the lateral
+   offset R (1 - cos(d / R)), so the in-plane Jacobian contracts by c = sin(d / R) along the
+   direction n of grad d. Least squares  sum_T A_T |grad u - (I - (1 - c) n n^T)|^2  (one
+   scalar P1 Laplacian solve per coordinate), recentred on the rest centroid. */
+static infl_status infl__sim_contracted_plane(infl_ctx *ctx, const infl__sim_sheet *s, const double *dist,
+                                              const double *half, double *plane) {
+    int32_t nv = s->num_vertices, nt = s->num_triangles;
+    int64_t count = 9 * (int64_t)nt;
+    int32_t *rows = INFL__NEW(ctx, int32_t, (size_t)count), *cols = INFL__NEW(ctx, int32_t, (size_t)count);
+    double *vals = INFL__NEW(ctx, double, (size_t)count), *rhs = INFL__NEW(ctx, double, 2 * (size_t)nv);
+    infl_sparse lap;
+    memset(&lap, 0, sizeof lap);
+    infl_cholesky *chol = NULL;
+    infl_status st = INFL_OK;
+    if (!rows || !cols || !vals || !rhs) { st = infl__no_memory(ctx, "initial state"); goto done; }
+    for (int32_t t = 0; t < nt; t++) {
+        const int32_t *tri = s->triangles + 3 * t;
+        const double *g = s->grad_lambda + 6 * t;
+        double area = s->area[t];
+        double gd[2] = { 0, 0 }, dc = 0, hc = 0;
+        for (int a = 0; a < 3; a++) {
+            double d = isfinite(dist[tri[a]]) ? dist[tri[a]] : 0;
+            gd[0] += g[a] * d;
+            gd[1] += g[3 + a] * d;
+            dc += d / 3;
+            hc += half[tri[a]] / 3;
+        }
+        double len = hypot(gd[0], gd[1]), m[4] = { 1, 0, 0, 1 };
+        if (len > 1e-12 && hc > 0) {
+            double n0 = gd[0] / len, n1 = gd[1] / len;
+            double r = 2 * hc / INFL__SIM_PI;
+            double c = sin(fmin(dc / r, 0.5 * INFL__SIM_PI));
+            m[0] -= (1 - c) * n0 * n0;
+            m[1] -= (1 - c) * n0 * n1;
+            m[2] -= (1 - c) * n1 * n0;
+            m[3] -= (1 - c) * n1 * n1;
+        }
+        for (int a = 0; a < 3; a++) {
+            for (int b = 0; b < 3; b++) {
+                int64_t k = 9 * (int64_t)t + 3 * a + b;
+                rows[k] = tri[a];
+                cols[k] = tri[b];
+                /* symmetric storage: each unordered pair once (the other order gets 0) */
+                vals[k] = tri[a] >= tri[b] ? area * (g[a] * g[b] + g[3 + a] * g[3 + b]) : 0;
+            }
+            rhs[tri[a]] += area * (g[a] * m[0] + g[3 + a] * m[1]);
+            rhs[nv + tri[a]] += area * (g[a] * m[2] + g[3 + a] * m[3]);
+        }
+    }
+    st = infl_sparse_from_triplets(ctx, nv, nv, count, rows, cols, vals, 1, &lap);
+    if (st != INFL_OK) goto done;
+    st = infl_cholesky_analyze(ctx, &lap, NULL, &chol);
+    if (st != INFL_OK) goto done;
+    {
+        double dmean = 0;
+        for (int32_t j = 0; j < nv; j++) dmean += lap.values[lap.col_ptr[j]] / nv;
+        st = infl_cholesky_factor(ctx, chol, &lap, 1e-9 * dmean); /* removes the translations */
+        if (st != INFL_OK) goto done;
+    }
+    st = infl_cholesky_solve(ctx, chol, 2, rhs, rhs);
+    if (st != INFL_OK) goto done;
+    {
+        double mean[2] = { 0, 0 }, rest_mean[2] = { 0, 0 };
+        for (int32_t v = 0; v < nv; v++)
+            for (int c = 0; c < 2; c++) {
+                mean[c] += rhs[c * (int64_t)nv + v] / nv;
+                rest_mean[c] += s->rest[2 * v + c] / nv;
+            }
+        for (int32_t v = 0; v < nv; v++)
+            for (int c = 0; c < 2; c++) plane[2 * v + c] = rhs[c * (int64_t)nv + v] - mean[c] + rest_mean[c];
+        for (int64_t i = 0; i < 2 * (int64_t)nv; i++)
+            if (!isfinite(plane[i])) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: start state not finite"); goto done; }
+    }
+done:
+    if (chol) infl_cholesky_free(ctx, chol);
+    infl_sparse_free(ctx, &lap);
+    infl__free(ctx, rows);
+    infl__free(ctx, cols);
+    infl__free(ctx, vals);
+    infl__free(ctx, rhs);
+    return st;
+}
+
+infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x) {
     int32_t nv = s->num_vertices, nt = s->num_triangles;
     int64_t *adj_ptr = INFL__NEW(ctx, int64_t, (size_t)nv + 1);
     int32_t *adj = INFL__NEW(ctx, int32_t, 6 * (size_t)nt);
@@ -127,6 +210,13 @@ infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, doub
         half[v] = up >= 0 ? half[up] : dist[v];
         if (!isfinite(half[v])) half[v] = 0;
     }
+    double *plane = NULL;
+    if (contract) {
+        plane = INFL__NEW(ctx, double, 2 * (size_t)nv);
+        if (!plane) { st = infl__no_memory(ctx, "initial state"); goto done; }
+        st = infl__sim_contracted_plane(ctx, s, dist, half, plane);
+        if (st != INFL_OK) { infl__free(ctx, plane); goto done; }
+    }
     for (int32_t v = 0; v < nv; v++) {
         double z = 0;
         if (!s->fused[v] && half[v] > 0 && isfinite(dist[v])) {
@@ -135,11 +225,12 @@ infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, doub
         }
         for (int sheet = 0; sheet < 2; sheet++) {
             double *p = x + 3 * (int64_t)s->reduced[sheet][v];
-            p[0] = s->rest[2 * v];
-            p[1] = s->rest[2 * v + 1];
+            p[0] = plane ? plane[2 * v] : s->rest[2 * v];
+            p[1] = plane ? plane[2 * v + 1] : s->rest[2 * v + 1];
             p[2] = s->fused[v] ? 0 : (sheet == 0 ? z : -z);
         }
     }
+    infl__free(ctx, plane);
 done:
     infl__free(ctx, adj_ptr);
     infl__free(ctx, adj);

@@ -115,8 +115,10 @@ typedef struct infl__sim_newton_stats {
 } infl__sim_newton_stats;
 infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                              infl__sim_newton_stats *stats);
-/* A start: top +z, bottom -z bump shaped like circular tubes of the local channel width. */
-infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, double *x);
+/* A start: top +z, bottom -z bump shaped like circular tubes of the local channel width
+   (scale 1: the circular cross-section); contract = 1 also moves the sheet in-plane as the
+   tubes would (least-squares fit of the tube model's in-plane contraction). */
+infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x);
 /* Rigid-motion pins (6 variables) into fixed (per variable). */
 void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fixed);
 

@@ -15,7 +15,8 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->tolerance = 1e-9;
     o->tension_field = 1;
     o->relaxed_stiffness_eps = 1e-8;
-    o->start_bump = 0.5;
+    o->start_bump = 1.0;
+    o->start_contract = 1;
     o->wall_tension_field = 1;
 }
 
@@ -90,7 +91,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         for (int64_t i = 0; i < nvar; i++)
             if (!isfinite(x[i])) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start position %lld is not finite", (long long)(i / 3)); goto done; }
     } else {
-        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, x);
+        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, opts.start_contract, x);
         if (st != INFL_OK) goto done;
     }
     int any_fixed = 0;

@@ -27,7 +27,7 @@ typedef struct infl_sim_opts {
     int tension_field;          /* default 1 (0: plain neo-Hookean, compression resisted) */
     double relaxed_stiffness_eps; /* default 1e-8 (Hessian-only regularization, times k) */
     double start_bump;          /* automatic start: height of the tube-shaped bump relative to a
-                                   circular cross-section of the local channel width; default 0.5 */
+                                   circular cross-section of the local channel width; default 1 */
     int planar_fused;           /* 1: hold the z of every fused vertex at its start value (the
                                    top/bottom mirror-symmetric solution; removes the folding
                                    instability of long fusing lines, for studies of cross-sections);
@@ -37,6 +37,8 @@ typedef struct infl_sim_opts {
                                    vertices); 0: fused regions are plain neo-Hookean, i.e. they
                                    resist compression (finite-width fused strips otherwise
                                    carry no load and may shrink freely) */
+    int start_contract;         /* automatic start: 1 (default) also contracts the sheet in-plane
+                                   as circular tubes would (one Laplacian solve); 0: flat in-plane */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
