@@ -57,6 +57,13 @@ infl_status infl__design_factor(infl_ctx *ctx, const infl_sparse *a, double shif
    trigonometry-free (flatten_local_global.c). */
 void infl__design_svd2_rot(const double j[4], double u[4], double s[2], double v[4]);
 
+/* The repair energy (flatten_repair.c): sum_t A_t [dist^2(sigma_t, H) + w b(det J_t / (c det_t))],
+   b(y) = ln^2(y)/2 for y < 1; gradient into g (2 num_g entries, zeroed first). */
+double infl__design_fit_barrier_energy(const infl_mesh *mesh, const double *area, const double *grad,
+                                       const double *target_det, const infl_stretch_hull *hull,
+                                       double barrier_weight, double barrier_fraction, const double *x,
+                                       double *g, int32_t num_g);
+
 /* Hull projection (flatten_local_global.c): closest point of a convex polygon. */
 void infl__design_hull_project(const double *points, int32_t n, const double p[2], double out[2]);
 

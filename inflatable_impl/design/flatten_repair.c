@@ -106,21 +106,25 @@ static int infl__design_repair_feasible(const infl__design_repair *rp, const dou
     return 1;
 }
 
-/* energy and gradient (2 (nv + nvirt); virtual entries 0) */
-static double infl__design_repair_energy(const infl__design_repair *rp, const double *x, double *g) {
-    const int32_t *tri = rp->mesh->triangles;
+/* E(x) = sum_t A_t [dist^2(sigma_t, H) + w b(det J_t / (c det_t))], gradient added into g
+   (2 per vertex, zeroed first over 2 num_g entries). */
+double infl__design_fit_barrier_energy(const infl_mesh *mesh, const double *area, const double *grad,
+                                       const double *target_det, const infl_stretch_hull *hull,
+                                       double barrier_weight, double barrier_fraction, const double *x,
+                                       double *g, int32_t num_g) {
+    const int32_t *tri = mesh->triangles;
     int32_t t;
     double e = 0;
-    memset(g, 0, sizeof(double) * 2 * (size_t)(rp->nv + rp->nvirt));
-    for (t = 0; t < rp->nt; t++) {
-        const double *gr = rp->grad + 6 * t;
-        double jac[4], u[4], s[2], v[4], p[2], ps[2], dj[4] = {0, 0, 0, 0}, sw[2], d1, d2, det, a = rp->area[t];
+    memset(g, 0, sizeof(double) * 2 * (size_t)num_g);
+    for (t = 0; t < mesh->num_triangles; t++) {
+        const double *gr = grad + 6 * t;
+        double jac[4], u[4], s[2], v[4], p[2], ps[2], dj[4] = {0, 0, 0, 0}, sw[2], d1, d2, det, a = area[t];
         int k, swap = 0;
         infl__design_triangle_jacobian(x, tri, t, gr, jac);
         infl__sd_svd2_signed(jac, u, s, v);
-        infl__design_hull_project(rp->hull->points, rp->hull->num_points, s, p);
+        infl__design_hull_project(hull->points, hull->num_points, s, p);
         sw[0] = s[1]; sw[1] = s[0];
-        infl__design_hull_project(rp->hull->points, rp->hull->num_points, sw, ps);
+        infl__design_hull_project(hull->points, hull->num_points, sw, ps);
         d1 = (s[0] - p[0]) * (s[0] - p[0]) + (s[1] - p[1]) * (s[1] - p[1]);
         d2 = (sw[0] - ps[0]) * (sw[0] - ps[0]) + (sw[1] - ps[1]) * (sw[1] - ps[1]);
         if (d2 < d1 * (1 - 1e-12)) { swap = 1; d1 = d2; }
@@ -135,11 +139,11 @@ static double infl__design_repair_energy(const infl__design_repair *rp, const do
         }
         det = jac[0] * jac[3] - jac[1] * jac[2];
         if (det > 0) {
-            double y = det / (rp->barrier_fraction * rp->target_det[t]);
+            double y = det / (barrier_fraction * target_det[t]);
             if (y < 1) {
                 double ly = log(y), db;
-                e += rp->barrier_weight * a * 0.5 * ly * ly;
-                db = rp->barrier_weight * a * ly / det; /* d/d det */
+                e += barrier_weight * a * 0.5 * ly * ly;
+                db = barrier_weight * a * ly / det; /* d/d det */
                 dj[0] += db * jac[3];
                 dj[1] -= db * jac[2];
                 dj[2] -= db * jac[1];
@@ -155,6 +159,11 @@ static double infl__design_repair_energy(const infl__design_repair *rp, const do
         }
     }
     return e;
+}
+
+static double infl__design_repair_energy(const infl__design_repair *rp, const double *x, double *g) {
+    return infl__design_fit_barrier_energy(rp->mesh, rp->area, rp->grad, rp->target_det, rp->hull, rp->barrier_weight,
+                                           rp->barrier_fraction, x, g, rp->nv + rp->nvirt);
 }
 
 /* Tutte embedding with holes closed by fans: x has 2 (nv + nvirt) entries */

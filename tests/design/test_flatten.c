@@ -321,6 +321,76 @@ static void test_hull_binds(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+static void test_repair_energy_gradient(void) {
+    /* the repair energy (fit to the hull + collapse barrier) against central differences */
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    double square[8] = {1, 1, 1.3, 1, 1.3, 1.3, 1, 1.3};
+    infl_stretch_hull h = {4, square};
+    double *uv, *g, *gp, *area, *grad, *tdet, basis[6], worst = 0, scale = 0;
+    int32_t v, t, i;
+    infl__rng rng;
+    REQUIRE(ctx);
+    REQUIRE(tm_spherical_cap(ctx, 6, 0.6, 1.0, &m));
+    uv = (double *)calloc(2 * (size_t)m.num_vertices, sizeof(double));
+    g = (double *)calloc(2 * (size_t)m.num_vertices, sizeof(double));
+    gp = (double *)calloc(2 * (size_t)m.num_vertices, sizeof(double));
+    area = (double *)calloc((size_t)m.num_triangles, sizeof(double));
+    grad = (double *)calloc(6 * (size_t)m.num_triangles, sizeof(double));
+    tdet = (double *)calloc((size_t)m.num_triangles, sizeof(double));
+    CHECK_OK(infl_lscm(ctx, &m, NULL, uv));
+    infl__rng_seed(&rng, 5);
+    for (v = 0; v < 2 * m.num_vertices; v++) uv[v] = 1.45 * uv[v] + 0.01 * (infl__rng_uniform(&rng) - 0.5);
+    for (t = 0; t < m.num_triangles; t++) {
+        area[t] = infl__design_triangle_frame(m.vertices, m.triangles, t, basis, grad + 6 * t);
+        tdet[t] = (t % 3 == 0) ? 8.0 : 1.0; /* barrier active on every third triangle */
+    }
+    infl__design_fit_barrier_energy(&m, area, grad, tdet, &h, 1.0, 0.5, uv, g, m.num_vertices);
+    for (i = 0; i < 2 * m.num_vertices; i++) scale = fmax(scale, fabs(g[i]));
+    for (i = 0; i < 2 * m.num_vertices; i++) {
+        double keep = uv[i], ep = 1e-6, fp, fm;
+        uv[i] = keep + ep;
+        fp = infl__design_fit_barrier_energy(&m, area, grad, tdet, &h, 1.0, 0.5, uv, gp, m.num_vertices);
+        uv[i] = keep - ep;
+        fm = infl__design_fit_barrier_energy(&m, area, grad, tdet, &h, 1.0, 0.5, uv, gp, m.num_vertices);
+        uv[i] = keep;
+        worst = fmax(worst, fabs((fp - fm) / (2 * ep) - g[i]));
+    }
+    CHECK_MSG(scale > 1e-3, "gradient scale %g", scale);
+    CHECK_MSG(worst < 1e-6 * scale, "gradient error %g (scale %g)", worst, scale);
+    free(uv); free(g); free(gp); free(area); free(grad); free(tdet);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
+static int cancel_after(void *user, const char *stage, double fraction) {
+    int *calls = (int *)user;
+    (void)stage;
+    (void)fraction;
+    return ++*calls > 2;
+}
+
+static void test_cancel(void) {
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    double square[8] = {1, 1, 1.4, 1, 1.4, 1.4, 1, 1.4};
+    infl_stretch_hull h = {4, square};
+    infl_flatten_result r;
+    infl_flatten_opts o;
+    int calls = 0;
+    REQUIRE(ctx);
+    REQUIRE(tm_paraboloid(ctx, 20, 1.0, 0.9, -0.9, &m));
+    infl_ctx_set_progress(ctx, cancel_after, &calls);
+    infl_flatten_defaults(&o);
+    o.tolerance = 0;
+    o.max_iterations = 200;
+    CHECK_STATUS(infl_flatten(ctx, &m, &h, &o, &r), INFL_ERR_CANCELLED);
+    CHECK(r.flat_positions == NULL && r.frames.sigma == NULL);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static void test_bad_input(void) {
     infl_ctx *ctx = ctx_new();
     infl_mesh m;
@@ -351,6 +421,8 @@ static const infl_test TESTS[] = {
     TEST(test_frames_and_overlap_check),
     TEST(test_overlap_repair),
     TEST(test_hull_binds),
+    TEST(test_repair_energy_gradient),
+    TEST(test_cancel),
     TEST(test_bad_input),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
