@@ -882,6 +882,10 @@ infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
             if (same) group[u] = group[v];
         }
     }
+    infl__free(ctx, sorted);
+    infl__free(ctx, hash);
+    sorted = NULL;
+    hash = NULL;
     /* compressed graph */
     {
         int32_t *mark = bucket_head, *cnt_w = bucket_next;

@@ -33,6 +33,9 @@ static int infl__mtx_at_eol(infl__mtx_cursor *c) {
     return c->p >= c->end || *c->p == '\n';
 }
 
+static infl_status infl__mtx_read(infl_ctx *ctx, const char *text, size_t size, const char *path, infl_sparse *out,
+                                  char **owned_text);
+
 infl_status infl_sparse_read_mtx(infl_ctx *ctx, const char *path, infl_sparse *out) {
     char *text = NULL;
     size_t size = 0;
@@ -42,14 +45,20 @@ infl_status infl_sparse_read_mtx(infl_ctx *ctx, const char *path, infl_sparse *o
     if (!path) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "mtx: no path");
     st = infl__read_file(ctx, path, 0, &text, &size);
     if (st != INFL_OK) return st;
-    st = infl_sparse_read_mtx_memory(ctx, text, size, path, out);
+    st = infl__mtx_read(ctx, text, size, path, out, &text); /* frees the text before assembly */
     infl__free(ctx, text);
     return st;
 }
 
 infl_status infl_sparse_read_mtx_memory(infl_ctx *ctx, const void *data, size_t size, const char *name,
                                         infl_sparse *out) {
-    const char *text = (const char *)data, *path = name ? name : "<memory>";
+    return infl__mtx_read(ctx, (const char *)data, size, name ? name : "<memory>", out, NULL);
+}
+
+/* Parse, then assemble; *owned_text (if not NULL) is freed (and set to NULL)
+   once the entries are parsed, to keep the peak memory down. */
+static infl_status infl__mtx_read(infl_ctx *ctx, const char *text, size_t size, const char *path, infl_sparse *out,
+                                  char **owned_text) {
     infl__mtx_cursor c;
     int is_pattern = 0, is_symmetric = 0, field_ok = 0;
     int64_t nrows = 0, ncols = 0, nnz = 0, k, consumed;
@@ -196,6 +205,10 @@ infl_status infl_sparse_read_mtx_memory(infl_ctx *ctx, const void *data, size_t 
         st = infl__error(ctx, INFL_ERR_PARSE, "%s:%lld: more entries than the %lld announced", path, (long long)c.line,
                          (long long)nnz);
         goto done;
+    }
+    if (owned_text) {
+        infl__free(ctx, *owned_text);
+        *owned_text = NULL;
     }
     st = infl_sparse_from_triplets(ctx, (int32_t)nrows, (int32_t)ncols, nnz, ri, ci, vals, is_symmetric, out);
     goto done;
