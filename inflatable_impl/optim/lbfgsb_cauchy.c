@@ -54,13 +54,15 @@ static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *o
 static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     int n = lb->n, m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * lb->col, i, j;
     const double *lo = lb->lower, *hi = lb->upper, *g = lb->g;
-    double *xcp = lb->z, *dc = lb->d, *bt = lb->rz, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
+    double *xcp = lb->z, *dc = lb->d, *bt = lb->rz + 8, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
     double *ps = lb->slotv;
     int32_t *bi = lb->brk;
     /* the heap lives in lb->t and lb->gold (2n doubles, unused until the line search),
-       shifted so that node 1 starts a cache line; the slack reaches into lb->rz (unused) */
+       shifted so that node 1 starts a cache line; the slack reaches into lb->rz[0..6]
+       (the breakpoint list starts at lb->rz + 8) */
     infl__lb_node *heap = (infl__lb_node *)(void *)lb->t;
-    int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter;
+    int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter, hsize = 0, npool = 0;
+    double window = 0.0;
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
     memcpy(xcp, x, sizeof(double) * (size_t)n);
     lb->nseg = 0;
@@ -137,13 +139,40 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                 ibp = bi[ibkmin];
             } else {
                 if (iter == 2) {
-                    /* the first breakpoint is used: heap the others */
-                    int b;
+                    /* the first breakpoint is used; the others wait in a pool */
                     if (ibkmin != nbreak - 1) { bt[ibkmin] = bt[nbreak - 1]; bi[ibkmin] = bi[nbreak - 1]; }
-                    for (b = 0; b < nleft; b++) { heap[b].t = bt[b]; heap[b].var = bi[b]; heap[b].pad = 0; }
-                    infl__lb_heap_build(heap, nleft);
+                    npool = nleft;
+                    window = tj + 2.0 * fmax(dtm, 0.0);   /* about twice the model's minimizer */
+                    if (!(window > tj)) window = 2.0 * tj;
                 }
-                infl__lb_heap_pop(heap, nleft, &tj, &ibp);
+                if (hsize == 0) {
+                    /* heap the pooled breakpoints t <= window (all later ones are larger), so
+                       that breakpoints beyond the Cauchy point are never sorted */
+                    for (;;) {
+                        int b, keep = 0;
+                        double pmin = INFINITY;
+                        for (b = 0; b < npool; b++) {
+                            if (bt[b] <= window) {
+                                heap[hsize].t = bt[b];
+                                heap[hsize].var = bi[b];
+                                heap[hsize].pad = 0;
+                                hsize++;
+                            } else {
+                                pmin = fmin(pmin, bt[b]);
+                                bt[keep] = bt[b];
+                                bi[keep] = bi[b];
+                                keep++;
+                            }
+                        }
+                        npool = keep;
+                        if (hsize > 0) break;
+                        window = fmax(4.0 * window, pmin);
+                    }
+                    infl__lb_heap_build(heap, hsize);
+                    window = 4.0 * window;
+                }
+                infl__lb_heap_pop(heap, hsize, &tj, &ibp);
+                hsize--;
             }
             dt = tj - tj0;
             if (dtm < dt) break;  /* the minimizer lies inside this segment */

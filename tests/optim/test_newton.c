@@ -381,6 +381,38 @@ static void test_negative_curvature_saddle(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* f = (x0 - x1)^2 + 0.5 x2^2 with x1 fixed; the pattern has no (1,1) entry and no
+   column 2 at all: the solver completes the diagonal internally */
+static double f_nodiag(void *u, const double *x, double *g) {
+    (void)u;
+    if (g) { g[0] = 2.0 * (x[0] - x[1]); g[1] = -2.0 * (x[0] - x[1]); g[2] = 0.0; }
+    return (x[0] - x[1]) * (x[0] - x[1]);
+}
+static infl_status h_nodiag(void *u, const double *x, infl_sparse *h) {
+    (void)u; (void)x;
+    h->values[0] = 2.0;    /* (0,0) */
+    h->values[1] = -2.0;   /* (1,0) */
+    return INFL_OK;
+}
+static void test_missing_diagonal(void) {
+    infl_ctx *ctx = new_ctx();
+    int64_t cp[4] = {0, 2, 2, 2};
+    int32_t ri[2] = {0, 1};
+    double vals[2] = {0, 0}, x[3] = {5.0, 2.0, 7.0};
+    uint8_t fixed[3] = {0, 1, 1};
+    infl_sparse pat;
+    infl_newton_problem pr;
+    infl_newton_result r;
+    pat.num_rows = pat.num_cols = 3; pat.col_ptr = cp; pat.row_index = ri; pat.values = vals; pat.symmetric = 1;
+    memset(&pr, 0, sizeof pr);
+    pr.num_vars = 3; pr.energy = f_nodiag; pr.hessian = h_nodiag; pr.hessian_pattern = &pat; pr.fixed = fixed;
+    CHECK_OK(infl_newton(ctx, &pr, x, NULL, &r));
+    CHECK_NEAR(x[0], 2.0, 1e-14);
+    CHECK(x[1] == 2.0 && x[2] == 7.0);
+    CHECK(r.iterations == 1);
+    infl_ctx_destroy(ctx);
+}
+
 static double f_nan_start(void *u, const double *x, double *g) { (void)u; (void)x; if (g) g[0] = 0; return NAN; }
 static infl_status h_one(void *u, const double *x, infl_sparse *h) { (void)u; (void)x; h->values[0] = 1.0; return INFL_OK; }
 static int cancel_cb(void *user, const char *stage, double fraction) {
@@ -449,6 +481,6 @@ static void test_invalid_cancel_limit(void) {
 static const infl_test TESTS[] = {
     TEST(test_convex_quadratic_one_step), TEST(test_rosenbrock_chain), TEST(test_spring_network_fixed),
     TEST(test_fixed_variables_quadratic), TEST(test_nan_energy_rejected), TEST(test_negative_curvature_saddle),
-    TEST(test_invalid_cancel_limit),
+    TEST(test_invalid_cancel_limit), TEST(test_missing_diagonal),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
