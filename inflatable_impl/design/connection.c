@@ -80,6 +80,22 @@ infl_status infl__design_connection_build(infl_ctx *ctx, const infl_mesh *mesh, 
             for (j = 0; j < 3; j++) c->vertex_normal[3 * a + j] += n[j];
         }
     }
+    if (c->topo.num_components != 1) {
+        int32_t other = 0, ncomp = c->topo.num_components;
+        for (t = 0; t < nt; t++)
+            if (c->topo.triangle_component[t] != 0) { other = t; break; }
+        infl__design_connection_free(ctx, c);
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                           "mesh has %d connected components (triangles 0 and %d are not connected); "
+                           "call once per component", ncomp, other);
+    }
+    for (v = 0; v < nv; v++)
+        if (!(c->vertex_area[v] > 0)) {
+            int unused = c->topo.vertex_halfedge[v] < 0;
+            infl__design_connection_free(ctx, c);
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "vertex %d %s", v,
+                               unused ? "is not used by any triangle" : "has zero area (only degenerate triangles)");
+        }
     for (v = 0; v < nv; v++) {
         double *n = c->vertex_normal + 3 * v, len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         if (len > 0) { n[0] /= len; n[1] /= len; n[2] /= len; }

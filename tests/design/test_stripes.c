@@ -255,6 +255,19 @@ static void test_bad_input(void) {
     CHECK_STATUS(infl_stripes(ctx, &m, angle, 1.0, NULL, &r), INFL_ERR_INVALID_ARGUMENT);
     CHECK(strstr(infl_ctx_message(ctx), "vertex 5") != NULL);
     CHECK(r.corner_coords == NULL);
+    angle[5] = 0;
+    m.num_vertices = 17; /* an unused vertex */
+    {
+        double *grown = (double *)infl_realloc(ctx, m.vertices, sizeof(double) * 3 * 17);
+        REQUIRE(grown);
+        m.vertices = grown;
+        grown[48] = grown[49] = grown[50] = 0;
+    }
+    {
+        double angle17[17] = {0};
+        CHECK_STATUS(infl_stripes(ctx, &m, angle17, 1.0, NULL, &r), INFL_ERR_INVALID_ARGUMENT);
+        CHECK(strstr(infl_ctx_message(ctx), "vertex 16 is not used") != NULL);
+    }
     infl_mesh_free(ctx, &m);
     infl_ctx_destroy(ctx);
 }
