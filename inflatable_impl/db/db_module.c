@@ -9,3 +9,4 @@
 #include "db_sample_family.c"
 #include "db_plot_font.c"
 #include "db_plot.c"
+#include "db_builtin.c"

@@ -221,3 +221,9 @@ infl_status infl_stripes_pair(infl_ctx *ctx, const infl_mesh *mesh, const double
 
 /* the coarsened design optimization (paper §8.1) */
 #include "coarsened_public.h"
+
+/* dehomogenization (paper §8.2) */
+#include "dehom_public.h"
+
+/* the whole design flow */
+#include "flow_public.h"

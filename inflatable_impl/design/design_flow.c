@@ -1,0 +1,282 @@
+/* design — the design flow (paper §8): coarsened design, dehomogenization, sheet
+   mesh, inflation started from the target shape, rigid alignment of the inflated
+   fusing curves to their target points and the shape error. */
+#include "design.h"
+#include <math.h>
+#include <string.h>
+
+void infl_design_defaults(infl_design_opts *opts) {
+    if (!opts) return;
+    memset(opts, 0, sizeof *opts);
+    opts->family = "cosine";
+    opts->young_mpa = 300;
+    opts->thickness_mm = 0.075;
+    opts->mesh_edge_fraction = 1.0 / 6.0;
+    opts->start_offset_fraction = 0.15;
+    infl_coarsened_defaults(&opts->coarsened);
+    infl_dehom_defaults(&opts->dehom);
+    infl_sim_defaults(&opts->sim);
+}
+
+void infl_design_result_free(infl_ctx *ctx, infl_design_result *r) {
+    if (!ctx || !r) return;
+    infl_coarsened_result_free(ctx, &r->coarsened);
+    infl_mesh_free(ctx, &r->flat);
+    infl_curve_set_free(ctx, &r->curves);
+    infl_mesh_free(ctx, &r->sheet);
+    infl_sim_result_free(ctx, &r->sim);
+    infl__free(ctx, r->inflated_top);
+    infl__free(ctx, r->inflated_bottom);
+    memset(r, 0, sizeof *r);
+}
+
+static const double *infl__flow_fused(const infl_mesh *m) {
+    int32_t k;
+    for (k = 0; k < m->num_attributes; k++)
+        if (strcmp(m->attributes[k].name, "fused") == 0 && m->attributes[k].domain == INFL_ATTR_VERTEX)
+            return m->attributes[k].values;
+    return NULL;
+}
+
+/* Rotation R and translation t minimizing sum |R p_i + t - q_i|^2 (Kabsch, proper). */
+static void infl__flow_rigid_fit(int32_t n, const double *p, const double *q, double r[9], double t[3]) {
+    double pc[3] = {0, 0, 0}, qc[3] = {0, 0, 0}, h[9] = {0}, hth[9], lam[3], vec[9], v[3][3], u[3][3];
+    int32_t i;
+    int a, b, c, order[3] = {0, 1, 2};
+    for (i = 0; i < n; i++)
+        for (a = 0; a < 3; a++) {
+            pc[a] += p[3 * (size_t)i + a] / n;
+            qc[a] += q[3 * (size_t)i + a] / n;
+        }
+    for (i = 0; i < n; i++)
+        for (a = 0; a < 3; a++)
+            for (b = 0; b < 3; b++) h[3 * a + b] += (p[3 * (size_t)i + a] - pc[a]) * (q[3 * (size_t)i + b] - qc[b]);
+    /* H = U S V'^T in the convention p -> q: R = sum_k w_k z_k^T with H^T H eigenvectors */
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 3; b++) {
+            double s = 0;
+            for (c = 0; c < 3; c++) s += h[3 * c + a] * h[3 * c + b];
+            hth[3 * a + b] = s;
+        }
+    infl__sd_sym3_eigen(hth, lam, vec);
+    /* sort eigenpairs descending */
+    for (a = 0; a < 3; a++)
+        for (b = a + 1; b < 3; b++)
+            if (lam[order[b]] > lam[order[a]]) { c = order[a]; order[a] = order[b]; order[b] = c; }
+    /* vec columns are eigenvectors (q[3*row + col]) */
+    for (a = 0; a < 2; a++) {
+        double s = sqrt(fmax(lam[order[a]], 0)), norm = 0;
+        for (b = 0; b < 3; b++) v[a][b] = vec[3 * b + order[a]];
+        for (b = 0; b < 3; b++) {
+            double sum = 0;
+            for (c = 0; c < 3; c++) sum += h[3 * b + c] * v[a][c];
+            u[a][b] = s > 0 ? sum / s : (b == a);
+            norm += u[a][b] * u[a][b];
+        }
+        norm = sqrt(norm);
+        for (b = 0; b < 3; b++) u[a][b] = norm > 0 ? u[a][b] / norm : (b == a);
+    }
+    /* right-handed completion: proper rotation */
+    v[2][0] = v[0][1] * v[1][2] - v[0][2] * v[1][1];
+    v[2][1] = v[0][2] * v[1][0] - v[0][0] * v[1][2];
+    v[2][2] = v[0][0] * v[1][1] - v[0][1] * v[1][0];
+    u[2][0] = u[0][1] * u[1][2] - u[0][2] * u[1][1];
+    u[2][1] = u[0][2] * u[1][0] - u[0][0] * u[1][2];
+    u[2][2] = u[0][0] * u[1][1] - u[0][1] * u[1][0];
+    /* H maps q-directions v_k to p-directions u_k: R = sum_k v_k u_k^T sends u_k to v_k */
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 3; b++) r[3 * a + b] = v[0][a] * u[0][b] + v[1][a] * u[1][b] + v[2][a] * u[2][b];
+    for (a = 0; a < 3; a++) t[a] = qc[a] - (r[3 * a] * pc[0] + r[3 * a + 1] * pc[1] + r[3 * a + 2] * pc[2]);
+}
+
+static void infl__flow_apply(const double r[9], const double t[3], int32_t n, const double *in, double *out) {
+    int32_t i;
+    for (i = 0; i < n; i++) {
+        const double *x = in + 3 * (size_t)i;
+        double y[3];
+        int a;
+        for (a = 0; a < 3; a++) y[a] = r[3 * a] * x[0] + r[3 * a + 1] * x[1] + r[3 * a + 2] * x[2] + t[a];
+        memcpy(out + 3 * (size_t)i, y, sizeof y);
+    }
+}
+
+infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_design_opts *opts, infl_design_result *out) {
+    infl_design_opts defaults;
+    const infl_pattern_family *family;
+    const infl_database *db;
+    infl_material_model *model = NULL;
+    infl_mesh_bvh *flat_bvh = NULL, *target_bvh = NULL;
+    infl_dehom_opts dopts;
+    infl_sheet_mesh_opts mopts;
+    infl_sim_opts sopts;
+    double *start_top = NULL, *start_bottom = NULL, *fused_sim = NULL, *fused_target = NULL;
+    double lo[3], hi[3], t0;
+    int32_t v, nfused = 0;
+    const double *fused;
+    infl_status st;
+    int k;
+    if (!ctx || !target || !out) return INFL_ERR_INVALID_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    if (!opts) {
+        infl_design_defaults(&defaults);
+        opts = &defaults;
+    }
+    family = infl_pattern_family_find(opts->family ? opts->family : "cosine");
+    if (!family) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "design: unknown pattern family '%s'", opts->family);
+    db = opts->database ? opts->database : infl_database_builtin(family->name);
+    if (!db)
+        return infl__error(ctx, INFL_ERR_UNSUPPORTED,
+                           "design: no built-in material database for family '%s'; make one with 'inflatable database "
+                           "--family %s' and pass it (--db FILE)", family->name, family->name);
+    if (strcmp(db->family, family->name) != 0)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "design: the database is for family '%s', not '%s'", db->family,
+                           family->name);
+    snprintf(out->family, sizeof out->family, "%s", family->name);
+    /* the cell size and the pressure that keeps the database's Pi */
+    lo[0] = lo[1] = lo[2] = INFINITY;
+    hi[0] = hi[1] = hi[2] = -INFINITY;
+    for (v = 0; v < target->num_vertices; v++)
+        for (k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], target->vertices[3 * (size_t)v + k]);
+            hi[k] = fmax(hi[k], target->vertices[3 * (size_t)v + k]);
+        }
+    out->bbox_diagonal_mm = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                 (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    out->cell_size_mm = opts->cell_size_mm > 0 ? opts->cell_size_mm : out->bbox_diagonal_mm / 24.0;
+    out->pi = db->pi;
+    out->pressure_kpa = infl_database_pressure_for_cell_size(db, out->cell_size_mm, opts->young_mpa, opts->thickness_mm);
+    if (opts->pressure_kpa > 0) {
+        st = infl_database_check_scaling(ctx, db, out->cell_size_mm, opts->pressure_kpa, opts->young_mpa,
+                                         opts->thickness_mm, 1e-6);
+        if (st != INFL_OK) return st;
+        out->pressure_kpa = opts->pressure_kpa;
+    }
+    st = infl_material_model_create(ctx, db, &model);
+    if (st != INFL_OK) return st;
+
+    /* (i) coarsened design */
+    st = infl_coarsened_design(ctx, target, model, &opts->coarsened, &out->coarsened);
+    if (st != INFL_OK) goto done;
+    out->seconds.flatten = out->coarsened.seconds_flatten;
+    out->seconds.coarsened = out->coarsened.seconds_optimize;
+    st = infl_coarsened_flat_mesh(ctx, target, &out->coarsened, &out->flat);
+    if (st != INFL_OK) goto done;
+
+    /* (ii) dehomogenization and the sheet mesh */
+    dopts = opts->dehom;
+    dopts.cell_size_mm = out->cell_size_mm;
+    st = infl_dehomogenize(ctx, &out->flat, out->coarsened.vertex_params, out->coarsened.vertex_frame_angle, family,
+                           &dopts, &out->curves, &out->dehom);
+    if (st != INFL_OK) goto done;
+    out->seconds.stripes = out->dehom.seconds_stripes;
+    out->seconds.extract = out->dehom.seconds_extract;
+    t0 = infl__seconds();
+    infl_sheet_mesh_defaults(&mopts);
+    mopts.max_edge_length = out->cell_size_mm * opts->mesh_edge_fraction;
+    mopts.merge_tol = 1e-3 * out->cell_size_mm;
+    st = infl_sheet_mesh(ctx, &out->curves, &mopts, &out->sheet);
+    out->seconds.mesh = infl__seconds() - t0;
+    if (st != INFL_OK) goto done;
+    st = infl__progress(ctx, "mesh", 1.0);
+    if (st != INFL_OK) goto done;
+
+    /* (iii) inflation, started from the target: each sheet point at its target point,
+       the two sheets offset along the target normal away from fused points */
+    t0 = infl__seconds();
+    fused = infl__flow_fused(&out->sheet);
+    start_top = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    start_bottom = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    fused_sim = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    fused_target = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    if (!start_top || !start_bottom || !fused_sim || !fused_target) {
+        st = infl__no_memory(ctx, "design");
+        goto done;
+    }
+    st = infl_mesh_bvh_build(ctx, &out->flat, &flat_bvh);
+    if (st != INFL_OK) goto done;
+    for (v = 0; v < out->sheet.num_vertices; v++) {
+        double q[3] = {out->sheet.vertices[3 * (size_t)v], out->sheet.vertices[3 * (size_t)v + 1], 0}, x[3] = {0, 0, 0};
+        double e1[3], e2[3], n[3], len, off = opts->start_offset_fraction * out->cell_size_mm;
+        infl_closest_point cp;
+        const int32_t *tri;
+        int a;
+        infl_mesh_bvh_closest(flat_bvh, q, &cp);
+        tri = target->triangles + 3 * (size_t)cp.face;
+        for (a = 0; a < 3; a++) {
+            x[a] = cp.bary[0] * target->vertices[3 * (size_t)tri[0] + a] + cp.bary[1] * target->vertices[3 * (size_t)tri[1] + a] +
+                   cp.bary[2] * target->vertices[3 * (size_t)tri[2] + a];
+            e1[a] = target->vertices[3 * (size_t)tri[1] + a] - target->vertices[3 * (size_t)tri[0] + a];
+            e2[a] = target->vertices[3 * (size_t)tri[2] + a] - target->vertices[3 * (size_t)tri[0] + a];
+        }
+        n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+        n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+        n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+        len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        if (fused && fused[v] != 0) off = 0;
+        for (a = 0; a < 3; a++) {
+            double nn = len > 0 ? n[a] / len : (a == 2);
+            start_top[3 * (size_t)v + a] = x[a] + off * nn;
+            start_bottom[3 * (size_t)v + a] = x[a] - off * nn;
+        }
+        if (fused && fused[v] != 0) {
+            memcpy(fused_target + 3 * (size_t)nfused, x, sizeof x);
+            nfused++;
+        }
+    }
+    sopts = opts->sim;
+    sopts.pressure_kpa = out->pressure_kpa;
+    sopts.young_mpa = opts->young_mpa;
+    sopts.thickness_mm = opts->thickness_mm;
+    sopts.start_top = start_top;
+    sopts.start_bottom = start_bottom;
+    st = infl_sheet_simulate(ctx, &out->sheet, &sopts, &out->sim);
+    if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
+    if (st != INFL_OK) goto done;
+    out->seconds.simulate = infl__seconds() - t0;
+
+    /* rigid alignment of the inflated fused points to their target points, then the error */
+    {
+        double r[9], t[3], sum = 0, mx = 0;
+        int32_t i = 0;
+        for (v = 0; v < out->sheet.num_vertices; v++)
+            if (fused && fused[v] != 0) memcpy(fused_sim + 3 * (size_t)i++, out->sim.top + 3 * (size_t)v, 3 * sizeof(double));
+        out->inflated_top = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+        out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+        if (!out->inflated_top || !out->inflated_bottom) {
+            st = infl__no_memory(ctx, "design");
+            goto done;
+        }
+        if (nfused >= 3) infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
+        else {
+            memset(r, 0, sizeof r);
+            r[0] = r[4] = r[8] = 1;
+            t[0] = t[1] = t[2] = 0;
+        }
+        infl__flow_apply(r, t, out->sheet.num_vertices, out->sim.top, out->inflated_top);
+        infl__flow_apply(r, t, out->sheet.num_vertices, out->sim.bottom, out->inflated_bottom);
+        st = infl_mesh_bvh_build(ctx, target, &target_bvh);
+        if (st != INFL_OK) goto done;
+        for (v = 0; v < out->sheet.num_vertices; v++) {
+            infl_closest_point cp;
+            if (!(fused && fused[v] != 0)) continue;
+            infl_mesh_bvh_closest(target_bvh, out->inflated_top + 3 * (size_t)v, &cp);
+            sum += cp.distance;
+            mx = fmax(mx, cp.distance);
+        }
+        out->shape_error_mean_rel = nfused ? sum / nfused / out->bbox_diagonal_mm : 0;
+        out->shape_error_max_rel = mx / out->bbox_diagonal_mm;
+        out->shape_error_mean_rel_before = out->shape_error_mean_rel;
+        out->shape_error_max_rel_before = out->shape_error_max_rel;
+    }
+    st = infl__progress(ctx, "simulate", 1.0);
+done:
+    if (st != INFL_OK) infl_design_result_free(ctx, out);
+    infl_material_model_free(ctx, model);
+    infl_mesh_bvh_free(ctx, flat_bvh);
+    infl_mesh_bvh_free(ctx, target_bvh);
+    infl__free(ctx, start_top);
+    infl__free(ctx, start_bottom);
+    infl__free(ctx, fused_sim);
+    infl__free(ctx, fused_target);
+    return st;
+}

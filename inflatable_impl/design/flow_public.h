@@ -1,0 +1,56 @@
+/* design — public part: the whole design flow (paper §8): target surface to the
+   fusing curves, the sheet mesh, its simulated inflation in the target's frame and
+   the shape error. Included by design_public.h. */
+
+typedef struct infl_design_opts {
+    const char *family;              /* pattern family, default "cosine" */
+    const infl_database *database;   /* NULL: the family's built-in database */
+    double cell_size_mm;             /* h on the sheet; 0 (default): the target's bounding-box diagonal / 24 */
+    double young_mpa, thickness_mm;  /* sheet material, defaults 300 MPa, 0.075 mm */
+    double pressure_kpa;             /* 0 (default): from the database's Pi at this cell size; otherwise it
+                                        must match (INFL_ERR_INVALID_ARGUMENT names the pressure that does) */
+    double mesh_edge_fraction;       /* sheet mesh edge length / h, default 1/6 */
+    double start_offset_fraction;    /* start of the inflation: sheets offset by this fraction of h along the
+                                        target normal, default 0.15 */
+    infl_coarsened_opts coarsened;
+    infl_dehom_opts dehom;           /* its cell_size_mm is set from cell_size_mm */
+    infl_sim_opts sim;               /* its pressure is set as above */
+} infl_design_opts;
+void infl_design_defaults(infl_design_opts *opts);
+
+/* Stage times, seconds (report.json "seconds") */
+typedef struct infl_design_seconds {
+    double flatten, coarsened, stripes, extract, mesh, simulate, shape_opt, toolpath;
+} infl_design_seconds;
+
+typedef struct infl_design_result {
+    char family[32];
+    double cell_size_mm, pressure_kpa, pi, bbox_diagonal_mm;
+    infl_coarsened_result coarsened;
+    infl_mesh flat;                  /* the flat sheet over the target's triangles (attributes param, frame_angle) */
+    infl_curve_set curves;           /* outline, holes and fusing curves on the sheet (mm) */
+    infl_dehom_info dehom;
+    infl_mesh sheet;                 /* rest mesh of the sheet (z = 0) with the "fused" mark */
+    infl_sim_result sim;             /* the inflated equilibrium (simulation frame) */
+    double *inflated_top, *inflated_bottom; /* 3 per sheet vertex, in the target's frame */
+    double shape_error_mean_rel, shape_error_max_rel;  /* fused vertices' distance to the target / bbox diagonal */
+    double shape_error_mean_rel_before, shape_error_max_rel_before; /* before the shape optimization */
+    int shape_opt_iterations;        /* 0: not run */
+    infl_design_seconds seconds;
+} infl_design_result;
+void infl_design_result_free(infl_ctx *ctx, infl_design_result *r);
+
+/* Runs flattening, coarsened optimization, dehomogenization, sheet meshing and the
+   inflation (progress per stage; cancellable). */
+infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_design_opts *opts,
+                        infl_design_result *out);
+
+/* The built-in demo target: a doubly curved canopy of about 600 x 400 mm on an
+   (nx x ny)-cell grid (the demo uses 40 x 28). */
+infl_status infl_demo_target(infl_ctx *ctx, int32_t nx, int32_t ny, infl_mesh *out);
+
+/* preview.png: the inflated surface coloured by distance to the target (blue 0, red at
+   1% of the bounding-box diagonal) beside another image (the welding toolpath rendered by
+   infl_toolpath_render; may be NULL). */
+infl_status infl_design_write_preview_png(infl_ctx *ctx, const char *path, const infl_mesh *target,
+                                          const infl_design_result *r, const infl_image *beside);
