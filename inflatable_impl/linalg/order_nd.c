@@ -20,7 +20,9 @@
 #ifndef INFL__ND_TRIES
 #define INFL__ND_TRIES 10
 #endif
-#define INFL__ND_FM_PASSES 6
+#ifndef INFL__ND_FM_PASSES
+#define INFL__ND_FM_PASSES 3
+#endif
 #define INFL__ND_FM_STALL 80
 #ifndef INFL__ND_IMBALANCE
 #define INFL__ND_IMBALANCE 0.2
