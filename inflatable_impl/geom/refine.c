@@ -32,6 +32,8 @@ typedef struct infl__rf {
     infl__cdt_stack st, cav;
     int32_t *touched;
     size_t ntouched, cap_touched;
+    int32_t *bnd, *fan;
+    size_t cap_bnd, cap_fan;
     int failed;
 } infl__rf;
 
@@ -288,6 +290,64 @@ static int infl__rf_pop(infl__rf *r, infl__rf_entry *out) {
     return 0;
 }
 
+/* The cavity (r->cav, stamped) replaced by triangles (P, a, b) over its boundary
+   edges a->b. Returns 1 done, 0 not applicable (caller inserts by flips), -1 no memory. */
+static int infl__rf_bowyer_watson(infl__rf *r, const double *P) {
+    infl__cdt *c = r->c;
+    size_t ncav = r->cav.n, nb = 0, e, j;
+    int32_t x, *T;
+    if (ncav == 0 || ncav > 200) return 0;
+    if (r->cap_bnd < 5 * (ncav + 2) &&
+        !infl__grow(c->ctx, (void **)&r->bnd, sizeof(int32_t), &r->cap_bnd, 5 * (ncav + 2) + 8))
+        return -1;
+    if (r->cap_fan < ncav + 2 && !infl__grow(c->ctx, (void **)&r->fan, sizeof(int32_t), &r->cap_fan, ncav + 10)) return -1;
+    for (e = 0; e < ncav; e++) {
+        int32_t s = r->cav.a[e];
+        int k;
+        for (k = 0; k < 3; k++) {
+            int32_t slot = 3 * s + k, f = c->tn[slot];
+            int inside = f >= 0 && c->tstamp[f / 3] == c->stamp;
+            if (inside && !c->tc[slot]) continue;
+            if (inside) return 0; /* a constrained slit inside the cavity */
+            if (nb + 1 > ncav + 2) return 0;
+            r->bnd[5 * nb] = c->tv[3 * s + (k + 1) % 3];
+            r->bnd[5 * nb + 1] = c->tv[3 * s + (k + 2) % 3];
+            r->bnd[5 * nb + 2] = f;
+            r->bnd[5 * nb + 3] = c->tc[slot];
+            if (infl__orient2d(c->xy + 2 * r->bnd[5 * nb], c->xy + 2 * r->bnd[5 * nb + 1], P) <= 0.0) return 0;
+            nb++;
+        }
+    }
+    if (nb != ncav + 2) return 0;
+    for (e = 0; e < nb; e++) {
+        int32_t b = r->bnd[5 * e + 1], found = -1;
+        for (j = 0; j < nb; j++) {
+            if (j > e && r->bnd[5 * e] == r->bnd[5 * j]) return 0; /* pinched boundary */
+            if (r->bnd[5 * j] == b) found = (int32_t)j;
+        }
+        if (found < 0) return 0;
+        r->bnd[5 * e + 4] = found;
+    }
+    x = infl__cdt_add_vertex(c, P[0], P[1], INFL__CDT_V_FREE);
+    if (x < 0) return -1;
+    T = r->fan;
+    for (e = 0; e < ncav; e++) T[e] = r->cav.a[e];
+    for (e = ncav; e < nb; e++) {
+        T[e] = infl__cdt_new_tri(c);
+        if (T[e] < 0) return -1;
+    }
+    for (e = 0; e < nb; e++) {
+        infl__cdt_set_tri(c, T[e], x, r->bnd[5 * e], r->bnd[5 * e + 1]);
+        c->tdead[T[e]] = 0;
+        infl__cdt_link(c, 3 * T[e], r->bnd[5 * e + 2], r->bnd[5 * e + 3]);
+    }
+    for (e = 0; e < nb; e++) infl__cdt_link(c, 3 * T[e] + 1, 3 * T[r->bnd[5 * e + 4]] + 2, 0);
+    c->vtri[x] = T[0];
+    c->last_tri = T[0];
+    for (e = 0; e < nb; e++) infl__rf_touch(r, T[e]);
+    return 1;
+}
+
 /* 1 inserted, 0 rejected (subsegments queued or nothing to do) */
 static int infl__rf_insert_steiner(infl__rf *r, int32_t t0) {
     infl__cdt *c = r->c;
@@ -345,8 +405,15 @@ static int infl__rf_insert_steiner(infl__rf *r, int32_t t0) {
                 }
             }
         }
+        if (rejected) { r->cav.n = 0; return 0; }
+    }
+    /* Bowyer-Watson: replace the cavity by the fan from P (falls back to flips on
+       any irregular cavity) */
+    {
+        int bw = infl__rf_bowyer_watson(r, P);
         r->cav.n = 0;
-        if (rejected) return 0;
+        if (bw < 0) { r->failed = 1; return 0; }
+        if (bw > 0) { c->report.steiner++; return 1; }
     }
     x = infl__cdt_add_vertex(c, P[0], P[1], INFL__CDT_V_FREE);
     if (x < 0) { r->failed = 1; return 0; }
@@ -460,6 +527,8 @@ infl_status infl__cdt_refine(infl__cdt *c, const infl__refine_opts *opts) {
     infl__free(c->ctx, r.enc.a);
     infl__free(c->ctx, r.st.a);
     infl__free(c->ctx, r.cav.a);
+    infl__free(c->ctx, r.bnd);
+    infl__free(c->ctx, r.fan);
     infl__free(c->ctx, r.touched);
     c->report.seconds_refine = infl__seconds() - t0;
     return status;
