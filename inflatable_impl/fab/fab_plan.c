@@ -98,6 +98,25 @@ infl_status infl_toolpath_plan(infl_ctx *ctx, const infl_curve_set *curves, cons
     memset(&tour, 0, sizeof tour);
     memset(&tp, 0, sizeof tp);
     if ((st = infl__fab_load(ctx, curves, &o, &ps)) != INFL_OK) return st;
+    {
+        /* a sheet wider than the bed's diagonal cannot fit at any angle: say so before
+           the work that scales with its size (merging samples every weld width/2) */
+        double box[4] = {1e300, 1e300, -1e300, -1e300}, diag;
+        for (k = 0; k < ps.n; k++)
+            for (j = 0; j < ps.p[k].n; j++) {
+                const double *q = ps.p[k].xy + 2 * j;
+                if (q[0] < box[0]) box[0] = q[0];
+                if (q[1] < box[1]) box[1] = q[1];
+                if (q[0] > box[2]) box[2] = q[0];
+                if (q[1] > box[3]) box[3] = q[1];
+            }
+        diag = infl__fab_hypot(o.bed_width_mm - 2.0 * o.margin_mm, o.bed_height_mm - 2.0 * o.margin_mm);
+        if (ps.n > 0 && (box[2] - box[0] > diag || box[3] - box[1] > diag)) {
+            st = infl__fab_place(ctx, &ps, &o, &tp.rotation_deg, tp.offset_mm);
+            if (st == INFL_OK) st = infl__error(ctx, INFL_ERR_INTERNAL, "toolpath: placement accepted an oversized sheet");
+            goto fail;
+        }
+    }
     if ((st = infl__progress(ctx, "toolpath", 0.0)) != INFL_OK) goto fail;
     if ((st = infl__fab_inlet_gap(ctx, &ps, &o, &inlets)) != INFL_OK) goto fail;
     if ((st = infl__fab_prune(ctx, &ps, min_len, &pruned)) != INFL_OK) goto fail;

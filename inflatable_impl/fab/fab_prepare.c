@@ -163,7 +163,7 @@ infl_status infl__fab_merge(infl_ctx *ctx, infl__fab_paths *ps, double distance,
             if (q[0] > bbox[2]) bbox[2] = q[0];
             if (q[1] > bbox[3]) bbox[3] = q[1];
         }
-    if ((st = infl__fab_grid_init(&grid, ctx, bbox, distance)) != INFL_OK) return st;
+    if ((st = infl__fab_grid_init(&grid, ctx, bbox, 2.0 * distance)) != INFL_OK) return st; /* queries: 3 x 3 cells */
     len = INFL__NEW(ctx, double, (size_t)ps->n);
     idx = INFL__NEW(ctx, int32_t, (size_t)ps->n);
     scratch = INFL__NEW(ctx, int32_t, (size_t)ps->n);
