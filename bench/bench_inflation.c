@@ -4,7 +4,9 @@
    default options. One JSON object per case: n (vertices), variables, iterations,
    converged, relative gradient, seconds and the split (mesh, assembly,
    factorization, solve), peak RSS in MB.
-   usage: bench_inflation [TARGET_VERTICES [SPACING_MM [PRESSURE_KPA]]]  (100000 10 50) */
+   usage: bench_inflation [TARGET_VERTICES [SPACING_MM [PRESSURE_KPA [free|mirror]]]]
+          (default 100000 10 50 mirror; "mirror" = planar_fused, the top/bottom mirror-symmetric
+          equilibrium; "free" = no symmetry assumed, the flat state may buckle) */
 #include "../inflatable.h"
 #include <math.h>
 #include <stdio.h>
@@ -29,6 +31,7 @@ int main(int argc, char **argv) {
     long target = argc > 1 ? atol(argv[1]) : 100000;
     double spacing = argc > 2 ? atof(argv[2]) : 10;
     double pressure = argc > 3 ? atof(argv[3]) : 50;
+    int mirror = !(argc > 4 && !strcmp(argv[4], "free"));
     double W = 400, H = 250;
     int ncurves = (int)(W / spacing + 0.5) - 1;
     infl_ctx *ctx = NULL;
@@ -55,8 +58,9 @@ int main(int argc, char **argv) {
     }
     infl_sheet_mesh_opts mo;
     infl_sheet_mesh_defaults(&mo);
-    /* equilateral triangles of edge h: about 2 triangles of area sqrt(3)/4 h^2 per vertex */
-    mo.max_edge_length = sqrt(W * H / (double)target * 2 / sqrt(3.0));
+    /* equilateral triangles of edge h: about 2 triangles of area sqrt(3)/4 h^2 per vertex;
+       the refined mesh's edges average ~0.65 of the cap (measured: x1.35 gives about the target) */
+    mo.max_edge_length = 1.35 * sqrt(W * H / (double)target * 2 / sqrt(3.0));
     infl_mesh rest;
     double t0 = bench_infl_now();
     infl_status st = infl_sheet_mesh(ctx, &cs, &mo, &rest);
@@ -68,17 +72,18 @@ int main(int argc, char **argv) {
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = pressure;
+    o.planar_fused = mirror;
     infl_sim_result r;
     st = infl_sheet_simulate(ctx, &rest, &o, &r);
     if (st != INFL_OK && st != INFL_ERR_NOT_CONVERGED) {
         fprintf(stderr, "bench_inflation: simulate: %s\n", infl_ctx_message(ctx));
         return 1;
     }
-    printf("{\"bench\":\"inflation\",\"case\":\"parallel_curves_%gmm_%gkPa\",\"n\":%d,\"triangles\":%d,"
+    printf("{\"bench\":\"inflation\",\"case\":\"parallel_curves_%gmm_%gkPa_%s\",\"n\":%d,\"triangles\":%d,"
            "\"variables\":%d,\"threads\":%d,\"iterations\":%d,\"converged\":%s,\"gradient_rel\":%.3e,"
            "\"seconds\":%.3f,\"mesh_seconds\":%.3f,\"assembly_seconds\":%.3f,\"factor_seconds\":%.3f,"
            "\"solve_seconds\":%.3f,\"volume_mm3\":%.6g,\"max_strain\":%.5f,\"peak_rss_mb\":%.1f}\n",
-           spacing, pressure, (int)rest.num_vertices, (int)rest.num_triangles, (int)r.num_variables,
+           spacing, pressure, mirror ? "mirror" : "free", (int)rest.num_vertices, (int)rest.num_triangles, (int)r.num_variables,
            infl_ctx_num_threads(ctx), r.iterations, r.converged ? "true" : "false", r.gradient_rel, r.seconds, mesh_s,
            r.assembly_seconds, r.factor_seconds, r.solve_seconds, r.volume, r.max_strain, bench_infl_peak_mb());
     infl_sim_result_free(ctx, &r);

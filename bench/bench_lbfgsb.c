@@ -6,17 +6,33 @@
      build/bench_lbfgsb --case NAME --n N [--m M]
    One JSON line per case: f, evaluations, iterations, seconds, fn_seconds and the
    solver's own time per iteration (overhead_per_iter_s = (seconds - fn_seconds) /
-   iterations). bench/lbfgsb_peer.py runs SciPy's Fortran L-BFGS-B on the same cases
+   iterations, in CPU seconds of the calling thread). bench/lbfgsb_peer.py runs SciPy's Fortran L-BFGS-B on the same cases
    and prints both with the ratios. */
 #include "inflatable.h"
 #include "lbfgsb_problems.h"
 #include <stdio.h>
+#include <time.h>
+
+/* CPU time of this thread: the machine is shared, so the overhead is measured in CPU
+   seconds (wall seconds are printed as well). */
+static double cpu_now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+typedef struct timed { lbp_problem *p; double cpu; } timed;
+static double timed_eval(void *user, const double *x, double *g) {
+    timed *t = (timed *)user;
+    double t0 = cpu_now(), f = lbp_eval(t->p, x, g);
+    t->cpu += cpu_now() - t0;
+    return f;
+}
 
 static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     lbp_problem p;
     infl_lbfgsb_opts o;
     infl_lbfgsb_result r;
-    double *x, xerr = 0.0;
+    double *x, xerr = 0.0, cpu_total = 0.0, cpu_fn = 0.0;
     int i, active = 0;
     infl_status st;
     char fbuf[40], pbuf[40];
@@ -25,7 +41,16 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     memcpy(x, p.x0, sizeof(double) * (size_t)p.n);
     infl_lbfgsb_defaults(&o);
     o.m = m;
-    st = infl_lbfgsb(ctx, p.n, x, p.lower, p.upper, lbp_eval, &p, &o, &r);
+    {
+        timed tm;
+        double c0;
+        tm.p = &p;
+        tm.cpu = 0.0;
+        c0 = cpu_now();
+        st = infl_lbfgsb(ctx, p.n, x, p.lower, p.upper, timed_eval, &tm, &o, &r);
+        cpu_total = cpu_now() - c0;
+        cpu_fn = tm.cpu;
+    }
     for (i = 0; i < p.n; i++) {
         active += x[i] == p.lower[i] || x[i] == p.upper[i];
         if (p.xstar) xerr = fmax(xerr, fabs(x[i] - p.xstar[i]));
@@ -35,10 +60,11 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     printf("{\"bench\": \"lbfgsb\", \"case\": \"%s\", \"n\": %d, \"m\": %d, \"status\": %d, \"f\": %s, "
            "\"proj_grad\": %s, \"evaluations\": %d, \"iterations\": %d, \"converged\": %d, \"stop_reason\": %d, "
            "\"restarts\": %d, \"skipped_updates\": %d, \"cauchy_segments\": %d, \"active_fraction\": %.4f, "
-           "\"seconds\": %.6f, \"fn_seconds\": %.6f, \"overhead_per_iter_s\": %.6g%s",
+           "\"seconds\": %.6f, \"fn_seconds\": %.6f, \"cpu_seconds\": %.6f, \"fn_cpu_seconds\": %.6f, "
+           "\"overhead_per_iter_s\": %.6g%s",
            name, p.n, m, (int)st, fbuf, pbuf, r.evaluations, r.iterations, r.converged, r.stop_reason,
            r.restarts, r.skipped_updates, r.cauchy_segments, (double)active / p.n, r.total_seconds,
-           r.fn_seconds, (r.total_seconds - r.fn_seconds) / (r.iterations > 0 ? r.iterations : 1),
+           r.fn_seconds, cpu_total, cpu_fn, (cpu_total - cpu_fn) / (r.iterations > 0 ? r.iterations : 1),
            p.xstar ? ", \"max_error_to_known_solution\": " : "");
     if (p.xstar) printf("%.3g", xerr);
     printf("}\n");

@@ -4,7 +4,7 @@ authors' Fortran L-BFGS-B 3.0) on the problems of bench/lbfgsb_problems.h.
 
 The objectives are the same C code for both solvers: this script compiles
 bench/lbfgsb_problems.h into a shared library and calls it through ctypes. The Fortran
-time is the time inside setulb (scipy's own driver loop is replicated so the Python
+time is the CPU time (the machine is shared) inside setulb (scipy's own driver loop is replicated so the Python
 objective wrapper is not counted). For each case it runs build/bench_lbfgsb --case NAME
 --n N (our solver) and prints one JSON line with both results and the ratios.
 
@@ -89,15 +89,15 @@ def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxf
     t_solver = t_fn = 0.0
     t_all = time.perf_counter()
     while True:
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         _lbfgsb.setulb(m, x, low, up, nbd, f, g, factr, pgtol, wa, iwa, task, -1, csave, lsave,
                        isave, dsave, maxls)
-        t_solver += time.perf_counter() - t0
+        t_solver += time.thread_time() - t0
         ts = task.tobytes()
         if ts.startswith(b'FG'):
-            t0 = time.perf_counter()
+            t0 = time.thread_time()
             f[()] = lib.shim_eval(p, x.ctypes.data, g.ctypes.data)
-            t_fn += time.perf_counter() - t0
+            t_fn += time.thread_time() - t0
             nfev += 1
         elif ts.startswith(b'NEW_X'):
             nit += 1
@@ -185,7 +185,8 @@ def main():
         o = ours(bench, name, n, m)
         so = s["solver_seconds"] / max(s["iterations"], 1)
         oo = o["overhead_per_iter_s"]
-        same = (abs(o["f"] - s["f"]) <= 1e-8 * max(abs(o["f"]), abs(s["f"]), 1e-300)
+        # relative to max(|f|, 1), like the factr test: f ~ 1e-9 counts as 0
+        same = (abs(o["f"] - s["f"]) <= 1e-8 * max(abs(o["f"]), abs(s["f"]), 1.0)
                 or (o["proj_grad"] <= 1e-5 and s["proj_grad"] <= 1e-5))
         row = {"bench": "lbfgsb_peer", "case": name, "n": o["n"], "m": m,
                "f": o["f"], "evaluations": o["evaluations"], "iterations": o["iterations"],

@@ -142,7 +142,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                     /* the first breakpoint is used; the others wait in a pool */
                     if (ibkmin != nbreak - 1) { bt[ibkmin] = bt[nbreak - 1]; bi[ibkmin] = bi[nbreak - 1]; }
                     npool = nleft;
-                    window = tj + 2.0 * fmax(dtm, 0.0);   /* about twice the model's minimizer */
+                    window = tj + fmax(dtm, 0.0);   /* the minimizer of the current segment's model */
                     if (!(window > tj)) window = 2.0 * tj;
                 }
                 if (hsize == 0) {
@@ -166,10 +166,10 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                         }
                         npool = keep;
                         if (hsize > 0) break;
-                        window = fmax(4.0 * window, pmin);
+                        window = fmax(2.0 * window, pmin);
                     }
                     infl__lb_heap_build(heap, hsize);
-                    window = 4.0 * window;
+                    window = 2.0 * window;   /* small heaps stay in cache */
                 }
                 infl__lb_heap_pop(heap, hsize, &tj, &ibp);
                 hsize--;

@@ -150,21 +150,19 @@ static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
     for (i = 0; i < n; i++) {
         double *wi = lb->w + (size_t)i * (size_t)m2;
         double s = lb->d[i], y = lb->g[i] - lb->gold[i];
+        /* branch-free split by side: zs, zy on Z rows, as_ on A rows */
+        double zmask = lb->zflag[i] ? 1.0 : 0.0, zs = zmask * s, zy = zmask * y, as_ = s - zs, ay = y - zy;
         wi[slot] = y;
         wi[m + slot] = s;
-        if (lb->zflag[i]) {
-            for (j = 0; j < m; j++) {
-                zyy[j] += y * wi[j];
-                zss[j] += s * wi[m + j];
-                zsyr[j] += s * wi[j];
-                zsyc[j] += y * wi[m + j];
-            }
-        } else {
-            for (j = 0; j < m; j++) {
-                ass[j] += s * wi[m + j];
-                asyr[j] += s * wi[j];
-                asyc[j] += y * wi[m + j];
-            }
+        for (j = 0; j < m; j++) {
+            double wy = wi[j], ws = wi[m + j];
+            zyy[j] += zy * wy;
+            zss[j] += zs * ws;
+            zsyr[j] += zs * wy;
+            zsyc[j] += zy * ws;
+            ass[j] += as_ * ws;
+            asyr[j] += as_ * wy;
+            asyc[j] += ay * ws;
         }
     }
     kn = lb->col - 1;
