@@ -17,6 +17,10 @@
 #define INFL__ND_LEAF 120
 #endif
 #define INFL__ND_COARSEST 100
+#ifndef INFL__ND_SEPS
+#define INFL__ND_SEPS 2
+#endif
+#define INFL__ND_SEPS_MIN 1000
 #ifndef INFL__ND_TRIES
 #define INFL__ND_TRIES 10
 #endif
@@ -773,12 +777,31 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
         nd->failed = 1;
         goto fallback;
     }
-    infl__nd_bisect(nd, g, part);
-    if (nd->failed) goto fallback;
-    infl__nd_separator(nd, g, part);
-    if (nd->failed) goto fallback;
-    infl__nd_node_fm(nd, g, part);
-    if (nd->failed) goto fallback;
+    {
+        /* INFL__ND_SEPS tries on large graphs: keep the lightest separator */
+        int tries = n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
+        int64_t best_w = -1;
+        int32_t *trial = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n) : part;
+        if (!trial) {
+            nd->failed = 1;
+            goto fallback;
+        }
+        for (t = 0; t < tries; t++) {
+            int64_t w = 0;
+            infl__nd_bisect(nd, g, trial);
+            if (!nd->failed) infl__nd_separator(nd, g, trial);
+            if (!nd->failed) infl__nd_node_fm(nd, g, trial);
+            if (nd->failed) break;
+            for (v = 0; v < n; v++)
+                if (trial[v] == 2) w += g->vwgt[v];
+            if (best_w < 0 || w < best_w) {
+                best_w = w;
+                if (trial != part) memcpy(part, trial, sizeof(int32_t) * (size_t)n);
+            }
+        }
+        if (trial != part) infl__free(ctx, trial);
+        if (nd->failed) goto fallback;
+    }
     for (v = 0; v < n; v++) cnt[part[v]]++;
     if (cnt[0] == 0 || cnt[1] == 0) goto fallback; /* no useful split */
     if (!infl__nd_subgraph(ctx, g, part, 0, map, label, &sub[0], &sub_label[0])) goto oom;
