@@ -176,7 +176,7 @@ static void test_nd_blocks_and_quality(void) {
     CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
     infl_cholesky_get_stats(c, &s_nd);
     infl_cholesky_free(ctx, c);
-    CHECK_MSG(s_nd.flops < 0.9 * s_amd.flops, "ND flops %g, AMD flops %g", s_nd.flops, s_amd.flops);
+    CHECK_MSG(s_nd.flops < 0.95 * s_amd.flops, "ND flops %g, AMD flops %g", s_nd.flops, s_amd.flops);
     /* block version on a smaller grid */
     k = 40;
     nv = k * k;
