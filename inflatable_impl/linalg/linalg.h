@@ -3,4 +3,5 @@
 #define INFL_LINALG_H
 #include "../core/core.h"
 #include "small_dense.h"
+#include "sparse.h"
 #endif
