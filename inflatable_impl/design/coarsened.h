@@ -28,7 +28,7 @@ typedef struct infl__coarse_problem {
     double total_area;
     const infl_material_model *model;
     double param_scale[3];       /* 1 / (upper - lower) of the usable box */
-    int swap_axes;               /* pattern axis 1 pairs with the smaller singular value */
+    uint8_t *scratch_swap;       /* T: 1 where 1/s1 < 1/s2 (the cell is turned by 90 degrees) */
     double bend_scale;           /* 1 / (q_ref kappa_ref^2): E_bend dimensionless */
     int32_t num_dual_edges;
     const int32_t *dual_edges;   /* 2 per edge: adjacent triangles */

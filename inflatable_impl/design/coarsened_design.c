@@ -87,7 +87,7 @@ infl_status infl__coarse_dual_edges(infl_ctx *ctx, const infl_mesh *m, int32_t *
 }
 
 /* Nearest grid sample of the model (in reciprocal stretches) for each triangle. */
-static infl_status infl__coarse_initial_params(infl_ctx *ctx, const infl_material_model *model, int swap, int grid,
+static infl_status infl__coarse_initial_params(infl_ctx *ctx, const infl_material_model *model, int grid,
                                                const double *target_sigma, int32_t nt, double *params) {
     int np = infl_material_model_num_params(model), k;
     double lo[3], hi[3];
@@ -107,8 +107,8 @@ static infl_status infl__coarse_initial_params(infl_ctx *ctx, const infl_materia
             r /= grid;
         }
         infl_material_model_eval(model, row + 2, v, NULL, NULL);
-        row[0] = 1.0 / v[swap ? 1 : 0];
-        row[1] = 1.0 / v[swap ? 0 : 1];
+        row[0] = fmax(1.0 / v[0], 1.0 / v[1]); /* the larger one fits sigma1 (the cell may be turned) */
+        row[1] = fmin(1.0 / v[0], 1.0 / v[1]);
     }
     for (t = 0; t < nt; t++) {
         double t1 = fmax(target_sigma[2 * t], target_sigma[2 * t + 1]);
@@ -193,9 +193,9 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
     for (k = 0; k < np; k++) pb.param_scale[k] = hi[k] > lo[k] ? 1.0 / (hi[k] - lo[k]) : 1.0;
     {
         double mid[3], vals[9], kappa2 = 0, qref;
+        /* q_ref of the box centre makes E_bend dimensionless */
         for (k = 0; k < np; k++) mid[k] = 0.5 * (lo[k] + hi[k]);
         infl_material_model_eval(model, mid, vals, NULL, NULL);
-        pb.swap_axes = 1.0 / vals[0] < 1.0 / vals[1];
         qref = fmax(fabs(vals[6]), fmax(fabs(vals[7]), fabs(vals[8])));
         for (t = 0; t < nt; t++)
             kappa2 += fr.frames.area[t] * 0.5 *
@@ -210,11 +210,12 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
     pb.w_bend = opts->bend_weight;
     pb.scratch_terms = INFL__NEW(ctx, infl__coarse_jterms, nt);
     pb.scratch_dframe = INFL__NEW(ctx, double, 2 * (size_t)nt);
+    pb.scratch_swap = INFL__NEW(ctx, uint8_t, nt);
     nx = 2 * (size_t)nv + (size_t)np * (size_t)nt;
     x = INFL__NEW(ctx, double, nx);
     lower = INFL__NEW(ctx, double, nx);
     upper = INFL__NEW(ctx, double, nx);
-    if (!pb.scratch_terms || !pb.scratch_dframe || !x || !lower || !upper) {
+    if (!pb.scratch_terms || !pb.scratch_dframe || !pb.scratch_swap || !x || !lower || !upper) {
         st = infl__no_memory(ctx, "coarsened design");
         goto done;
     }
@@ -228,7 +229,7 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
             lower[2 * (size_t)nv + (size_t)t * np + k] = lo[k];
             upper[2 * (size_t)nv + (size_t)t * np + k] = hi[k];
         }
-    st = infl__coarse_initial_params(ctx, model, pb.swap_axes, opts->init_grid, fr.frames.target_sigma, nt,
+    st = infl__coarse_initial_params(ctx, model, opts->init_grid, fr.frames.target_sigma, nt,
                                      x + 2 * (size_t)nv);
     if (st != INFL_OK) goto done;
     pb.optimize_uv = 1;
@@ -280,7 +281,7 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
         for (t = 0; t < nt; t++) {
             const infl__coarse_jterms *jt = &pb.scratch_terms[t];
             double ang = 0.5 * atan2(jt->frame[1], jt->frame[0]), a = fr.frames.area[t];
-            if (pb.swap_axes) ang += 0.5 * 3.14159265358979323846;
+            if (pb.scratch_swap[t]) ang += 0.5 * 3.14159265358979323846;
             if (ang > 0.5 * 3.14159265358979323846) ang -= 3.14159265358979323846;
             out->triangle_frame_angle[t] = ang;
             for (k = 0; k < 3; k++) {
@@ -316,6 +317,7 @@ done:
     infl__free(ctx, upper);
     infl__free(ctx, pb.scratch_terms);
     infl__free(ctx, pb.scratch_dframe);
+    infl__free(ctx, pb.scratch_swap);
     infl_curvature_free(ctx, &curv);
     infl_flatten_result_free(ctx, &fr);
     return st;

@@ -27,18 +27,24 @@ double infl__coarse_objective(void *user, const double *x, double *grad) {
         infl__design_triangle_jacobian(uv, pb->target->triangles, t, pb->grad_basis + 6 * t, j);
         infl__coarse_jacobian_terms(j, &pb->scratch_terms[t]);
         pb->scratch_dframe[2 * t] = pb->scratch_dframe[2 * t + 1] = 0;
+        {
+            double vals[9];
+            infl_material_model_eval(pb->model, p + (size_t)t * pb->np, vals, NULL, NULL);
+            pb->scratch_swap[t] = (uint8_t)(1.0 / vals[0] < 1.0 / vals[1]);
+        }
     }
     /* pass 2: orientation and parameter smoothness over dual edges */
     for (e = 0; e < pb->num_dual_edges; e++) {
         int32_t a = pb->dual_edges[2 * e], b = pb->dual_edges[2 * e + 1];
         double w = pb->dual_weight[e];
         const double *fa = pb->scratch_terms[a].frame, *fb = pb->scratch_terms[b].frame;
-        double d0 = fa[0] - fb[0], d1 = fa[1] - fb[1];
+        double sa = pb->scratch_swap[a] ? -1.0 : 1.0, sb = pb->scratch_swap[b] ? -1.0 : 1.0;
+        double d0 = sa * fa[0] - sb * fb[0], d1 = sa * fa[1] - sb * fb[1];
         reg_phi += 0.25 * pb->w_phi * w * (d0 * d0 + d1 * d1);
-        pb->scratch_dframe[2 * a] += 0.5 * pb->w_phi * w * d0;
-        pb->scratch_dframe[2 * a + 1] += 0.5 * pb->w_phi * w * d1;
-        pb->scratch_dframe[2 * b] -= 0.5 * pb->w_phi * w * d0;
-        pb->scratch_dframe[2 * b + 1] -= 0.5 * pb->w_phi * w * d1;
+        pb->scratch_dframe[2 * a] += 0.5 * pb->w_phi * w * d0 * sa;
+        pb->scratch_dframe[2 * a + 1] += 0.5 * pb->w_phi * w * d1 * sa;
+        pb->scratch_dframe[2 * b] -= 0.5 * pb->w_phi * w * d0 * sb;
+        pb->scratch_dframe[2 * b + 1] -= 0.5 * pb->w_phi * w * d1 * sb;
         for (k = 0; k < np; k++) {
             double dp = (p[(size_t)a * np + k] - p[(size_t)b * np + k]) * pb->param_scale[k];
             reg_p += 0.5 * pb->w_s * w * dp * dp;
@@ -56,23 +62,30 @@ double infl__coarse_objective(void *user, const double *x, double *grad) {
         const double *pt = p + (size_t)t * np;
         int i, c;
         infl_material_model_eval(pb->model, pt, values, vgrad, NULL);
-        for (i = 0; i < 2; i++) {
-            int src = pb->swap_axes ? 1 - i : i; /* s paired with sigma_i */
-            double s = values[src];
-            r[i] = 1.0 / s;
-            for (k = 0; k < np; k++) dr[i][k] = -vgrad[src * np + k] / (s * s);
+        /* pattern axis 1 goes to the larger singular direction when 1/s1 >= 1/s2, else to
+           the smaller one (the cell turned by 90 degrees): sigma1 >= sigma2 fit the larger
+           and the smaller reciprocal stretch */
+        {
+            int swap = 1.0 / values[0] < 1.0 / values[1];
+            pb->scratch_swap[t] = (uint8_t)swap;
+            for (i = 0; i < 2; i++) {
+                int src = swap ? 1 - i : i;
+                double sv = values[src];
+                r[i] = 1.0 / sv;
+                for (k = 0; k < np; k++) dr[i][k] = -vgrad[src * np + k] / (sv * sv);
+            }
+            /* q0..q4 = (q0, 0, q2, 0, q4) in the frame of sigma1; turned: q0 and q4 trade */
+            memset(q5, 0, sizeof q5);
+            memset(dq5, 0, sizeof dq5);
+            for (k = 0; k < np; k++) {
+                dq5[swap ? 4 : 0][k] = vgrad[6 * np + k];
+                dq5[2][k] = vgrad[7 * np + k];
+                dq5[swap ? 0 : 4][k] = vgrad[8 * np + k];
+            }
+            q5[swap ? 4 : 0] = values[6];
+            q5[2] = values[7];
+            q5[swap ? 0 : 4] = values[8];
         }
-        /* q0..q4 = (q0, 0, q2, 0, q4); the turned cell swaps q0 and q4 */
-        memset(q5, 0, sizeof q5);
-        memset(dq5, 0, sizeof dq5);
-        for (k = 0; k < np; k++) {
-            dq5[pb->swap_axes ? 4 : 0][k] = vgrad[6 * np + k];
-            dq5[2][k] = vgrad[7 * np + k];
-            dq5[pb->swap_axes ? 0 : 4][k] = vgrad[8 * np + k];
-        }
-        q5[pb->swap_axes ? 4 : 0] = values[6];
-        q5[2] = values[7];
-        q5[pb->swap_axes ? 0 : 4] = values[8];
         for (i = 0; i < 2; i++) {
             double res = jt->sigma[i] - r[i];
             fit += 0.5 * inv_area * a * res * res;

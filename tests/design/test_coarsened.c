@@ -115,7 +115,7 @@ static void grid_patch(infl_ctx *ctx, int n, int kind, double size, infl_mesh *m
 }
 
 /* s1 = 1/(1 + 0.5 p) (so 1/s1 = 1 + 0.5 p), s2 = 1; bending q0 = 1 + p, q2 = 0.3, q4 = 2 - p */
-static infl_material_model *synthetic_model(infl_ctx *ctx) {
+static infl_material_model *synthetic_model_ex(infl_ctx *ctx, int crossing) {
     infl_database db;
     infl_material_model *m = NULL;
     int k;
@@ -135,7 +135,7 @@ static infl_material_model *synthetic_model(infl_ctx *ctx) {
         double p = k / 10.0;
         infl_db_sample *s = &db.samples[k];
         s->s[0] = 1.0 / (1 + 0.5 * p);
-        s->s[1] = 1.0;
+        s->s[1] = crossing ? 1.0 / (1 + 0.8 * p * p) : 1.0; /* crossing: 1/s2 > 1/s1 beyond p = 0.625 */
         s->cs[0] = 10; s->cs[1] = 20; s->cs[2] = 3; s->cs[3] = 4;
         s->q[0] = 1 + p; s->q[1] = 0.3; s->q[2] = 2 - p;
         s->flags = INFL_DB_PLANAR;
@@ -145,6 +145,8 @@ static infl_material_model *synthetic_model(infl_ctx *ctx) {
     return m;
 }
 
+static infl_material_model *synthetic_model(infl_ctx *ctx) { return synthetic_model_ex(ctx, 0); }
+
 static void test_objective_gradient(void) {
     infl_ctx *ctx = NULL;
     infl_mesh target;
@@ -153,7 +155,7 @@ static void test_objective_gradient(void) {
     infl_coarsened_result r;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     grid_patch(ctx, 5, 1, 100.0, &target);
-    model = synthetic_model(ctx);
+    model = synthetic_model_ex(ctx, 1); /* the turned-cell branch is exercised too */
     REQUIRE(model != NULL);
     infl_coarsened_defaults(&opts);
     opts.max_iterations = 3;
@@ -181,10 +183,12 @@ static void test_objective_gradient(void) {
         pb.w_bend = 0.5; pb.w_phi = 0.3; pb.w_s = 0.2; pb.optimize_uv = 1;
         pb.scratch_terms = (infl__coarse_jterms *)infl_malloc(ctx, sizeof(infl__coarse_jterms) * (size_t)pb.nt);
         pb.scratch_dframe = (double *)infl_malloc(ctx, sizeof(double) * 2 * (size_t)pb.nt);
+        pb.scratch_swap = (uint8_t *)infl_malloc(ctx, (size_t)pb.nt);
         x = (double *)malloc(sizeof(double) * n);
         g = (double *)malloc(sizeof(double) * n);
         memcpy(x, r.flat_positions, sizeof(double) * 2 * (size_t)pb.nv);
-        for (k = 0; k < (size_t)pb.nt; k++) x[2 * (size_t)pb.nv + k] = 0.2 + 0.6 * fabs(sin(3.7 * (double)k));
+        /* parameters on both sides of the crossing at 0.625, away from it */
+        for (k = 0; k < (size_t)pb.nt; k++) x[2 * (size_t)pb.nv + k] = (k % 2 ? 0.7 : 0.2) + 0.2 * fabs(sin(3.7 * (double)k));
         infl__coarse_objective(&pb, x, g);
         for (k = 0; k < n; k += 3) {
             double xp, xm, fp, fm, save = x[k];
@@ -199,6 +203,7 @@ static void test_objective_gradient(void) {
         free(g);
         infl_free(ctx, pb.scratch_terms);
         infl_free(ctx, pb.scratch_dframe);
+        infl_free(ctx, pb.scratch_swap);
         infl_free(ctx, dual);
         infl_free(ctx, w);
         infl_curvature_free(ctx, &curv);
