@@ -10,7 +10,7 @@
  * Geometry "square_hole": unit square with a circular hole of radius 0.25 at the centre,
  * 400 segments (as in shared notes kernels-reference §d.3). "h" cases use a uniform target
  * edge length (max edge length h; the curves resampled at h), the same size field Gmsh
- * gets in bench/mesh2d_peer.sh. Times: wall and process CPU (the machine is shared). */
+ * gets in bench/mesh2d_peer.sh. Times: best of 3, wall and process CPU (the machine is shared). */
 #include "../inflatable.h"
 #include "../inflatable_impl/geom/geom.h"
 #include <math.h>
@@ -51,6 +51,7 @@ static int run_sheet(const char *name, double theta, double area, double h) {
     infl_mesh m;
     infl_status st;
     infl_ctx_config cfg;
+    int rep;
     infl_ctx_config_defaults(&cfg);
     cfg.num_threads = 1;
     if (infl_ctx_create(&ctx, &cfg)) return 1;
@@ -59,11 +60,19 @@ static int run_sheet(const char *name, double theta, double area, double h) {
     o.min_angle_deg = theta;
     o.max_area = area;
     o.max_edge_length = h;
-    w0 = infl__seconds();
-    c0 = cpu_seconds();
-    st = infl_sheet_mesh_ex(ctx, &cs, &o, &m, &info);
-    w = infl__seconds() - w0;
-    cpu = cpu_seconds() - c0;
+    w = cpu = 1e300;
+    for (rep = 0; rep < 3; rep++) { /* best of 3 (shared machine) */
+        double wr, cr;
+        if (rep) infl_mesh_free(ctx, &m);
+        w0 = infl__seconds();
+        c0 = cpu_seconds();
+        st = infl_sheet_mesh_ex(ctx, &cs, &o, &m, &info);
+        wr = infl__seconds() - w0;
+        cr = cpu_seconds() - c0;
+        if (wr < w) w = wr;
+        if (cr < cpu) cpu = cr;
+        if (st) break;
+    }
     if (st) {
         fprintf(stderr, "%s: %s\n", name, infl_ctx_message(ctx));
         infl_ctx_destroy(ctx);
@@ -86,7 +95,7 @@ static int run_dt(const char *name, int n) {
     double *pts = (double *)malloc(sizeof(double) * 2 * (size_t)n), w0, c0, w, cpu;
     infl__pslg in;
     infl__cdt c;
-    int i;
+    int i, rep;
     int32_t t, nt = 0;
     if (!pts || infl_ctx_create(&ctx, NULL)) return 1;
     infl__rng_seed(&rng, 1);
@@ -95,11 +104,19 @@ static int run_dt(const char *name, int n) {
     memset(&c, 0, sizeof c);
     in.num_points = n;
     in.points = pts;
-    w0 = infl__seconds();
-    c0 = cpu_seconds();
-    if (infl__cdt_build(ctx, &in, &c)) { fprintf(stderr, "%s: %s\n", name, infl_ctx_message(ctx)); return 1; }
-    w = infl__seconds() - w0;
-    cpu = cpu_seconds() - c0;
+    w = cpu = 1e300;
+    for (rep = 0; rep < 3; rep++) { /* best of 3 (shared machine) */
+        double wr, cr;
+        if (rep) infl__cdt_free(&c);
+        memset(&c, 0, sizeof c);
+        w0 = infl__seconds();
+        c0 = cpu_seconds();
+        if (infl__cdt_build(ctx, &in, &c)) { fprintf(stderr, "%s: %s\n", name, infl_ctx_message(ctx)); return 1; }
+        wr = infl__seconds() - w0;
+        cr = cpu_seconds() - c0;
+        if (wr < w) w = wr;
+        if (cr < cpu) cpu = cr;
+    }
     for (t = 0; t < c.nt; t++) nt += !c.tdead[t];
     printf("{\"bench\":\"mesh2d\",\"case\":\"%s\",\"n\":%d,\"triangles\":%d,\"seconds\":%.4f,\"cpu_seconds\":%.4f,"
            "\"mtri_per_s\":%.3f,\"mtri_per_cpu_s\":%.3f,\"triangle16_dc_seconds\":%s}\n",
