@@ -499,7 +499,67 @@ static void test_threads_match_serial(void) {
     infl_ctx_destroy(c2);
 }
 
+/* a general (both triangles stored) matrix factors like its symmetric form;
+   a given permutation is used as given (after the etree postorder) and a bad
+   one is refused with its index */
+static void test_general_storage_and_given_permutation(void) {
+    infl_ctx *ctx = test_ctx(1);
+    infl__rng rng;
+    test_mat m;
+    infl_sparse full;
+    infl_cholesky *c1 = NULL, *c2 = NULL, *c3 = NULL;
+    infl_cholesky_opts o;
+    infl_cholesky_stats s1, s3;
+    int32_t n = 150, i, j, cnt = 0, *ri, *ci, *perm;
+    double *v, b[150], x1[150], x2[150];
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 77);
+    random_spd(ctx, &rng, n, 0.05, 1, -1, &m);
+    ri = malloc(sizeof(int32_t) * (size_t)n * (size_t)n);
+    ci = malloc(sizeof(int32_t) * (size_t)n * (size_t)n);
+    v = malloc(sizeof(double) * (size_t)n * (size_t)n);
+    perm = malloc(sizeof(int32_t) * (size_t)n);
+    for (j = 0; j < n; j++)
+        for (i = 0; i < n; i++)
+            if (m.dense[(size_t)j * n + i] != 0.0) {
+                ri[cnt] = i; ci[cnt] = j; v[cnt] = m.dense[(size_t)j * n + i]; cnt++;
+            }
+    CHECK_OK(infl_sparse_from_triplets(ctx, n, n, cnt, ri, ci, v, 0, &full));
+    CHECK_OK(infl_cholesky_analyze(ctx, &m.a, NULL, &c1));
+    CHECK_OK(infl_cholesky_analyze(ctx, &full, NULL, &c2));
+    CHECK_OK(infl_cholesky_factor(ctx, c1, &m.a, 0.0));
+    CHECK_OK(infl_cholesky_factor(ctx, c2, &full, 0.0));
+    for (i = 0; i < n; i++) b[i] = sin((double)i);
+    CHECK_OK(infl_cholesky_solve(ctx, c1, 1, b, x1));
+    CHECK_OK(infl_cholesky_solve(ctx, c2, 1, b, x2));
+    for (i = 0; i < n; i++) CHECK_NEAR(x1[i], x2[i], 1e-13 * (1 + fabs(x1[i])));
+    /* the analysis' own permutation, given back, reproduces the same factor size */
+    infl_cholesky_get_stats(c1, &s1);
+    memcpy(perm, c1->perm, sizeof(int32_t) * (size_t)n);
+    infl_cholesky_defaults(&o);
+    o.ordering = INFL_ORDER_GIVEN;
+    o.permutation = perm;
+    CHECK_OK(infl_cholesky_analyze(ctx, &m.a, &o, &c3));
+    infl_cholesky_get_stats(c3, &s3);
+    CHECK(s3.nnz_l == s1.nnz_l && s3.flops == s1.flops && s3.ordering_used == INFL_ORDER_GIVEN);
+    infl_cholesky_free(ctx, c3);
+    c3 = NULL;
+    perm[5] = perm[6];
+    CHECK_STATUS(infl_cholesky_analyze(ctx, &m.a, &o, &c3), INFL_ERR_INVALID_ARGUMENT);
+    CHECK(c3 == NULL);
+    CHECK(strstr(infl_ctx_message(ctx), "permutation[6]") != NULL);
+    /* a matrix with another pattern size is refused by factor */
+    CHECK_STATUS(infl_cholesky_factor(ctx, c1, &full, 0.0), INFL_ERR_INVALID_ARGUMENT);
+    infl_cholesky_free(ctx, c1);
+    infl_cholesky_free(ctx, c2);
+    infl_sparse_free(ctx, &full);
+    test_mat_free(ctx, &m);
+    free(ri); free(ci); free(v); free(perm);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_general_storage_and_given_permutation),
     TEST(test_threads_match_serial),
     TEST(test_dense_comparison_natural),
     TEST(test_dense_comparison_amd),
