@@ -42,7 +42,7 @@ typedef struct infl__lb_mem {
 
 static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, void **block) {
     size_t nn = (size_t)n, mm = (size_t)m;
-    size_t nd = nn * (2 * mm + 6) + 8 + 10 * mm * mm + 6 * 2 * mm + 8 * mm;
+    size_t nd = nn * (2 * mm + 6) + 8 + 10 * mm * mm + 7 * 2 * mm + 8 * mm;
     size_t bytes, ni = 2 * nn + mm, nb = 3 * nn + 64;
     double *dp;
     int32_t *ip;
@@ -75,6 +75,7 @@ static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, voi
     lb->wb = dp; dp += 2 * mm;
     lb->slotv = dp; dp += 2 * mm;
     lb->tmp = dp; dp += 2 * mm;
+    lb->pnext = dp; dp += 2 * mm;
     lb->acc = dp; dp += 8 * mm;
     ip = (int32_t *)dp;
     lb->ind = ip; ip += nn;
@@ -243,6 +244,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
         }
         stp = (iter == 0 && !lb.boxed) ? fmin(1.0 / sqrt(dtd), stpmx) : 1.0;
         if (stp > stpmx) stp = stpmx;
+        lb.pnext_valid = 0;   /* x and g change */
         memcpy(lb.t, x, sizeof(double) * (size_t)n);
         memcpy(lb.gold, lb.g, sizeof(double) * (size_t)n);
         fold = f;
@@ -311,7 +313,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
                 res.skipped_updates++;
                 updatd = 0;
             } else {
-                infl__lb_add_pair(&lb, dr, stp * stp * dtd);
+                infl__lb_add_pair(&lb, x, dr, stp * stp * dtd);
                 lb.theta = rr / dr;
                 updatd = 1;
                 if (infl__lb_formt(&lb)) {

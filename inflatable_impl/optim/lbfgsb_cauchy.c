@@ -75,36 +75,31 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     for (j = 0; j < col2; j++) c[j] = 0.0;
     if (sbgnrm <= 0.0) return 0;
     memset(ps, 0, sizeof(double) * (size_t)m2);
-    for (i = 0; i < n; i++) {
-        double neggi = -g[i], tl = 0.0, tu = 0.0;
-        int nb = lb->nbd[i], wh = lb->iwhere[i];
-        if (wh != 3 && wh != -1) {
-            int xlower, xupper;
-            if (nb == 1 || nb == 2) tl = x[i] - lo[i];
-            if (nb >= 2) tu = hi[i] - x[i];
-            xlower = (nb == 1 || nb == 2) && tl <= 0.0;
-            xupper = nb >= 2 && tu <= 0.0;
-            wh = 0;
-            if (xlower) { if (neggi <= 0.0) wh = 1; }
-            else if (xupper) { if (neggi >= 0.0) wh = 2; }
-            else if (fabs(neggi) <= 0.0) wh = -3;
+    {
+        /* W^T d_c was formed with the last pair when possible (no pass over W here) */
+        int need_w = col > 0 && !lb->pnext_valid;
+        if (col > 0 && lb->pnext_valid) memcpy(ps, lb->pnext, sizeof(double) * (size_t)m2);
+        for (i = 0; i < n; i++) {
+            int nb = lb->nbd[i], wh;
+            double neggi = infl__lb_cauchy_dir(lb, i, x[i], g[i], &wh);
             lb->iwhere[i] = (int8_t)wh;
-        }
-        if (wh != 0 && wh != -1) {
-            dc[i] = 0.0;
-        } else {
-            const double *wi = lb->w + (size_t)i * (size_t)m2;
+            if (wh != 0 && wh != -1) {
+                dc[i] = 0.0;
+                continue;
+            }
             dc[i] = neggi;
             f1 -= neggi * neggi;
-            if (col > 0)
+            if (need_w) {
+                const double *wi = lb->w + (size_t)i * (size_t)m2;
                 for (j = 0; j < m2; j++) ps[j] += wi[j] * neggi;
+            }
             if ((nb == 1 || nb == 2) && neggi < 0.0) {
-                bt[nbreak] = tl / (-neggi);
+                bt[nbreak] = (x[i] - lo[i]) / (-neggi);
                 bi[nbreak] = i;
                 if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
                 nbreak++;
             } else if (nb >= 2 && neggi > 0.0) {
-                bt[nbreak] = tu / neggi;
+                bt[nbreak] = (hi[i] - x[i]) / neggi;
                 bi[nbreak] = i;
                 if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
                 nbreak++;

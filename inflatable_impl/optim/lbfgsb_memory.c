@@ -31,6 +31,9 @@ typedef struct infl__lb {
     double *p, *c, *v, *wb, *acc, *slotv, *tmp;
     int *slot;           /* slot of chronological k */
     int nseg;            /* Cauchy segments explored (statistics) */
+    double *pnext;       /* 2m slot sums W^T d_c for the next Cauchy search (d_c = -g on
+                            variables free to move), formed in the pass that adds a pair */
+    int pnext_valid;
     double tsum;         /* path parameter of the Cauchy point */
 } infl__lb;
 
@@ -82,6 +85,7 @@ static void infl__lb_update_slots(infl__lb *lb) {
 /* Forget all pairs (B = I). While col < m the pairs are in slots 0..col-1 (head = 0);
    other slots hold stale values that no result depends on. */
 static void infl__lb_reset_memory(infl__lb *lb) {
+    lb->pnext_valid = 0;
     lb->col = 0;
     lb->head = 0;
     lb->theta = 1.0;
@@ -127,10 +131,27 @@ static void infl__lb_shift(double *a, int m, int col) {
         for (j = 1; j < col; j++) a[(i - 1) * m + (j - 1)] = a[i * m + j];
 }
 
+/* The Cauchy search's rule for variable i at (x_i, g_i): its new iwhere code and its
+   steepest-descent component (-g_i if it may move, else 0). */
+static double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, double gi, int *wh_out) {
+    int nb = lb->nbd[i], wh = lb->iwhere[i];
+    double neggi = -gi;
+    if (wh != 3 && wh != -1) {
+        int xlower = (nb == 1 || nb == 2) && xi - lb->lower[i] <= 0.0;
+        int xupper = nb >= 2 && lb->upper[i] - xi <= 0.0;
+        wh = 0;
+        if (xlower) { if (neggi <= 0.0) wh = 1; }
+        else if (xupper) { if (neggi >= 0.0) wh = 2; }
+        else if (fabs(neggi) <= 0.0) wh = -3;
+    }
+    *wh_out = wh;
+    return (wh != 0 && wh != -1) ? 0.0 : neggi;
+}
+
 /* Add the pair (s = d, y = g - gold) at the end of the memory: one pass over the rows
    writes it and forms the new rows/columns of every Gram block. sty and sts are the
    pair's s^T y and s^T s as the line search computed them. */
-static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
+static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double sts) {
     int n = lb->n, m = lb->m, m2 = 2 * m, i, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
     double *zyy = acc, *zss = acc + m, *zsyr = acc + 2 * m, *zsyc = acc + 3 * m;
@@ -147,13 +168,19 @@ static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
     }
     infl__lb_update_slots(lb);
     memset(acc, 0, sizeof(double) * (size_t)(7 * m));
+    memset(lb->pnext, 0, sizeof(double) * (size_t)m2);
     for (i = 0; i < n; i++) {
         double *wi = lb->w + (size_t)i * (size_t)m2;
         double s = lb->d[i], y = lb->g[i] - lb->gold[i];
         /* branch-free split by side: zs, zy on Z rows, as_ on A rows */
         double zmask = lb->zflag[i] ? 1.0 : 0.0, zs = zmask * s, zy = zmask * y, as_ = s - zs, ay = y - zy;
+        double dci;
+        int wh;
         wi[slot] = y;
         wi[m + slot] = s;
+        dci = lb->constrained ? infl__lb_cauchy_dir(lb, i, x[i], lb->g[i], &wh) : -lb->g[i];
+        if (dci != 0.0)
+            for (j = 0; j < m2; j++) lb->pnext[j] += wi[j] * dci;
         for (j = 0; j < m; j++) {
             double wy = wi[j], ws = wi[m + j];
             zyy[j] += zy * wy;
@@ -181,6 +208,7 @@ static void infl__lb_add_pair(infl__lb *lb, double sty, double sts) {
     lb->sy[kn * m + kn] = sty;
     lb->ss[kn * m + kn] = sts;
     lb->kvalid = 0;
+    lb->pnext_valid = 1;
 }
 
 /* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution

@@ -63,6 +63,8 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
             wv[k] = s1;
             wv[col + k] = s2;
         }
+    } else if (lb->pnext_valid) {
+        infl__lb_gather(lb, lb->pnext, wv);   /* -W^T g, formed with the last pair */
     } else {
         memset(sv, 0, sizeof(double) * (size_t)m2);
         for (ii = 0; ii < nfree; ii++) {
