@@ -85,6 +85,8 @@ typedef struct infl_flatten_opts {
     int allow_axis_swap;      /* 1 (default): the pattern's axis 1 may go to either singular direction */
     int check_overlap;        /* 1 (default): report flips and boundary self-intersections */
     int repair_overlap;       /* 1 (default): remove a detected overlap (see infl_flat_repair) */
+    int anderson_memory;      /* Anderson acceleration of the iteration, guarded by the energy
+                                 (0 = plain local-global), default 5, at most 8 */
 } infl_flatten_opts;
 void infl_flatten_defaults(infl_flatten_opts *opts);
 

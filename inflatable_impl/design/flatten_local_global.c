@@ -280,6 +280,7 @@ void infl_flatten_defaults(infl_flatten_opts *opts) {
     opts->allow_axis_swap = 1;
     opts->check_overlap = 1;
     opts->repair_overlap = 1;
+    opts->anderson_memory = 5;
 }
 
 void infl_flatten_result_free(infl_ctx *ctx, infl_flatten_result *r) {
@@ -297,6 +298,8 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
     infl_target_info info;
     int32_t nv, nt, t, v, pinned, *free_index = NULL, *rows = NULL, *cols = NULL, nfree;
     double *vals = NULL, *rhs = NULL, *uv = NULL, energy, prev_energy, total_area = 0;
+    double *aa_g = NULL, *aa_f = NULL, *aa_fprev = NULL, *aa_gprev = NULL, *aa_df = NULL, *aa_dg = NULL;
+    int aa_m = 0, aa_count = 0;
     int64_t count = 0;
     infl_sparse lap;
     infl_cholesky *chol = NULL;
@@ -307,9 +310,9 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
     memset(&lap, 0, sizeof lap);
     if (opts) o = *opts;
     else infl_flatten_defaults(&o);
-    if (o.max_iterations < 0 || !(o.tolerance >= 0))
-        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "flatten: max_iterations %d, tolerance %g",
-                           o.max_iterations, o.tolerance);
+    if (o.max_iterations < 0 || !(o.tolerance >= 0) || o.anderson_memory < 0 || o.anderson_memory > 8)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "flatten: max_iterations %d, tolerance %g, anderson_memory %d (0 ... 8)",
+                           o.max_iterations, o.tolerance, o.anderson_memory);
     st = infl__design_hull_check(ctx, hull);
     if (st != INFL_OK) return st;
     st = infl_target_check(ctx, target, &info);
@@ -325,7 +328,20 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
     cols = INFL__NEW(ctx, int32_t, 9 * (size_t)nt);
     vals = INFL__NEW(ctx, double, 9 * (size_t)nt);
     rhs = INFL__NEW(ctx, double, 2 * (size_t)nv);
-    if (!uv || !free_index || !rows || !cols || !vals || !rhs) { st = infl__no_memory(ctx, "flatten"); goto done; }
+    aa_m = o.anderson_memory;
+    aa_g = INFL__NEW(ctx, double, 2 * (size_t)nv);
+    if (aa_m > 0) {
+        aa_f = INFL__NEW(ctx, double, 2 * (size_t)nv);
+        aa_fprev = INFL__NEW(ctx, double, 2 * (size_t)nv);
+        aa_gprev = INFL__NEW(ctx, double, 2 * (size_t)nv);
+        aa_df = INFL__NEW(ctx, double, 2 * (size_t)nv * (size_t)aa_m);
+        aa_dg = INFL__NEW(ctx, double, 2 * (size_t)nv * (size_t)aa_m);
+    }
+    if (!uv || !free_index || !rows || !cols || !vals || !rhs || !aa_g ||
+        (aa_m > 0 && (!aa_f || !aa_fprev || !aa_gprev || !aa_df || !aa_dg))) {
+        st = infl__no_memory(ctx, "flatten");
+        goto done;
+    }
     if (o.initial_uv) {
         for (v = 0; v < 2 * nv; v++)
             if (!isfinite(o.initial_uv[v])) {
@@ -397,13 +413,67 @@ infl_status infl_flatten(infl_ctx *ctx, const infl_mesh *target, const infl_stre
         }
         st = infl_cholesky_solve(ctx, chol, 2, rhs, rhs);
         if (st != INFL_OK) goto done;
+        /* g = G(x): the local-global map applied to the current uv */
+        memcpy(aa_g, uv, 2 * (size_t)nv * sizeof(double));
         for (v = 0; v < nv; v++)
             if (free_index[v] >= 0) {
-                uv[2 * v] = rhs[free_index[v]];
-                uv[2 * v + 1] = rhs[(size_t)nfree + free_index[v]];
+                aa_g[2 * v] = rhs[free_index[v]];
+                aa_g[2 * v + 1] = rhs[(size_t)nfree + free_index[v]];
             }
         r.iterations++;
+        if (aa_m > 0) {
+            /* Anderson acceleration of the fixed-point map (type II, memory aa_m), guarded:
+               the accelerated point is kept only when it lowers the energy */
+            int32_t n2 = 2 * nv, i;
+            int cols_used, a_i, b_i, slot = aa_count % aa_m;
+            double gamma[8], mm[64];
+            for (i = 0; i < n2; i++) aa_f[i] = aa_g[i] - uv[i];
+            if (aa_count > 0) {
+                for (i = 0; i < n2; i++) {
+                    aa_df[(size_t)slot * n2 + i] = aa_f[i] - aa_fprev[i];
+                    aa_dg[(size_t)slot * n2 + i] = aa_g[i] - aa_gprev[i];
+                }
+            }
+            memcpy(aa_fprev, aa_f, (size_t)n2 * sizeof(double));
+            memcpy(aa_gprev, aa_g, (size_t)n2 * sizeof(double));
+            cols_used = aa_count < aa_m ? aa_count : aa_m;
+            aa_count++;
+            memcpy(uv, aa_g, (size_t)n2 * sizeof(double));
+            if (cols_used > 0) {
+                double tr = 0;
+                for (a_i = 0; a_i < cols_used; a_i++) {
+                    double rr = 0;
+                    for (b_i = 0; b_i < cols_used; b_i++) {
+                        double dot = 0;
+                        for (i = 0; i < n2; i++) dot += aa_df[(size_t)a_i * n2 + i] * aa_df[(size_t)b_i * n2 + i];
+                        mm[a_i * cols_used + b_i] = dot;
+                    }
+                    for (i = 0; i < n2; i++) rr += aa_df[(size_t)a_i * n2 + i] * aa_f[i];
+                    gamma[a_i] = rr;
+                    tr += mm[a_i * cols_used + a_i];
+                }
+                for (a_i = 0; a_i < cols_used; a_i++) mm[a_i * cols_used + a_i] += 1e-10 * tr + 1e-300;
+                if (infl__design_dense_solve(cols_used, mm, gamma)) {
+                    double e_acc;
+                    for (i = 0; i < n2; i++) {
+                        double sacc = aa_g[i];
+                        for (a_i = 0; a_i < cols_used; a_i++) sacc -= gamma[a_i] * aa_dg[(size_t)a_i * n2 + i];
+                        uv[i] = sacc;
+                    }
+                    e_acc = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 0, &r.frames);
+                    if (e_acc <= prev_energy && isfinite(e_acc)) {
+                        energy = e_acc;
+                        goto accepted;
+                    }
+                    aa_count = 0; /* rejected: restart the history from the plain step */
+                    memcpy(uv, aa_g, (size_t)n2 * sizeof(double));
+                }
+            }
+        } else {
+            memcpy(uv, aa_g, 2 * (size_t)nv * sizeof(double));
+        }
         energy = infl__design_frames_update(ctx, target, uv, hull, o.allow_axis_swap, 0, &r.frames);
+    accepted:
         if ((r.iterations & 15) == 0) {
             st = infl__progress(ctx, "flatten", (double)r.iterations / (double)o.max_iterations);
             if (st != INFL_OK) goto done;
@@ -445,5 +515,11 @@ done:
     infl__free(ctx, cols);
     infl__free(ctx, vals);
     infl__free(ctx, rhs);
+    infl__free(ctx, aa_g);
+    infl__free(ctx, aa_f);
+    infl__free(ctx, aa_fprev);
+    infl__free(ctx, aa_gprev);
+    infl__free(ctx, aa_df);
+    infl__free(ctx, aa_dg);
     return st;
 }

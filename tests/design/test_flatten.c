@@ -185,6 +185,7 @@ static void check_curved(const infl_mesh *m, infl_ctx *ctx, const char *name) {
     int inside = 1;
     CHECK_OK(infl_flatten(ctx, m, &h, NULL, &r));
     CHECK_MSG(r.fit_energy < r.fit_energy_initial, "%s: %g !< %g", name, r.fit_energy, r.fit_energy_initial);
+    CHECK_MSG(r.fit_energy < 1e-12, "%s: E_fit %g (the hull admits an exact fit)", name, r.fit_energy);
     for (t = 0; t < m->num_triangles; t++) {
         int k;
         for (k = 0; k < 2; k++) {
@@ -201,6 +202,18 @@ static void check_curved(const infl_mesh *m, infl_ctx *ctx, const char *name) {
     CHECK_OK(infl_flatten(ctx, m, &h, NULL, &r2));
     CHECK(r2.iterations == r.iterations);
     CHECK(memcmp(r.flat_positions, r2.flat_positions, sizeof(double) * 2 * (size_t)m->num_vertices) == 0);
+    {
+        /* the plain local-global iteration (no Anderson acceleration) reaches the same fit, slower */
+        infl_flatten_opts o;
+        infl_flatten_result r3;
+        infl_flatten_defaults(&o);
+        o.anderson_memory = 0;
+        CHECK_OK(infl_flatten(ctx, m, &h, &o, &r3));
+        CHECK_MSG(r3.fit_energy < 1e-12, "%s plain: E_fit %g", name, r3.fit_energy);
+        CHECK(r3.iterations > r.iterations);
+        printf("    %s: plain iteration %d iterations, E_fit %.3e\n", name, r3.iterations, r3.fit_energy);
+        infl_flatten_result_free(ctx, &r3);
+    }
     printf("    %s: E_fit %.3e (initial %.3e), %d iterations, targets %.3f .. %.3f, %.3f s\n", name, r.fit_energy,
            r.fit_energy_initial, r.iterations, tmin, tmax, r.seconds);
     infl_flatten_result_free(ctx, &r);
@@ -385,6 +398,7 @@ static void test_cancel(void) {
     infl_flatten_defaults(&o);
     o.tolerance = 0;
     o.max_iterations = 200;
+    o.anderson_memory = 0; /* the plain iteration runs long enough to be cancelled */
     CHECK_STATUS(infl_flatten(ctx, &m, &h, &o, &r), INFL_ERR_CANCELLED);
     CHECK(r.flat_positions == NULL && r.frames.sigma == NULL);
     infl_mesh_free(ctx, &m);
