@@ -132,13 +132,14 @@ static void infl__ndheap_remove(infl__ndheap *h, int32_t v) {
 static void infl__nd_fm(infl__nd *nd, const infl__ndg *g, int32_t *part) {
     infl_ctx *ctx = nd->ctx;
     int32_t n = g->n, v, pass;
-    int64_t *gain = INFL__NEW(ctx, int64_t, (size_t)n + 1), w[2] = {0, 0}, maxw, cut = 0;
-    int32_t *moves = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-    char *locked = INFL__NEW(ctx, char, (size_t)n + 1);
+    /* every array is initialised per pass: no zeroing */
+    int64_t *gain = (int64_t *)infl__alloc(ctx, sizeof(int64_t) * ((size_t)n + 1)), w[2] = {0, 0}, maxw, cut = 0;
+    int32_t *moves = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * ((size_t)n + 1));
+    char *locked = (char *)infl__alloc(ctx, (size_t)n + 1);
     infl__ndheap h;
-    h.heap = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-    h.pos = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-    h.key = INFL__NEW(ctx, int64_t, (size_t)n + 1);
+    h.heap = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * ((size_t)n + 1));
+    h.pos = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * ((size_t)n + 1));
+    h.key = (int64_t *)infl__alloc(ctx, sizeof(int64_t) * ((size_t)n + 1));
     h.size = 0;
     if (!gain || !moves || !locked || !h.heap || !h.pos || !h.key) {
         nd->failed = 1;
@@ -510,7 +511,7 @@ static void infl__nd_node_fm(infl__nd *nd, const infl__ndg *g, int32_t *part) {
     infl__ndheap h[2];
     int64_t log_cap = 4 * (int64_t)n + 16;
     int32_t *log = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)log_cap);
-    char *locked = INFL__NEW(ctx, char, (size_t)n + 1);
+    char *locked = (char *)infl__alloc(ctx, (size_t)n + 1); /* set per pass */
     for (s = 0; s < 2; s++) {
         h[s].heap = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n + 1);
         h[s].pos = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n + 1);
