@@ -11,6 +11,7 @@ void infl__mesh_closest_tree_free(infl_ctx *ctx, infl__mesh_closest_tree *tree) 
     if (!tree) return;
     infl__bvh_free(ctx, &tree->bvh);
     infl__free(ctx, tree->face_boundary);
+    infl__free(ctx, tree->leaf_corners);
     memset(tree, 0, sizeof *tree);
 }
 
@@ -62,6 +63,16 @@ infl_status infl__mesh_closest_tree_build(infl_ctx *ctx, const infl_mesh *mesh, 
         infl__mesh_closest_tree_free(ctx, tree);
         return s;
     }
+    tree->leaf_corners = INFL__NEW(ctx, double, 9 * (size_t)mesh->num_triangles + 1);
+    if (!tree->leaf_corners) {
+        infl__mesh_closest_tree_free(ctx, tree);
+        return infl__no_memory(ctx, "closest-point tree");
+    }
+    for (i = 0; i < mesh->num_triangles; i++) {
+        const int32_t *t = mesh->triangles + 3 * (size_t)tree->bvh.prims[i];
+        int c;
+        for (c = 0; c < 3; c++) memcpy(tree->leaf_corners + 9 * (size_t)i + 3 * c, mesh->vertices + 3 * (size_t)t[c], 3 * sizeof(double));
+    }
     tree->mesh = mesh;
     return INFL_OK;
 }
@@ -86,10 +97,9 @@ void infl__mesh_closest_tree_query(const infl__mesh_closest_tree *tree, const do
             int32_t i;
             for (i = node->first; i < node->first + node->count; i++) {
                 int32_t f = bvh->prims[i];
-                const int32_t *t = m->triangles + 3 * (size_t)f;
+                const double *abc = tree->leaf_corners + 9 * (size_t)i;
                 double pt[3], bary[3], d[3], d2;
-                int region = infl__closest_point_triangle(q, m->vertices + 3 * (size_t)t[0], m->vertices + 3 * (size_t)t[1],
-                                                          m->vertices + 3 * (size_t)t[2], pt, bary);
+                int region = infl__closest_point_triangle(q, abc, abc + 3, abc + 6, pt, bary);
                 d[0] = pt[0] - q[0];
                 d[1] = pt[1] - q[1];
                 d[2] = pt[2] - q[2];

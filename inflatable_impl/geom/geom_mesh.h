@@ -98,6 +98,7 @@ typedef struct infl__mesh_closest_tree {
     infl__bvh bvh;
     const infl_mesh *mesh;
     uint8_t *face_boundary;   /* F: bit i: edge i (corner i to i+1) on the boundary; bit 3+i: vertex i on the boundary */
+    double *leaf_corners;     /* 9 per triangle in the BVH's leaf order (a copy, for memory locality) */
 } infl__mesh_closest_tree;
 infl_status infl__mesh_closest_tree_build(infl_ctx *ctx, const infl_mesh *mesh, infl__mesh_closest_tree *tree);
 void infl__mesh_closest_tree_free(infl_ctx *ctx, infl__mesh_closest_tree *tree);
