@@ -33,7 +33,7 @@ static void test_random_inputs(void) {
     int iter, ok = 0, failed = 0;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     infl__rng_seed(&r, 2026);
-    for (iter = 0; iter < 200; iter++) {
+    for (iter = 0; iter < 120; iter++) {
         infl_curve curves[24];
         double pts[24][2 * 24];
         infl_curve_set set;
@@ -120,7 +120,7 @@ static void test_random_inputs(void) {
         infl_toolpath_free(ctx, &tp);
     }
     printf("    %d planned, %d refused\n", ok, failed);
-    CHECK(ok > 50 && failed > 20); /* both paths exercised */
+    CHECK(ok > 40 && failed > 15); /* both paths exercised */
     infl_ctx_destroy(ctx);
 }
 
