@@ -91,8 +91,19 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         for (int64_t i = 0; i < nvar; i++)
             if (!isfinite(x[i])) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start position %lld is not finite", (long long)(i / 3)); goto done; }
     } else {
-        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, opts.start_contract, x);
+        /* held vertices stay at rest: no in-plane contraction of the start then */
+        int holds = opts.fix_outline || opts.fixed_vertices;
+        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, opts.start_contract && !holds, x);
         if (st != INFL_OK) goto done;
+        for (int32_t v = 0; v < sheet.num_vertices; v++) {
+            if (!((opts.fix_outline && sheet.boundary[v]) || (opts.fixed_vertices && opts.fixed_vertices[v]))) continue;
+            for (int sh = 0; sh < 2; sh++) {
+                double *p = x + 3 * (int64_t)sheet.reduced[sh][v];
+                p[0] = rest->vertices[3 * (int64_t)v];
+                p[1] = rest->vertices[3 * (int64_t)v + 1];
+                p[2] = rest->vertices[3 * (int64_t)v + 2];
+            }
+        }
     }
     int any_fixed = 0;
     for (int32_t v = 0; v < sheet.num_vertices; v++) {

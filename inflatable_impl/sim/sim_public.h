@@ -15,7 +15,8 @@ typedef struct infl_sim_opts {
     double thickness_mm;        /* default 0.075 */
     double gravity;             /* weight per rest sheet area (both sheets), N/mm^2; default 0 */
     double gravity_direction[3];/* default (0, 0, -1); normalized internally */
-    int fix_outline;            /* 1: mesh-boundary vertices held at their rest position
+    int fix_outline;            /* 1: mesh-boundary vertices held at their rest position (or at
+                                   start_top's when a start is given)
                                    (default 0: six rigid-motion pins) */
     int max_iter;               /* Newton iterations, default 200 */
     double tolerance;           /* converged when ||g_free||_2 <= tolerance * ||pressure + weight
@@ -23,7 +24,8 @@ typedef struct infl_sim_opts {
     /* optional */
     const double *start_top;    /* 3 per rest vertex: initial top positions (NULL: automatic start) */
     const double *start_bottom; /* 3 per rest vertex (needed with start_top; fused vertices use top's) */
-    const uint8_t *fixed_vertices; /* per rest vertex, non-zero = held at its start position (both sheets) */
+    const uint8_t *fixed_vertices; /* per rest vertex, non-zero = held (both sheets) at its rest
+                                   position, or at start_top's when a start is given */
     int tension_field;          /* default 1 (0: plain neo-Hookean, compression resisted) */
     double relaxed_stiffness_eps; /* default 1e-8 (Hessian-only regularization, times k) */
     double start_bump;          /* automatic start: height of the tube-shaped bump relative to a
