@@ -82,7 +82,7 @@ fuzz:
 	done
 
 test: all
-	@tests/run_tests.sh $(BUILD) $(TEST_BINS) $(FUZZ_REPLAY_BINS)
+	@INFL_BUILD=$(BUILD) tests/run_tests.sh $(BUILD) $(TEST_BINS) $(FUZZ_REPLAY_BINS)
 
 demo: $(BUILD)/inflatable
 	$(BUILD)/inflatable demo -o inflatable-demo --force
