@@ -131,54 +131,57 @@ static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
     int32_t *rows = INFL__NEW(ctx, int32_t, (size_t)count);
     int32_t *cols = INFL__NEW(ctx, int32_t, (size_t)count);
     int64_t *slot = INFL__NEW(ctx, int64_t, (size_t)count);
-    int64_t *origin = INFL__NEW(ctx, int64_t, (size_t)count);
+    int64_t *cursor = NULL;
     infl_status st = INFL_OK;
-    if (!rows || !cols || !slot || !origin) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    if (!rows || !cols || !slot) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
     int64_t n = 0;
     for (int64_t el = 0; el < ne; el++) {
         int32_t fi[9];
         for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(s, el, p)];
-        int local = 0;
         for (int p = 0; p < 9; p++)
-            for (int q = 0; q <= p; q++, local++)
+            for (int q = 0; q <= p; q++)
                 if (fi[p] >= 0 && fi[q] >= 0) {
                     rows[n] = fi[p];
                     cols[n] = fi[q];
-                    origin[n] = el * 45 + local;
                     n++;
                 }
     }
+    int64_t sources = n; /* triplets [0, sources) come from elements, in element order */
     for (int32_t i = 0; i < e->num_free; i++) {
         rows[n] = cols[n] = i;
-        origin[n] = -1;
         n++;
     }
     st = infl_sparse_pattern_from_triplets(ctx, e->num_free, e->num_free, count, rows, cols, 1, &e->hessian, slot);
+    infl__free(ctx, rows);
+    infl__free(ctx, cols);
+    rows = cols = NULL;
     if (st != INFL_OK) goto done;
     e->have_pattern = 1;
     int64_t nnz = e->hessian.col_ptr[e->num_free];
     e->hess_ptr = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
-    if (!e->hess_ptr) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
-    int64_t sources = 0;
-    for (int64_t k = 0; k < count; k++)
-        if (origin[k] >= 0) { e->hess_ptr[slot[k] + 1]++; sources++; }
-    for (int64_t i = 0; i < nnz; i++) e->hess_ptr[i + 1] += e->hess_ptr[i];
     e->hess_src = INFL__NEW(ctx, int64_t, (size_t)(sources > 0 ? sources : 1));
-    if (!e->hess_src) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
-    /* fill in slot order (reuse rows as a cursor would need 64 bits: use slot array order) */
+    cursor = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
+    if (!e->hess_ptr || !e->hess_src || !cursor) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    for (int64_t k = 0; k < sources; k++) e->hess_ptr[slot[k] + 1]++;
+    for (int64_t i = 0; i < nnz; i++) e->hess_ptr[i + 1] += e->hess_ptr[i];
+    memcpy(cursor, e->hess_ptr, sizeof(int64_t) * (size_t)(nnz + 1));
+    /* second pass in the same order: triplet k <-> (element, local lower index) */
     {
-        int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
-        if (!cursor) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
-        memcpy(cursor, e->hess_ptr, sizeof(int64_t) * (size_t)(nnz + 1));
-        for (int64_t k = 0; k < count; k++)
-            if (origin[k] >= 0) e->hess_src[cursor[slot[k]]++] = origin[k];
-        infl__free(ctx, cursor);
+        int64_t k = 0;
+        for (int64_t el = 0; el < ne; el++) {
+            int32_t fi[9];
+            for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(s, el, p)];
+            int local = 0;
+            for (int p = 0; p < 9; p++)
+                for (int q = 0; q <= p; q++, local++)
+                    if (fi[p] >= 0 && fi[q] >= 0) e->hess_src[cursor[slot[k++]]++] = el * 45 + local;
+        }
     }
 done:
     infl__free(ctx, rows);
     infl__free(ctx, cols);
     infl__free(ctx, slot);
-    infl__free(ctx, origin);
+    infl__free(ctx, cursor);
     return st;
 }
 
