@@ -128,7 +128,16 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
                 {
                     int32_t p0 = -1;
                     for (j = 0; j < rn; j++) {
-                        int32_t p = infl__pc_point(&b, rxy[2 * j], rxy[2 * j + 1]);
+                        int32_t p;
+                        double *q = rxy + 2 * j;
+                        /* points on a side (a curve along a side) join the side layouts */
+                        if (fabs(q[0] - o->x0) <= tol) q[0] = o->x0;
+                        if (fabs(q[0] - o->x1) <= tol) q[0] = o->x1;
+                        if (fabs(q[1] - o->y0) <= tol) q[1] = o->y0;
+                        if (fabs(q[1] - o->y1) <= tol) q[1] = o->y1;
+                        if ((q[0] == o->x0 || q[0] == o->x1) && !infl__pc_val(ctx, &vy, q[1])) { infl__free(ctx, rxy); goto nomem; }
+                        if ((q[1] == o->y0 || q[1] == o->y1) && !infl__pc_val(ctx, &vx, q[0])) { infl__free(ctx, rxy); goto nomem; }
+                        p = infl__pc_point(&b, q[0], q[1]);
                         if (p < 0) { infl__free(ctx, rxy); goto nomem; }
                         if (j == 0) p0 = p;
                         if (prev >= 0 && !infl__pc_seg(&b, prev, p, k)) { infl__free(ctx, rxy); goto nomem; }

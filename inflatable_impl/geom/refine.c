@@ -188,12 +188,11 @@ static int32_t infl__rf_split_at(infl__rf *r, int32_t t, int32_t i, const double
 
 static void infl__rf_split_subsegment(infl__rf *r, int32_t u, int32_t v) {
     infl__cdt *c = r->c;
-    int32_t t, i, s, x;
+    int32_t t, i, x;
     const double *pu, *pv;
     double L, X[2];
-    int ju, jv;
+    int ju, jv, side;
     if (!infl__cdt_find_edge(c, u, v, &t, &i) || !c->tc[3 * t + i]) return;
-    s = c->tc[3 * t + i] - 1;
     pu = c->xy + 2 * u;
     pv = c->xy + 2 * v;
     L = hypot(pv[0] - pu[0], pv[1] - pu[1]);
@@ -211,8 +210,15 @@ static void infl__rf_split_subsegment(infl__rf *r, int32_t u, int32_t v) {
         X[0] = 0.5 * (pu[0] + pv[0]);
         X[1] = 0.5 * (pu[1] + pv[1]);
     }
-    if (c->periodic && c->seg_side[s] >= 0) {
-        int side = c->seg_side[s];
+    /* cell side by position (a fusing curve may run along a side) */
+    side = -1;
+    if (c->periodic) {
+        if (pu[0] == c->cell[0] && pv[0] == c->cell[0]) side = 0;
+        else if (pu[0] == c->cell[2] && pv[0] == c->cell[2]) side = 1;
+        else if (pu[1] == c->cell[1] && pv[1] == c->cell[1]) side = 2;
+        else if (pu[1] == c->cell[3] && pv[1] == c->cell[3]) side = 3;
+    }
+    if (side >= 0) {
         if (side == 0) X[0] = c->cell[0];
         if (side == 1) X[0] = c->cell[2];
         if (side == 2) X[1] = c->cell[1];
@@ -221,8 +227,7 @@ static void infl__rf_split_subsegment(infl__rf *r, int32_t u, int32_t v) {
     if ((X[0] == pu[0] && X[1] == pu[1]) || (X[0] == pv[0] && X[1] == pv[1])) { c->report.unsplittable++; return; }
     x = infl__rf_split_at(r, t, i, X);
     if (x < 0) return;
-    if (c->periodic && c->seg_side[s] >= 0) {
-        int side = c->seg_side[s];
+    if (side >= 0) {
         int32_t *P = side <= 1 ? c->vpx : c->vpy;
         int32_t pu2 = P[u], pv2 = P[v], t2, i2, x2;
         double Y[2];

@@ -163,7 +163,31 @@ static void test_bad_cells(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* fusing curves along the sides (a grid pattern) and through the corners */
+static void test_fuse_along_sides(void) {
+    infl_ctx *ctx = ctx_new();
+    infl__cell_mesh_opts o;
+    infl__mesh2d m;
+    double left[] = {0, 0, 0, 0.7, 0, 2}, top[] = {0.3, 2, 2, 2}, cross[] = {0, 1.1, 2, 0.4}, diag[] = {0, 0, 2, 2};
+    infl__polyline f[4] = {{3, left, 0}, {2, top, 0}, {2, cross, 0}, {2, diag, 0}};
+    infl__cell_mesh_defaults(&o);
+    o.x0 = 0; o.x1 = 2; o.y0 = 0; o.y1 = 2;
+    o.target_edge = 0.13;
+    o.fuse = f; o.num_fuse = 4;
+    CHECK_OK(infl__cell_mesh(ctx, &o, &m));
+    if (m.num_triangles > 0) {
+        cdt_check_result r = cdt_check_mesh(&m);
+        CHECK(r.ccw_ok && r.manifold_ok && r.delaunay_ok);
+        CHECK_REL(r.area, 4.0, 1e-12);
+        check_periodic(&m, 0, 0, 2, 2);
+    }
+    infl__mesh2d_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_fuse_along_sides),
     TEST(test_cell_with_fuse_and_hole),
     TEST(test_quadrant_mirror),
     TEST(test_bad_cells),
