@@ -316,6 +316,40 @@ static void test_overlap_repair(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+static void test_repair_disk_with_holes(void) {
+    /* planar square with two holes, a folded map in: the repair returns an injective map
+       close to the isometry (hull {(1,1)}) */
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    double cx[2] = {0.3, 0.7}, cy[2] = {0.5, 0.5}, rad[2] = {0.12, 0.12}, one[2] = {1, 1}, e;
+    infl_stretch_hull h = {1, one};
+    infl_overlap_report before, after;
+    infl_flat_frames f;
+    double *uv;
+    int32_t v;
+    REQUIRE(ctx);
+    REQUIRE(tm_disk_with_holes(ctx, 24, 2, cx, cy, rad, &m));
+    uv = (double *)calloc(2 * (size_t)m.num_vertices, sizeof(double));
+    for (v = 0; v < m.num_vertices; v++) {
+        double x = m.vertices[3 * v], y = m.vertices[3 * v + 1];
+        uv[2 * v] = x > 0.8 ? 1.6 - x : x; /* fold the right strip back */
+        uv[2 * v + 1] = y;
+    }
+    CHECK_OK(infl_flat_overlap_check(ctx, &m, uv, &before));
+    CHECK(before.overlapping);
+    CHECK_OK(infl_flat_repair(ctx, &m, &h, NULL, uv, &after));
+    CHECK(!after.overlapping);
+    CHECK_OK(infl_flat_frames_compute(ctx, &m, uv, &h, 1, &f, &e));
+    CHECK_MSG(e < 1e-3, "E_fit after repair %g", e);
+    printf("    disk with holes: %d flipped / %d crossings before, E_fit %.2e after\n", before.flipped_triangles,
+           before.boundary_intersections, e);
+    infl_flat_frames_free(ctx, &f);
+    free(uv);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static void test_hull_binds(void) {
     /* a spherical cap cannot be flattened isometrically: with the hull {(1,1)} E_fit > 0 */
     infl_ctx *ctx = ctx_new();
@@ -434,6 +468,7 @@ static const infl_test TESTS[] = {
     TEST(test_spherical_cap_and_saddle),
     TEST(test_frames_and_overlap_check),
     TEST(test_overlap_repair),
+    TEST(test_repair_disk_with_holes),
     TEST(test_hull_binds),
     TEST(test_repair_energy_gradient),
     TEST(test_cancel),
