@@ -16,42 +16,47 @@
 typedef struct infl__amd {
     int32_t n;
     int64_t nzmax, cnz;
-    int32_t *iw, *iw2;
+    int32_t *iw;
     int64_t *pe, *w;
     int32_t *len, *nv, *next, *last, *head, *elen, *degree, *hhead;
 } infl__amd;
 
-/* Compact the lists of the live objects (pe >= 0) into a fresh array; grow it
-   when the compacted lists plus need do not fit. */
+/* Garbage collection in place: the first entry of every live object's list
+   (pe >= 0, len > 0) is replaced by the flipped object id and saved in pe; a scan
+   then slides each list down. Grows iw when the compacted lists plus need do not fit. */
 static int infl__amd_compact(infl_ctx *ctx, infl__amd *a, int64_t need) {
-    int32_t j, *t;
-    int64_t q = 0, total = 0;
-    for (j = 0; j < a->n; j++)
-        if (a->pe[j] >= 0) total += a->len[j];
-    if (total + need >= a->nzmax) {
-        int64_t nz = (total + need) * 3 / 2 + a->n + 16;
-        int32_t *n2 = (int32_t *)infl__realloc(ctx, a->iw2, sizeof(int32_t) * (size_t)nz);
-        if (!n2) return 0;
-        a->iw2 = n2;
-        a->nzmax = nz;
-    }
+    int32_t j, *iw = a->iw;
+    int64_t p, q = 0;
     for (j = 0; j < a->n; j++) {
-        int64_t p = a->pe[j];
-        if (p < 0) continue;
-        a->pe[j] = q;
-        if (a->len[j] > 0) memcpy(a->iw2 + q, a->iw + p, sizeof(int32_t) * (size_t)a->len[j]);
-        q += a->len[j];
+        if (a->pe[j] < 0) continue;
+        if (a->len[j] == 0) {
+            a->pe[j] = 0; /* no entries: any position */
+            continue;
+        }
+        p = a->pe[j];
+        a->pe[j] = iw[p];
+        iw[p] = INFL__AMD_FLIP(j);
     }
-    t = a->iw;
-    a->iw = a->iw2;
-    a->iw2 = t;
-    if (a->nzmax > 0) {
-        /* keep both arrays the same size */
-        int32_t *n2 = (int32_t *)infl__realloc(ctx, a->iw2, sizeof(int32_t) * (size_t)a->nzmax);
-        if (!n2) return 0;
-        a->iw2 = n2;
+    for (p = 0; p < a->cnz;) {
+        if (iw[p] < 0) {
+            int32_t k, l;
+            j = INFL__AMD_FLIP(iw[p]);
+            l = a->len[j];
+            iw[q] = (int32_t)a->pe[j];
+            a->pe[j] = q;
+            q++;
+            p++;
+            for (k = 1; k < l; k++) iw[q++] = iw[p++];
+        } else p++;
     }
     a->cnz = q;
+    if (q + need >= a->nzmax) {
+        int64_t nz = (q + need) * 3 / 2 + a->n + 16;
+        int32_t *n2 = (int32_t *)infl__realloc(ctx, a->iw, sizeof(int32_t) * (size_t)nz);
+        if (!n2) return 0;
+        a->iw = n2;
+        a->nzmax = nz;
+    }
     return 1;
 }
 
@@ -93,9 +98,12 @@ infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_
         if (halo && halo[i]) halo_w += wi;
     }
     A.n = n;
+#ifdef INFL__AMD_TIGHT
+    A.nzmax = nnz + 16; /* testing: garbage collection very often */
+#else
     A.nzmax = nnz + nnz / 5 + 2 * (int64_t)n + 16;
-    A.iw = INFL__NEW(ctx, int32_t, A.nzmax);
-    A.iw2 = INFL__NEW(ctx, int32_t, A.nzmax);
+#endif
+    A.iw = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)A.nzmax);
     A.pe = INFL__NEW(ctx, int64_t, (size_t)n + 1);
     A.w = INFL__NEW(ctx, int64_t, (size_t)n + 1);
     A.len = INFL__NEW(ctx, int32_t, (size_t)n + 1);
@@ -106,7 +114,7 @@ infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_
     A.elen = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.degree = INFL__NEW(ctx, int32_t, (size_t)n + 1);
     A.hhead = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-    if (!A.iw || !A.iw2 || !A.pe || !A.w || !A.len || !A.nv || !A.next || !A.last || !A.head || !A.elen ||
+    if (!A.iw || !A.pe || !A.w || !A.len || !A.nv || !A.next || !A.last || !A.head || !A.elen ||
         !A.degree || !A.hhead) { st = infl__no_memory(ctx, "AMD ordering"); goto done; }
     {
         int32_t *iw = A.iw, *len = A.len, *nv = A.nv, *next = A.next, *last = A.last, *head = A.head;
@@ -337,8 +345,12 @@ infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_
         /* assembly tree: parent of each object, then a postorder */
         {
             int32_t *parent = A.degree, *chead = A.head, *cnext = A.next, *stack = A.last;
-            int32_t *order = A.iw2; /* n + 1 entries are available */
+            int32_t *order = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * ((size_t)n + 1));
             int32_t cnt = 0;
+            if (!order) {
+                st = infl__no_memory(ctx, "AMD ordering");
+                goto done;
+            }
             for (i = 0; i < n; i++) {
                 int64_t q = pe[i];
                 parent[i] = q < -1 ? (int32_t)INFL__AMD_FLIP(q) : -1;
@@ -368,11 +380,11 @@ infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_
                 if (order[i] != n && !(halo && halo[order[i]])) perm[k++] = order[i];
             *count = k;
             if (!halo && k != n) st = infl__error(ctx, INFL_ERR_INTERNAL, "AMD ordering: %d of %d vertices ordered", (int)k, (int)n);
+            infl__free(ctx, order);
         }
     }
 done:
     infl__free(ctx, A.iw);
-    infl__free(ctx, A.iw2);
     infl__free(ctx, A.pe);
     infl__free(ctx, A.w);
     infl__free(ctx, A.len);
