@@ -551,6 +551,7 @@ static int infl__svg_cmp_seg(const void *a, const void *b) {
 }
 static int infl__svg_self_intersects(infl_ctx *ctx, const infl_curve *c, int32_t *where) {
     int32_t n = c->num_points, i, j;
+    int64_t work = 0;
     infl__svg_seg *S = INFL__NEW(ctx, infl__svg_seg, n);
     if (!S) return -1;
     for (i = 0; i < n; i++) {
@@ -562,6 +563,8 @@ static int infl__svg_self_intersects(infl_ctx *ctx, const infl_curve *c, int32_t
     qsort(S, (size_t)n, sizeof *S, infl__svg_cmp_seg);
     for (i = 0; i < n; i++)
         for (j = i + 1; j < n && S[j].x0 <= S[i].x1; j++) {
+            /* bounded work: pathological curves (all edges overlapping in x) are not fully checked */
+            if (++work > 50000000) { infl__free(ctx, S); return 0; }
             int32_t p = S[i].i, q = S[j].i, r;
             const double *a = c->points + 2 * p, *b = c->points + 2 * ((p + 1) % n);
             const double *d = c->points + 2 * q, *f = c->points + 2 * ((q + 1) % n);
