@@ -37,6 +37,7 @@ static void infl_cmd_gcode_help(FILE *out) {
             "  --rapid MM_MIN        rapid speed for the time estimate (6000)\n"
             "  --dxf OUT.dxf         the placed welds as DXF (mm)\n"
             "  --svg OUT.svg         the placed welds as an SVG sheet file\n"
+            "  --frame OUT.gcode     frame program: the welds' bounding box traced, laser off\n"
             "  --preview OUT.png     picture of welds (red) and travel moves (blue)\n"
             "  --preview-size PX     larger side of the preview (1024)\n"
             "  --json                statistics as JSON on stdout\n"
@@ -116,7 +117,7 @@ static void infl_cmd_gcode_summary(const infl_toolpath *tp, const char *out_path
 }
 
 int infl_cmd_gcode(int argc, char **argv) {
-    const char *cmd = "gcode", *input = NULL, *out = NULL, *dxf = NULL, *svg = NULL, *preview = NULL, *v;
+    const char *cmd = "gcode", *input = NULL, *out = NULL, *dxf = NULL, *svg = NULL, *preview = NULL, *frame = NULL, *v;
     int i, json = 0, quiet = 0, preview_px = 1024, rc = INFL_CLI_OK;
     infl_toolpath_opts o;
     infl_curve_set curves;
@@ -133,6 +134,7 @@ int infl_cmd_gcode(int argc, char **argv) {
         } else if (infl_cli_opt(argc, argv, &i, "-o", &v)) out = v;
         else if (infl_cli_opt(argc, argv, &i, "--dxf", &v)) dxf = v;
         else if (infl_cli_opt(argc, argv, &i, "--svg", &v)) svg = v;
+        else if (infl_cli_opt(argc, argv, &i, "--frame", &v)) frame = v;
         else if (infl_cli_opt(argc, argv, &i, "--preview", &v)) preview = v;
         else if (infl_cli_opt(argc, argv, &i, "--preview-size", &v)) {
             if (!infl_cli_parse_int(v, &preview_px) || preview_px < 16 || preview_px > INFL_IMAGE_MAX_SIDE)
@@ -199,6 +201,7 @@ int infl_cmd_gcode(int argc, char **argv) {
         }
     }
     if (st == INFL_OK && preview) st = infl_toolpath_write_preview_png(ctx, preview, &tp, preview_px);
+    if (st == INFL_OK && frame) st = infl_toolpath_write_frame_gcode(ctx, frame, &tp);
     infl_cli_progress_done();
     if (st != INFL_OK) rc = infl_cli_fail(cmd, ctx, st);
     else if (json) infl_cmd_gcode_json(&tp, out);

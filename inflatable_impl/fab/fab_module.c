@@ -7,6 +7,7 @@
 #include "fab_order.c"   /* greedy + 2-opt + Or-opt welding order */
 #include "fab_plan.c"    /* infl_toolpath_plan: the stages above */
 #include "fab_gcode.c"   /* G-code dialects */
+#include "fab_frame.c"   /* frame program: bounding box traced with the laser off */
 #include "fab_svg.c"     /* SVG sheet writer */
 #include "fab_dxf.c"     /* DXF writer */
 #include "fab_preview.c" /* PNG preview */

@@ -89,6 +89,13 @@ void infl_toolpath_free(infl_ctx *ctx, infl_toolpath *toolpath);
 infl_status infl_toolpath_write_gcode(infl_ctx *ctx, const char *path, const infl_toolpath *toolpath);
 infl_status infl_toolpath_write_gcode_to(infl_ctx *ctx, const infl_toolpath *toolpath, infl_write_fn write, void *user);
 
+/* Frame program: the head traces the welds' bounding box with rapid moves, laser off
+   (M5 before every move), to check the placement before welding; same dialect and
+   header rules as the weld program. */
+infl_status infl_toolpath_write_frame_gcode(infl_ctx *ctx, const char *path, const infl_toolpath *toolpath);
+infl_status infl_toolpath_write_frame_gcode_to(infl_ctx *ctx, const infl_toolpath *toolpath, infl_write_fn write,
+                                               void *user);
+
 /* The welds as curves in bed coordinates (kind kept; closed loops not repeated). */
 infl_status infl_toolpath_curves(infl_ctx *ctx, const infl_toolpath *toolpath, infl_curve_set *out);
 

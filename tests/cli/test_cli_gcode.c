@@ -75,16 +75,17 @@ static void test_help_and_usage(void) {
 }
 
 static void test_writes_outputs(void) {
-    char args[3000], g[512], d[512], p[512], sv[512], in[512], *o, *json;
+    char args[3000], g[512], d[512], p[512], sv[512], fr[512], in[512], *o, *json;
     write_sheet("cli_sheet.svg", 500, 300);
     infl_test_path(in, sizeof in, "cli_sheet.svg");
     infl_test_path(g, sizeof g, "cli_out.gcode");
     infl_test_path(d, sizeof d, "cli_out.dxf");
     infl_test_path(p, sizeof p, "cli_out.png");
     infl_test_path(sv, sizeof sv, "cli_out.svg");
+    infl_test_path(fr, sizeof fr, "cli_frame.gcode");
     remove(g);
-    snprintf(args, sizeof args, "%s --feed 1500 --power 9 --dialect linuxcnc --air --dxf %s --preview %s --svg %s -o %s",
-             in, d, p, sv, g);
+    snprintf(args, sizeof args, "%s --feed 1500 --power 9 --dialect linuxcnc --air --dxf %s --preview %s --svg %s --frame %s -o %s",
+             in, d, p, sv, fr, g);
     CHECK(run(args, "cli_run.txt") == 0);
     o = slurp("cli_out.gcode");
     REQUIRE(o);
@@ -96,6 +97,9 @@ static void test_writes_outputs(void) {
     free(o);
     o = slurp("cli_out.png");
     CHECK(o && memcmp(o, "\x89PNG", 4) == 0);
+    free(o);
+    o = slurp("cli_frame.gcode");
+    CHECK(o && strstr(o, "(inflatable") == o && strstr(o, "\nG0 X") && strstr(o, "\nM2\n") && !strstr(o, "M3"));
     free(o);
     o = slurp("cli_out.svg");
     CHECK(o && strstr(o, "class=\"outline\""));

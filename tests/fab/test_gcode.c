@@ -322,6 +322,47 @@ static void test_linuxcnc_rs274_accepts(void) {
     infl_ctx_destroy(ctx);
 }
 
+static void test_frame_program(void) {
+    infl_ctx *ctx = new_ctx();
+    set_builder b = {{0, NULL}, 0};
+    infl_toolpath_opts o;
+    infl_toolpath tp;
+    infl__buf m;
+    gcheck c;
+    char path[512], cmd[1200];
+    REQUIRE(ctx);
+    sample_sheet(&b, 4);
+    infl_toolpath_defaults(&o);
+    CHECK_OK(infl_toolpath_plan(ctx, &b.set, &o, &tp));
+    infl__buf_init(&m, ctx);
+    CHECK_OK(infl_toolpath_write_frame_gcode_to(ctx, &tp, append_bytes, &m));
+    REQUIRE(m.data);
+    memset(&c, 0, sizeof c);
+    c.dialect = o.dialect;
+    c.expect_s = infl__fab_s_value(&o);
+    c.expect_f = o.feed_mm_min;
+    c.bed_w = o.bed_width_mm;
+    c.bed_h = o.bed_height_mm;
+    c.margin = o.margin_mm;
+    check_program(&c, m.data);
+    CHECK(c.errors == 0);
+    CHECK(c.g1 == 0 && c.g0 == 6);
+    /* the frame's perimeter plus the legs from and back to home */
+    CHECK_NEAR(c.travel, 2 * (tp.bounds_mm[2] - tp.bounds_mm[0] + tp.bounds_mm[3] - tp.bounds_mm[1]) +
+                             2 * hypot(tp.bounds_mm[0], tp.bounds_mm[1]), 1e-2);
+    CHECK(strstr(m.data, "M3") == NULL && strstr(m.data, "M4") == NULL);
+    infl_test_path(path, sizeof path, "frame.ngc");
+    CHECK_OK(infl_toolpath_write_frame_gcode(ctx, path, &tp));
+    if (system("command -v rs274 >/dev/null 2>&1") == 0) {
+        snprintf(cmd, sizeof cmd, "rs274 -g %s > %s.canon 2>&1 < /dev/null", path, path);
+        CHECK(system(cmd) == 0);
+    }
+    infl__buf_free(&m);
+    infl_toolpath_free(ctx, &tp);
+    free_set(&b);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_rules_every_dialect),
@@ -329,6 +370,7 @@ int main(int argc, char **argv) {
         TEST(test_outside_bed_fails_before_writing),
         TEST(test_empty_toolpath),
         TEST(test_linuxcnc_rs274_accepts),
+        TEST(test_frame_program),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
