@@ -75,7 +75,7 @@ static void test_help_and_usage(void) {
 }
 
 static void test_writes_outputs(void) {
-    char args[3000], g[512], d[512], p[512], sv[512], fr[512], in[512], *o, *json;
+    char args[4096], g[512], d[512], p[512], sv[512], fr[512], in[512], *o, *json;
     write_sheet("cli_sheet.svg", 500, 300);
     infl_test_path(in, sizeof in, "cli_sheet.svg");
     infl_test_path(g, sizeof g, "cli_out.gcode");
