@@ -1,6 +1,7 @@
 /* fab — PNG preview of a toolpath: the bed seen from above (bed origin bottom left),
-   the margin band grey, welds red at their width, travel moves (laser off, from home
-   through every weld back home) as thin blue lines drawn over them. */
+   the margin band grey, welds at their width (outline dark grey, fusing curves red,
+   hole rims violet), travel moves (laser off, from home through every weld back home)
+   as thin blue lines drawn over them. */
 #include "fab.h"
 #include <math.h>
 #include <string.h>

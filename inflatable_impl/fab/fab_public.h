@@ -99,9 +99,9 @@ infl_status infl_toolpath_write_frame_gcode_to(infl_ctx *ctx, const infl_toolpat
 /* The welds as curves in bed coordinates (kind kept; closed loops not repeated). */
 infl_status infl_toolpath_curves(infl_ctx *ctx, const infl_toolpath *toolpath, infl_curve_set *out);
 
-/* Picture of the bed seen from above (origin bottom left): welds in red at their width,
-   travel moves as thin blue lines, the margin in grey. max_side_px: larger image side
-   (default 1024 when <= 0). */
+/* Picture of the bed seen from above (origin bottom left): welds at their width (outline
+   dark grey, fusing curves red, hole rims violet), travel moves as thin blue lines, the
+   margin in grey. max_side_px: larger image side (default 1024 when <= 0). */
 infl_status infl_toolpath_render(infl_ctx *ctx, const infl_toolpath *toolpath, int max_side_px, infl_image *out);
 infl_status infl_toolpath_write_preview_png(infl_ctx *ctx, const char *path, const infl_toolpath *toolpath,
                                             int max_side_px);
