@@ -27,9 +27,9 @@ static double infl__lb_projgr(const infl__lb *lb, const double *x) {
     for (i = 0; i < lb->n; i++) {
         double gi = lb->g[i];
         int nb = lb->nbd[i];
-        if (nb != 0) {
-            if (gi < 0.0) { if (nb >= 2) gi = fmax(x[i] - lb->upper[i], gi); }
-            else { if (nb <= 2) gi = fmin(x[i] - lb->lower[i], gi); }
+        if (nb != 0) {   /* (comparisons, not fmax/fmin: those are library calls at -O2) */
+            if (gi < 0.0) { if (nb >= 2) { double t = x[i] - lb->upper[i]; if (t > gi) gi = t; } }
+            else { if (nb <= 2) { double t = x[i] - lb->lower[i]; if (t < gi) gi = t; } }
         }
         if (!(fabs(gi) <= norm)) norm = fabs(gi); /* NaN propagates */
     }

@@ -153,7 +153,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                                 heap[hsize].pad = 0;
                                 hsize++;
                             } else {
-                                pmin = fmin(pmin, bt[b]);
+                                if (bt[b] < pmin) pmin = bt[b];
                                 bt[keep] = bt[b];
                                 bi[keep] = bi[b];
                                 keep++;
