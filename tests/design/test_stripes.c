@@ -240,6 +240,65 @@ static void test_stripes_on_curved_surface(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+static int cmp_double(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void test_varying_frequency_and_zeros(void) {
+    /* frequency 3 in the lower half, 6 in the upper half (stripes across): they must fork (zeros of psi); the
+       phase gradient follows the local frequency; spreading moves a zero's 2 pi n jump */
+    infl_ctx *ctx = ctx_new();
+    infl_mesh m;
+    infl_stripe_result r, r0;
+    infl_stripe_opts o;
+    double *angle, *freq, *gl, *gr;
+    int32_t v, t, nl = 0, nr = 0, zeros = 0;
+    REQUIRE(ctx);
+    REQUIRE(tm_grid(ctx, 60, 40, 0, 1.5, 0, 1, &m));
+    angle = (double *)calloc((size_t)m.num_vertices, sizeof(double));
+    freq = (double *)calloc((size_t)m.num_vertices, sizeof(double));
+    gl = (double *)calloc((size_t)m.num_triangles, sizeof(double));
+    gr = (double *)calloc((size_t)m.num_triangles, sizeof(double));
+    for (v = 0; v < m.num_vertices; v++) freq[v] = m.vertices[3 * v + 1] < 0.5 ? 3.0 : 6.0;
+    infl_stripe_defaults(&o);
+    o.vertex_frequency = freq;
+    CHECK_OK(infl_stripes(ctx, &m, angle, 1.0, &o, &r));
+    o.spread_zeros = 0;
+    CHECK_OK(infl_stripes(ctx, &m, angle, 1.0, &o, &r0));
+    for (t = 0; t < m.num_triangles; t++) {
+        const int32_t *c = m.triangles + 3 * t;
+        const double *p0 = m.vertices + 3 * c[0], *p1 = m.vertices + 3 * c[1], *p2 = m.vertices + 3 * c[2];
+        double a0 = r.corner_coords[3 * t], a1 = r.corner_coords[3 * t + 1], a2 = r.corner_coords[3 * t + 2];
+        double e1x = p1[0] - p0[0], e1y = p1[1] - p0[1], e2x = p2[0] - p0[0], e2y = p2[1] - p0[1];
+        double det = e1x * e2y - e1y * e2x, gx, gy, yc = (p0[1] + p1[1] + p2[1]) / 3;
+        int n = r.triangle_zero[t];
+        CHECK(r0.triangle_zero[t] == n);
+        CHECK_NEAR(r.corner_coords[3 * t], r0.corner_coords[3 * t], 1e-12);
+        CHECK_NEAR(r.corner_coords[3 * t + 1], r0.corner_coords[3 * t + 1] - 2 * 3.141592653589793 * n / 3.0, 1e-9);
+        CHECK_NEAR(r.corner_coords[3 * t + 2], r0.corner_coords[3 * t + 2] - 4 * 3.141592653589793 * n / 3.0, 1e-9);
+        if (n) { zeros++; continue; }
+        gx = ((a1 - a0) * e2y - (a2 - a0) * e1y) / det;
+        gy = ((a2 - a0) * e1x - (a1 - a0) * e2x) / det;
+        if (yc < 0.3) gl[nl++] = sqrt(gx * gx + gy * gy);
+        if (yc > 0.7) gr[nr++] = sqrt(gx * gx + gy * gy);
+    }
+    qsort(gl, (size_t)nl, sizeof(double), cmp_double);
+    qsort(gr, (size_t)nr, sizeof(double), cmp_double);
+    /* 4.5 more periods across the top than the bottom: about 4 or 5 forks */
+    CHECK_MSG(zeros >= 3 && zeros <= 6, "%d zeros (the stripe count goes from 4.5 to 9)", zeros);
+    CHECK_REL(gl[nl / 2], 2 * 3.141592653589793 * 3.0, 0.1);
+    CHECK_REL(gr[nr / 2], 2 * 3.141592653589793 * 6.0, 0.1);
+    printf("    frequency 3 | 6: median |grad alpha| %.2f | %.2f (2 pi f = %.2f | %.2f), %d zero triangles\n",
+           gl[nl / 2], gr[nr / 2], 2 * 3.141592653589793 * 3, 2 * 3.141592653589793 * 6, zeros);
+    infl_stripe_result_free(ctx, &r);
+    infl_stripe_result_free(ctx, &r0);
+    free(angle); free(freq); free(gl); free(gr);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static void test_bad_input(void) {
     infl_ctx *ctx = ctx_new();
     infl_mesh m;
@@ -277,6 +336,7 @@ static const infl_test TESTS[] = {
     TEST(test_varying_field_alignment),
     TEST(test_poincare_hopf),
     TEST(test_stripes_on_curved_surface),
+    TEST(test_varying_frequency_and_zeros),
     TEST(test_bad_input),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }

@@ -156,11 +156,42 @@ static void test_genus_rejected(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+static void test_random_soups_do_not_crash(void) {
+    /* random triangle soups: either accepted or rejected with a message, never a crash */
+    infl_ctx *ctx = ctx_new();
+    infl__rng rng;
+    int trial, accepted = 0;
+    REQUIRE(ctx);
+    infl__rng_seed(&rng, 3);
+    for (trial = 0; trial < 300; trial++) {
+        infl_mesh m;
+        double v[3 * 12];
+        int32_t tri[3 * 16];
+        int i, nt = 1 + (int)(infl__rng_uniform(&rng) * 16), nv = 3 + (int)(infl__rng_uniform(&rng) * 10);
+        infl_status st;
+        for (i = 0; i < 3 * nv; i++) v[i] = infl__rng_uniform(&rng);
+        for (i = 0; i < 3 * nt; i++) tri[i] = (int32_t)(infl__rng_uniform(&rng) * (nv + (trial % 10 == 0)));
+        memset(&m, 0, sizeof m);
+        m.vertices = v;
+        m.num_vertices = nv;
+        m.triangles = tri;
+        m.num_triangles = nt;
+        st = infl_target_check(ctx, &m, NULL);
+        CHECK(st == INFL_OK || st == INFL_ERR_INVALID_ARGUMENT);
+        if (st != INFL_OK) CHECK(strlen(infl_ctx_message(ctx)) > 10);
+        accepted += st == INFL_OK;
+    }
+    CHECK(accepted < 300);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
     TEST(test_disk_and_disk_with_holes),
     TEST(test_closed_surface_rejected),
     TEST(test_non_manifold_and_orientation_rejected),
     TEST(test_other_rejections),
     TEST(test_genus_rejected),
+    TEST(test_random_soups_do_not_crash),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
