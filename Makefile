@@ -84,6 +84,18 @@ fuzz:
 test: all
 	@INFL_BUILD=$(BUILD) tests/run_tests.sh $(BUILD) $(TEST_BINS) $(FUZZ_REPLAY_BINS)
 
+# Regenerates the built-in material databases compiled into the library (DESIGN §1,
+# issue 8): each family sampled on its grid, then written as C arrays. The cell
+# solves are single-threaded and deterministic, so the files come out byte-identical.
+BUILTIN_FAMILIES ?= cosine
+builtin-db: $(BUILD)/inflatable
+	@mkdir -p $(BUILD)/builtin
+	for f in $(BUILTIN_FAMILIES); do \
+	  case $$f in cosine) grid=50;; dash) grid=10,9;; elliptic_holes) grid=14,9,6;; *) grid=10;; esac; \
+	  $(BUILD)/inflatable database --family $$f --grid $$grid --quiet -o $(BUILD)/builtin/$$f.db || exit 1; \
+	  $(BUILD)/inflatable database c-source $(BUILD)/builtin/$$f.db --name $$f -o inflatable_impl/db/db_builtin_$$f.c || exit 1; \
+	done
+
 demo: $(BUILD)/inflatable
 	$(BUILD)/inflatable demo -o inflatable-demo --force
 
