@@ -40,6 +40,9 @@ void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     infl__free(ctx, c->task_root);
     infl__free(ctx, c->stack_size);
     infl__free(ctx, c->uoffset);
+    infl__free(ctx, c->utemp);
+    infl__free(ctx, c->order);
+    infl__free(ctx, c->order_start);
     infl__free(ctx, c);
 }
 
@@ -202,6 +205,77 @@ static int32_t infl__chol_supernodes(int32_t n, const int32_t *parent, const int
     }
 }
 
+typedef struct infl__chol_key {
+    int64_t key;
+    int32_t id;
+} infl__chol_key;
+
+static int infl__chol_cmp_key_desc(const void *x, const void *y) {
+    const infl__chol_key *a = (const infl__chol_key *)x, *b = (const infl__chol_key *)y;
+    if (a->key != b->key) return a->key > b->key ? -1 : 1;
+    return (a->id > b->id) - (a->id < b->id);
+}
+
+/* Order the children of every supernode for a small update stack (Liu 1986):
+   by decreasing (peak of the child's subtree - size of its update matrix).
+   The factor's storage does not depend on this order, only the processing. */
+static infl_status infl__chol_sort_children(infl_ctx *ctx, infl_cholesky *c) {
+    int32_t ns = c->nsuper, s, k;
+    int64_t *peak = (int64_t *)infl__alloc(ctx, sizeof(int64_t) * ((size_t)ns + 1));
+    infl__chol_key *tmp = (infl__chol_key *)infl__alloc(ctx, sizeof(infl__chol_key) * ((size_t)ns + 1));
+    if (!peak || !tmp) {
+        infl__free(ctx, peak);
+        infl__free(ctx, tmp);
+        return infl__no_memory(ctx, "cholesky plan");
+    }
+    for (s = 0; s < ns; s++) { /* children have smaller indices */
+        int32_t nk = c->child_ptr[s + 1] - c->child_ptr[s];
+        int64_t nu = (c->super_rowptr[s + 1] - c->super_rowptr[s]) - (c->super_first[s + 1] - c->super_first[s]);
+        int64_t acc = 0, pk = 0;
+        for (k = 0; k < nk; k++) {
+            int32_t ch = c->child_list[c->child_ptr[s] + k];
+            int64_t cnu = (c->super_rowptr[ch + 1] - c->super_rowptr[ch]) - (c->super_first[ch + 1] - c->super_first[ch]);
+            tmp[k].key = peak[ch] - (int64_t)INFL__CHOL_PACKED(cnu);
+            tmp[k].id = ch;
+        }
+        if (nk > 1) qsort(tmp, (size_t)nk, sizeof *tmp, infl__chol_cmp_key_desc);
+        for (k = 0; k < nk; k++) {
+            int32_t ch = tmp[k].id;
+            int64_t cnu = (c->super_rowptr[ch + 1] - c->super_rowptr[ch]) - (c->super_first[ch + 1] - c->super_first[ch]);
+            c->child_list[c->child_ptr[s] + k] = ch;
+            if (acc + peak[ch] > pk) pk = acc + peak[ch];
+            acc += (int64_t)INFL__CHOL_PACKED(cnu);
+        }
+        if (acc + (int64_t)INFL__CHOL_PACKED(nu) > pk) pk = acc + (int64_t)INFL__CHOL_PACKED(nu);
+        peak[s] = pk;
+    }
+    infl__free(ctx, peak);
+    infl__free(ctx, tmp);
+    return INFL_OK;
+}
+
+/* Depth-first postorder from root along child_list, not entering nodes of
+   other tasks (when task >= -1 is given, only nodes with task_of == task). */
+static int32_t infl__chol_dfs(const infl_cholesky *c, int32_t root, int32_t task, int32_t *out, int32_t *stack,
+                              int32_t *next_child) {
+    int32_t top = 0, cnt = 0;
+    stack[0] = root;
+    next_child[root] = c->child_ptr[root];
+    while (top >= 0) {
+        int32_t v = stack[top];
+        if (next_child[v] < c->child_ptr[v + 1]) {
+            int32_t ch = c->child_list[next_child[v]++];
+            if (c->task_of[ch] != task) continue;
+            stack[++top] = ch;
+            next_child[ch] = c->child_ptr[ch];
+        } else {
+            out[cnt++] = v;
+            top--;
+        }
+    }
+    return cnt;
+}
+
 /* Subtree tasks for threads: split the heaviest subtree until every task has at
    most total/(4T) work or there are enough tasks. */
 static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads) {
@@ -209,8 +283,12 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
     double *work = INFL__NEW(ctx, double, (size_t)ns + 1), total = 0.0;
     int32_t *cand = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
     infl_status st = INFL_OK;
+    int32_t *lo = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
     c->task_of = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
-    if (!work || !cand || !c->task_of) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
+    if (!work || !cand || !lo || !c->task_of) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
+    for (s = 0; s < ns; s++) lo[s] = s;
+    for (s = 0; s < ns; s++) /* smallest supernode of each subtree */
+        if (c->super_parent[s] != -1 && lo[s] < lo[c->super_parent[s]]) lo[c->super_parent[s]] = lo[s];
     for (s = 0; s < ns; s++) {
         double nc = (double)(c->super_first[s + 1] - c->super_first[s]);
         double nr = (double)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
@@ -247,26 +325,46 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
             c->ntasks = ncand;
             for (s = 0; s < ncand; s++) {
                 /* a subtree is contiguous in postorder: [root - size + 1, root] */
-                int32_t r = cand[s], lo = r;
-                while (c->child_ptr[lo + 1] > c->child_ptr[lo]) lo = c->child_list[c->child_ptr[lo]];
-                {
-                    int32_t x;
-                    for (x = lo; x <= r; x++) c->task_of[x] = s;
-                }
+                int32_t r = cand[s], x;
+                for (x = lo[r]; x <= r; x++) c->task_of[x] = s;
             }
         }
     }
     c->task_root = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 1);
     c->stack_size = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
     c->uoffset = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
-    if (!c->task_root || !c->stack_size || !c->uoffset) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
+    c->utemp = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
+    c->order = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
+    c->order_start = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 2);
+    if (!c->task_root || !c->stack_size || !c->uoffset || !c->utemp || !c->order || !c->order_start) {
+        st = infl__no_memory(ctx, "cholesky plan");
+        goto done;
+    }
     for (s = 0; s < c->ntasks; s++) c->task_root[s] = cand[s];
-    /* stack simulation per task (index ntasks: the serial top) */
+    /* processing orders: each task's subtree, then the top (roots in order) */
+    st = infl__chol_sort_children(ctx, c);
+    if (st != INFL_OK) goto done;
+    {
+        int32_t *next_child = lo, *stk = cand, pos = 0, t;
+        for (t = 0; t < c->ntasks; t++) {
+            c->order_start[t] = pos;
+            pos += infl__chol_dfs(c, c->task_root[t], t, c->order + pos, stk, next_child);
+        }
+        c->order_start[c->ntasks] = pos;
+        for (s = 0; s < ns; s++)
+            if (c->super_parent[s] == -1 && c->task_of[s] == -1) pos += infl__chol_dfs(c, s, -1, c->order + pos, stk, next_child);
+        c->order_start[c->ntasks + 1] = pos;
+        if (pos != ns) { st = infl__error(ctx, INFL_ERR_INTERNAL, "cholesky plan: %d of %d supernodes ordered", (int)pos, (int)ns); goto done; }
+    }
+    /* stack simulation per task (index ntasks: the serial top) in processing order */
     {
         int64_t *top = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
+        int32_t q;
         if (!top) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
-        for (s = 0; s < ns; s++) {
-            int32_t t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s], k;
+        for (q = 0; q < ns; q++) {
+            int32_t t, k;
+            s = c->order[q];
+            t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
             int64_t nu = (c->super_rowptr[s + 1] - c->super_rowptr[s]) - (c->super_first[s + 1] - c->super_first[s]);
             int64_t base = top[t], need;
             for (k = c->child_ptr[s]; k < c->child_ptr[s + 1]; k++) {
@@ -276,7 +374,8 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
             }
             need = top[t] + (int64_t)INFL__CHOL_PACKED(nu);
             if (need > c->stack_size[t]) c->stack_size[t] = need;
-            c->uoffset[s] = base; /* final place after the move down */
+            c->utemp[s] = top[t];   /* where U_s is computed */
+            c->uoffset[s] = base;   /* where it stays after the move down */
             top[t] = base + (int64_t)INFL__CHOL_PACKED(nu);
         }
         infl__free(ctx, top);
@@ -284,6 +383,7 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
 done:
     infl__free(ctx, work);
     infl__free(ctx, cand);
+    infl__free(ctx, lo);
     return st;
 }
 

@@ -14,7 +14,6 @@ typedef struct infl__chol_run {
     double **stacks;        /* ntasks + 1 */
     int32_t **relpos;       /* per worker: n */
     int32_t **loc;          /* per worker: max_nu */
-    int64_t *top;           /* per stack */
     int32_t *task_fail;     /* per task: first failing step or -1 */
 } infl__chol_run;
 
@@ -33,7 +32,7 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
     const int32_t *rows = c->rows + c->super_rowptr[s];
     double *ls = c->values + c->super_valptr[s];
     double *stack = r->stacks[t];
-    int64_t top = r->top[t], base = top;
+    int64_t top = c->utemp[s], base = c->uoffset[s];
     double *u = stack + top;
     int32_t *relpos = r->relpos[worker], *loc = r->loc[worker];
     int32_t k, q, fail;
@@ -47,8 +46,6 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
         const int32_t *crows = c->rows + c->super_rowptr[ch] + cnc;
         const double *cu = infl__chol_update_of(r, ch);
         int32_t jj, ii;
-        int32_t tc = c->task_of[ch] < 0 ? c->ntasks : c->task_of[ch];
-        if (tc == t && c->uoffset[ch] < base) base = c->uoffset[ch];
         for (ii = 0; ii < cnu; ii++) loc[ii] = relpos[crows[ii]];
         for (jj = 0; jj < cnu; jj++) {
             const double *src = cu + INFL__CHOL_PCOL(cnu, jj); /* packed column jj, indexed by row */
@@ -68,23 +65,22 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
         infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, 0);
         if (base != top) memmove(stack + base, u, sizeof(double) * INFL__CHOL_PACKED(nu));
     }
-    r->top[t] = base + (int64_t)INFL__CHOL_PACKED(nu);
     return -1;
 }
 
 static void infl__chol_task(void *user, int64_t index, int worker) {
     infl__chol_run *r = (infl__chol_run *)user;
     infl_cholesky *c = r->c;
-    int32_t root = c->task_root[index], s, lo = root;
-    while (c->child_ptr[lo + 1] > c->child_ptr[lo]) lo = c->child_list[c->child_ptr[lo]];
-    r->task_fail[index] = -1;
-    for (s = lo; s <= root; s++) {
-        int32_t fail = infl__chol_front(r, s, worker);
-        if (fail >= 0) {
-            r->task_fail[index] = fail;
-            return;
-        }
+    int32_t q, fail = -1;
+    /* after a failure only supernodes before it in elimination order go on,
+       so that the first failing step is found as in a serial run */
+    for (q = c->order_start[index]; q < c->order_start[index + 1]; q++) {
+        int32_t s = c->order[q], f;
+        if (fail >= 0 && c->super_first[s] >= fail) continue;
+        f = infl__chol_front(r, s, worker);
+        if (f >= 0 && (fail < 0 || f < fail)) fail = f;
     }
+    r->task_fail[index] = fail;
 }
 
 infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_sparse *a, double shift) {
@@ -115,11 +111,10 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     nworkers = c->ntasks > 0 ? infl__num_threads(ctx) : 1;
     if (nworkers < 1) nworkers = 1;
     run.stacks = INFL__NEW(ctx, double *, (size_t)c->ntasks + 1);
-    run.top = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
     run.task_fail = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 1);
     run.relpos = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
     run.loc = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
-    if (!run.stacks || !run.top || !run.task_fail || !run.relpos || !run.loc) { st = infl__no_memory(ctx, "cholesky"); goto done; }
+    if (!run.stacks || !run.task_fail || !run.relpos || !run.loc) { st = infl__no_memory(ctx, "cholesky"); goto done; }
     for (t = 0; t <= c->ntasks; t++) {
         run.stacks[t] = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(c->stack_size[t] > 0 ? c->stack_size[t] : 1));
         if (!run.stacks[t]) { st = infl__no_memory(ctx, "cholesky update stack"); goto done; }
@@ -136,15 +131,12 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     }
     /* the serial top (everything when there are no tasks); stop at a failure
        so that the reported step is the first one in elimination order */
-    for (s = 0; s < c->nsuper; s++) {
+    for (t = c->order_start[c->ntasks]; t < c->order_start[c->ntasks + 1]; t++) {
         int32_t f;
-        if (c->task_of[s] >= 0) continue;
-        if (fail >= 0 && c->super_first[s] >= fail) break;
+        s = c->order[t];
+        if (fail >= 0 && c->super_first[s] >= fail) continue;
         f = infl__chol_front(&run, s, 0);
-        if (f >= 0) {
-            if (fail < 0 || f < fail) fail = f;
-            break;
-        }
+        if (f >= 0 && (fail < 0 || f < fail)) fail = f;
     }
     if (fail >= 0) {
         c->stats.failed_step = fail;
@@ -164,7 +156,6 @@ done:
     if (run.loc)
         for (w = 0; w < nworkers; w++) infl__free(ctx, run.loc[w]);
     infl__free(ctx, run.stacks);
-    infl__free(ctx, run.top);
     infl__free(ctx, run.task_fail);
     infl__free(ctx, run.relpos);
     infl__free(ctx, run.loc);

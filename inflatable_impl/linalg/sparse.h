@@ -92,6 +92,9 @@ struct infl_cholesky {
     int32_t *task_root;     /* ntasks, sorted by decreasing work */
     int64_t *stack_size;    /* ntasks + 1 (last: the top part) */
     int64_t *uoffset;       /* per supernode: offset of its update matrix in its stack */
+    int64_t *utemp;         /* per supernode: where the update is computed before moving down */
+    int32_t *order;         /* processing order: tasks' subtrees, then the top */
+    int32_t *order_start;   /* ntasks + 2 offsets into order */
     int num_threads;
     int factored;
     double shift;
