@@ -23,6 +23,9 @@ double infl__homog_psi(const double c[3], double dpsi_dc[3], int *state);
    grad (9) and hess (81, row-major) may be NULL. */
 double infl__homog_triangle_energy(const double x[9], const double dinv[4], double area, double *grad,
                                    double *hess);
+/* tension_field 0: plain neo-Hookean (NaN for det C <= 0) */
+double infl__homog_triangle_energy_ex(const double x[9], const double dinv[4], double area, int tension_field,
+                                      double *grad, double *hess);
 
 /* ---- bending map (paper eq. 3-4 in closed form, stable for small kappa t)
    v = (x, y, h, kappa, alpha): xhat = (x, y, 0) + D d + Q e_z with d = (cos a, sin a)
@@ -62,6 +65,8 @@ typedef struct infl__homog_cell {
     infl_cholesky *chol;     /* analysis of the u block (lazily), reused by every solve */
     double *hum_buf;         /* 3nu x 5 */
     double sym_penalty;      /* > 0: add mu |antisymmetric part|^2 / 2 to the u block (solver only) */
+    double last_stiffness_shift; /* shift of the last stiffness factorization */
+    int wall_tension_field;  /* 1 (reference): TFT also in fused regions (3 fused vertices); 0: plain NH there */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -99,6 +104,7 @@ typedef struct infl__homog_solve_opts {
 void infl__homog_symmetrize(const infl__homog_cell *cell, double *x);
 typedef struct infl__homog_solve_info {
     int iterations;
+    int factorizations;
     int converged;
     double grad_norm;
     double energy;

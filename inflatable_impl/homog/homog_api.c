@@ -27,6 +27,7 @@ void infl_homog_opts_defaults(infl_homog_opts *o) {
     o->max_newton_iterations = 200;
     o->compute_stiffness = 1;
     o->allow_bending = 1;
+    o->wall_tension_field = 1;
 }
 
 double infl_homog_bending_stiffness(const double q[5], double alpha) {
@@ -105,10 +106,11 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
     kstiff = opts.young_mpa * opts.thickness_mm / 6.0; /* N/mm */
     st = infl__homog_cell_init(ctx, &cell, mesh, h, 6.0 * pi);
     if (st) return st;
+    cell.wall_tension_field = opts.wall_tension_field;
     nu3 = 3 * cell.nu;
     x = INFL__NEW(ctx, double, cell.nvars);
     if (!x) { st = infl__no_memory(ctx, "homogenize"); goto done; }
-    st = infl__homog_cell_start_inflated(ctx, &cell, x, getenv("INFL_HOMOG_SLOPE") ? atof(getenv("INFL_HOMOG_SLOPE")) : 0.5);
+    st = infl__homog_cell_start_inflated(ctx, &cell, x, 0.5);
     if (st) goto done;
     memset(&so, 0, sizeof so);
     so.grad_tol = opts.grad_tol;
@@ -182,6 +184,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
                 r.Cs[i] = kstiff * c[i] * (a == 2 ? 0.5 : 1.0) * (b == 2 ? 0.5 : 1.0);
             }
         }
+        r.shifted = cell.last_stiffness_shift > 0;
         for (i = 0; i < 5; i++) r.q[i] *= kstiff * h * h;
         r.kb_min = kmin * kstiff * h * h;
         r.kb_max = kmax * kstiff * h * h;

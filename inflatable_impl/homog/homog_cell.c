@@ -138,6 +138,7 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     c->nt = nt;
     c->h_mm = h_mm;
     c->pressure = pressure_nd;
+    c->wall_tension_field = 1;
     c->size[0] = (mesh->rect[2] - mesh->rect[0]) / h_mm;
     c->size[1] = (mesh->rect[3] - mesh->rect[1]) / h_mm;
     c->area0 = c->size[0] * c->size[1];
@@ -383,6 +384,8 @@ infl_status infl__homog_cell_start_inflated(infl_ctx *ctx, const infl__homog_cel
         x[3 * nt_ + 2] = slope * d;
         x[3 * nb + 2] = -slope * d;
     }
+    /* a contracted start (the tent's sheets are shorter in projection) */
+    x[3 * c->nu + INFL__HOMOG_S1] = x[3 * c->nu + INFL__HOMOG_S2] = 0.9;
     infl__free(ctx, dist);
     return INFL_OK;
 }
@@ -495,8 +498,10 @@ double infl__homog_cell_energy(infl__homog_cell *c, const double *x, double *gra
             for (j = 0; j < 3; j++) xe[3 * k + j] = c->xhat[3 * sv[k] + j];
         if (e < 2 * (int64_t)c->nt) {
             int64_t t = e < c->nt ? e : e - c->nt;
-            en = infl__homog_triangle_energy(xe, c->tri_dinv + 4 * t, c->tri_area[t], derivs ? ge : NULL,
-                                             hess ? he : NULL);
+            int wall = c->fused[c->tris[3 * t]] && c->fused[c->tris[3 * t + 1]] && c->fused[c->tris[3 * t + 2]];
+            en = infl__homog_triangle_energy_ex(xe, c->tri_dinv + 4 * t, c->tri_area[t],
+                                                !(wall && !c->wall_tension_field), derivs ? ge : NULL,
+                                                hess ? he : NULL);
             if (!derivs) memset(ge, 0, sizeof ge);
             if (!hess) memset(he, 0, sizeof he);
         } else {

@@ -106,6 +106,11 @@ double infl__homog_psi(const double c[3], double dpsi_dc[3], int *state) {
 
 double infl__homog_triangle_energy(const double x[9], const double dinv[4], double area, double *grad,
                                    double *hess) {
+    return infl__homog_triangle_energy_ex(x, dinv, area, 1, grad, hess);
+}
+
+double infl__homog_triangle_energy_ex(const double x[9], const double dinv[4], double area, int tension_field,
+                                      double *grad, double *hess) {
     double f[6], c3[3], s[4], p[6], beta[6], e;
     int i, a, k;
     infl__hm_state st;
@@ -124,6 +129,10 @@ double infl__homog_triangle_energy(const double x[9], const double dinv[4], doub
     c3[1] = f[0] * f[1] + f[2] * f[3] + f[4] * f[5];
     c3[2] = f[1] * f[1] + f[3] * f[3] + f[5] * f[5];
     infl__hm_classify(c3, &st);
+    if (!tension_field) {
+        st.state = 2; /* plain neo-Hookean: compression resisted */
+        if (!(st.det > 0)) return NAN;
+    }
     e = area * infl__hm_energy(&st, s);
     if (!grad && !hess) return e;
     /* first Piola P = F (2 dpsi/dC) */

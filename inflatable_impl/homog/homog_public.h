@@ -29,6 +29,8 @@ typedef struct infl_homog_opts {
     int32_t max_newton_iterations; /* per stage; default 200 */
     int32_t compute_stiffness;     /* 1 (default): C^s, q and the restart test of §6.3; 0: equilibrium only */
     int32_t allow_bending;         /* 1 (default): a negative k_b restarts along that direction (§6.3) */
+    int32_t wall_tension_field;    /* 1 (default, as the reference code): the tension-field relaxation also
+                                      applies in fused regions; 0: fused regions (strips) resist compression */
 } infl_homog_opts;
 void infl_homog_opts_defaults(infl_homog_opts *opts);
 
@@ -58,6 +60,8 @@ typedef struct infl_homog_result {
     double pressure_kpa;      /* the pressure used */
     int32_t num_vertices;     /* vertices of the cell mesh (per sheet) */
     double cell_rect[4];      /* the homogenized cell, mm */
+    int32_t shifted;          /* 1: the u block at the equilibrium was not positive definite (a
+                                 (near-)mechanism); the stiffness used the smallest positive shift */
 } infl_homog_result;
 
 /* Homogenize one periodic cell mesh. opts NULL: defaults. Reentrant (one context

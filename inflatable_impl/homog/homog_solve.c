@@ -14,7 +14,7 @@
 #include <string.h>
 
 #ifndef INFL__HSOLVE_GROW
-#define INFL__HSOLVE_GROW 2.0
+#define INFL__HSOLVE_GROW 4.0
 #endif
 
 void infl__homog_apply_pin(infl__homog_cell *c, infl__homog_hess *hess) {
@@ -107,7 +107,8 @@ static void infl__hsolve_potrs(int n, const double *l, double *b) {
 infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, const infl__homog_solve_opts *opts,
                               infl__homog_solve_info *info) {
     int n = c->nvars, nu3 = 3 * c->nu, nf = 0, fm[INFL__HOMOG_NM], it, i, k;
-    double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, *d2 = NULL, tau = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
+    double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, *d2 = NULL, tau = 0.0, tau_failed = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
+    int fails_this = 0, stalls = 0;
     infl__homog_hess hs;
     infl_status st = INFL_OK;
     memset(info, 0, sizeof *info);
@@ -123,7 +124,8 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
     for (it = 0; it < opts->max_iterations; it++) {
         double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
-        int ok = 0, tries;
+        int ok = 0, tries, stalled = 0;
+        fails_this = 0;
         /* in the symmetric stage the antisymmetric directions get a penalty: the Newton step
            from a symmetric iterate is then the step of the symmetric subspace (the energy is
            invariant under the exchange of the sheets), which is positive definite even where
@@ -155,9 +157,12 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             double shift = tau * diag_scale;
             int a, b;
             st = infl__homog_factor(ctx, c, shift);
+            info->factorizations++;
             if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
+                tau_failed = tau;
+                fails_this++;
                 if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  huu not PD at tau %g\n", tau);
-                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-8;
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-4;
                 st = INFL_OK;
                 continue;
             }
@@ -181,8 +186,10 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             for (a = 0; a < nf; a++)
                 for (b = 0; b < a; b++) sch[nf * a + b] = sch[nf * b + a] = 0.5 * (sch[nf * a + b] + sch[nf * b + a]);
             if (nf > 0 && !infl__hsolve_potrf(nf, sch)) {
+                tau_failed = tau;
+                fails_this++;
                 if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  schur not PD at tau %g (nf %d) diag %g %g %g\n", tau, nf, sch[0], nf > 1 ? sch[nf + 1] : 0.0, nf > 2 ? sch[2 * nf + 2] : 0.0);
-                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-8;
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-4;
                 continue;
             }
             if (nf > 0) infl__hsolve_potrs(nf, sch, r);
@@ -218,8 +225,13 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             for (i = 0; i < n; i++) xt[i] = x[i] + step * d[i];
             et = infl__homog_cell_energy(c, xt, NULL, NULL);
             if (isfinite(et) && et <= e + 1e-4 * step * gd) break;
-            if (isfinite(et) && fabs(et - e) <= 1e-15 * fabs(e) && step * dmax < 1e-12) break;
+            if (isfinite(et) && fabs(et - e) <= 1e-15 * fabs(e) && step * dmax < 1e-12) { stalled = 1; break; }
             step *= 0.5;
+        }
+        if (stalled) {
+            /* round-off level: no step changes the energy */
+            if (gnorm < 1e4 * opts->grad_tol) { info->converged = 1; break; }
+            if (++stalls >= 3) break;
         }
         if (k == 50) {
             /* no decrease possible: at round-off level */
@@ -246,7 +258,12 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
         memcpy(x, xt, sizeof(double) * (size_t)n);
         if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
         info->iterations++;
-        tau = tau > 1e-10 ? tau / INFL__HSOLVE_GROW : 0.0;
+        /* lower the shift for the next iteration unless the lower value just failed */
+        if (fails_this == 0 || tau / INFL__HSOLVE_GROW > tau_failed * 1.01)
+            tau = tau > 1e-8 ? tau / (k == 0 ? 16.0 : INFL__HSOLVE_GROW) : 0.0;
+        else
+            tau_failed *= 0.5; /* retry lower after one more iteration */
+        fails_this = 0;
     }
     if (!info->converged && it >= opts->max_iterations) {
         e = infl__homog_cell_energy(c, x, g, NULL);

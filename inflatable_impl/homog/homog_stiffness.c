@@ -38,6 +38,7 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
     }
     if (st == INFL_OK) infl__clear_message(ctx);
     *shift_used = tau * scale;
+    c->last_stiffness_shift = tau * scale;
     if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "homog stiffness: u block shift tau %g (scale %g)\n", tau, scale);
     return st;
 }
@@ -53,13 +54,26 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
     int32_t i;
     if (!y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
     if ((st = infl_cholesky_solve(ctx, c->chol, k, hs->hum, y))) goto done;
-    for (it = 0; shift > 0 && it < 4; it++) {
-        for (a = 0; a < k; a++) {
-            infl_sparse_matvec(&c->huu, y + (size_t)a * nu3, r + (size_t)a * nu3);
-            for (i = 0; i < nu3; i++) r[(size_t)a * nu3 + i] = hs->hum[(size_t)a * nu3 + i] - r[(size_t)a * nu3 + i];
+    {
+        /* refinement converges when every eigenvalue l of A_uu has |shift / (l + shift)| < 1; with a
+           negative eigenvalue (an unstable mechanism) it diverges: stop as soon as the residual grows
+           and keep the shifted solution (the reference code's sigma-regularization) */
+        double last = INFINITY;
+        for (it = 0; shift > 0 && it < 6; it++) {
+            double rn = 0.0;
+            for (a = 0; a < k; a++) {
+                infl_sparse_matvec(&c->huu, y + (size_t)a * nu3, r + (size_t)a * nu3);
+                for (i = 0; i < nu3; i++) {
+                    double v = hs->hum[(size_t)a * nu3 + i] - r[(size_t)a * nu3 + i];
+                    r[(size_t)a * nu3 + i] = v;
+                    rn += v * v;
+                }
+            }
+            if (!(rn < 0.25 * last)) break;
+            last = rn;
+            if ((st = infl_cholesky_solve(ctx, c->chol, k, r, r))) goto done;
+            for (i = 0; i < nu3 * k; i++) y[i] += r[i];
         }
-        if ((st = infl_cholesky_solve(ctx, c->chol, k, r, r))) goto done;
-        for (i = 0; i < nu3 * k; i++) y[i] += r[i];
     }
     for (a = 0; a < k; a++)
         for (b = 0; b < k; b++) {

@@ -37,6 +37,69 @@ static infl_status infl__patc_to_cell_mesh(infl_ctx *ctx, const infl__mesh2d *m,
     return INFL_OK;
 }
 
+static infl_status infl__patc_mesh_supercell(infl_ctx *ctx, const infl_pattern_family *f, const double *params,
+                                             double h, double edge, infl__mesh2d *out) {
+    infl_curve_set sc;
+    infl__cell_mesh_opts o;
+    infl__polyline *fuse = NULL, *holes = NULL;
+    int32_t k, nf = 0, nh = 0;
+    double hh = f->aspect * h;
+    infl_status st = infl_pattern_supercell_curves(ctx, f, params, h, edge, &sc);
+    if (st) return st;
+    fuse = INFL__NEW(ctx, infl__polyline, sc.num_curves);
+    holes = INFL__NEW(ctx, infl__polyline, sc.num_curves);
+    if (!fuse || !holes) { st = infl__no_memory(ctx, "pattern mesh"); goto done; }
+    /* shift the window by h/2 in x (homogenization is invariant to it) so that curves on the
+       mirror lines x = 0, +-h move off the periodic sides; wrap into [-h, h], drop duplicates */
+    for (k = 1; k < sc.num_curves; k++) {
+        infl_curve *c = &sc.curves[k];
+        int32_t i, j;
+        int wrapped = 0;
+        for (i = 0; i < c->num_points; i++) {
+            c->points[2 * i] += 0.5 * h;
+            if (c->points[2 * i] > h + 1e-12 * h) wrapped++;
+        }
+        if (wrapped == c->num_points)
+            for (i = 0; i < c->num_points; i++) c->points[2 * i] -= 2.0 * h;
+        else if (wrapped) {
+            st = infl__error(ctx, INFL_ERR_UNSUPPORTED, "pattern %s: a curve crosses the shifted cell side", f->name);
+            goto done;
+        }
+        for (j = 1; j < k; j++) {
+            const infl_curve *o2 = &sc.curves[j];
+            int same = o2->num_points == c->num_points && o2->num_points > 0;
+            for (i = 0; same && i < c->num_points; i++)
+                if (fabs(o2->points[2 * i] - c->points[2 * i]) > 1e-9 * h || fabs(o2->points[2 * i + 1] - c->points[2 * i + 1]) > 1e-9 * h) same = 0;
+            if (same) { c->num_points = 0; break; }
+        }
+    }
+    for (k = 1; k < sc.num_curves; k++) {
+        const infl_curve *c = &sc.curves[k];
+        infl__polyline *pl;
+        if (c->num_points == 0) continue;
+        if (c->kind == INFL_CURVE_FUSED_REGION) {
+            st = infl__error(ctx, INFL_ERR_UNSUPPORTED, "pattern %s: fused regions need the mirrored mesh", f->name);
+            goto done;
+        }
+        pl = c->kind == INFL_CURVE_HOLE ? &holes[nh++] : &fuse[nf++];
+        pl->num_points = c->num_points;
+        pl->xy = c->points;
+        pl->closed = c->closed;
+    }
+    infl__cell_mesh_defaults(&o);
+    o.x0 = -h; o.y0 = -hh; o.x1 = h; o.y1 = hh;
+    o.target_edge = 1.5 * edge;
+    o.fuse = fuse; o.num_fuse = nf;
+    o.holes = holes; o.num_holes = nh;
+    infl__clear_message(ctx);
+    st = infl__cell_mesh(ctx, &o, out);
+done:
+    infl__free(ctx, fuse);
+    infl__free(ctx, holes);
+    infl_curve_set_free(ctx, &sc);
+    return st;
+}
+
 infl_status infl_pattern_cell_mesh(infl_ctx *ctx, const infl_pattern_family *f, const double *params, double h,
                                    double resolution, infl_cell_mesh *out) {
     infl_curve_set q;
@@ -124,9 +187,35 @@ infl_status infl_pattern_cell_mesh(infl_ctx *ctx, const infl_pattern_family *f, 
     o.target_edge = 1.5 * edge;
     o.fuse = fuse; o.num_fuse = nf;
     o.holes = holes; o.num_holes = nh;
-    if ((st = infl__cell_mesh(ctx, &o, &quad))) goto done;
-    if ((st = infl__mesh2d_mirror(ctx, &quad, 0, 0.0, &half))) goto done;
-    if ((st = infl__mesh2d_mirror(ctx, &half, 1, 0.0, &full))) goto done;
+    /* a curve piece along a quadrant side would be copied to the opposite side by the periodic
+       mesher: such patterns (three_star) are meshed as the 2x2 cell directly */
+    {
+        int on_side = 0;
+        for (k = 1; k < q.num_curves && !on_side; k++) {
+            const infl_curve *c = &q.curves[k];
+            for (i = 0; i + 1 < c->num_points && !on_side; i++) {
+                const double *a = c->points + 2 * i, *b = a + 2;
+                double t = 1e-9 * w;
+                if ((fabs(fabs(a[0]) - 0.5 * w) < t && fabs(b[0] - a[0]) < t) ||
+                    (fabs(fabs(a[1]) - 0.5 * hh) < t && fabs(b[1] - a[1]) < t))
+                    on_side = 1;
+            }
+        }
+        st = on_side ? INFL_ERR_UNSUPPORTED : infl__cell_mesh(ctx, &o, &quad);
+    }
+    if (st == INFL_OK) {
+        if ((st = infl__mesh2d_mirror(ctx, &quad, 0, 0.0, &half))) goto done;
+        if ((st = infl__mesh2d_mirror(ctx, &half, 1, 0.0, &full))) goto done;
+    } else if (st != INFL_ERR_NO_MEMORY && st != INFL_ERR_CANCELLED) {
+        /* curves along a side of the quadrant without a partner on the opposite side (three_star:
+           the arms on the mirror lines) do not suit the periodic mesher: mesh the 2x2 cell itself,
+           whose sides are partners by construction (the mesh is then only approximately mirror
+           symmetric) */
+        st = infl__patc_mesh_supercell(ctx, f, params, h, edge, &full);
+        if (st) goto done;
+    } else {
+        goto done;
+    }
     st = infl__patc_to_cell_mesh(ctx, &full, &q, w, hh, out);
 done:
     if (shifted)

@@ -207,13 +207,12 @@ static void test_strips_limit(void) {
     infl_homog_opts_defaults(&o);
     o.pi = 1e-3;
     o.compute_stiffness = 0;
+    o.wall_tension_field = 0; /* the strips resist compression (with TFT there they shrink freely) */
     CHECK_OK(infl_homogenize_mesh(ctx, &m, &o, &r));
     /* first order in Pi for the channel (width (1-f) h): (2/pi)(1-f)(1 + 0.75 Pi (1-f) / pi) */
     expect = g_f + (2 / M_PI) * (1 - g_f) * (1 + 0.75 * 1e-3 * (1 - g_f) / M_PI);
     printf("    strips f = %.2f, Pi = 1e-3: s_perp %.6f, limit %.6f\n", g_f, r.s[0], expect);
-    /* KNOWN: with f = 0.25 the solver finds s_perp 0.6% below the flat-strip limit (the strip is
-       slightly compressed, slack under TFT, and the channel is Omega-shaped); f = 0 matches to 4e-5 */
-    CHECK_NEAR(r.s[0], expect, g_f > 0 ? 8e-3 : 2e-4);
+    CHECK_NEAR(r.s[0], expect, 2e-4);
     CHECK_NEAR(r.s[1], 1.0, 1e-4);
     infl_cell_mesh_free(ctx, &m);
     infl_ctx_destroy(ctx);

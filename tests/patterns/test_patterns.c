@@ -220,7 +220,13 @@ static void test_cell_meshes_periodic(void) {
         CHECK_OK(infl_pattern_supercell_curves(ctx, f, f->defaults, h, 0.05, &cs));
         for (v = 0; v < m.num_vertices; v++)
             if (m.fused[v]) {
-                double d = curves_dist(&cs, m.rest_positions + 2 * v);
+                /* three_star is meshed in a window shifted by h/2 in x (arms on the mirror lines) */
+                double pv[2] = {m.rest_positions[2 * v], m.rest_positions[2 * v + 1]}, d;
+                if (strcmp(f->name, "three_star") == 0) {
+                    pv[0] -= 0.5 * h;
+                    if (pv[0] < -h) pv[0] += 2 * h;
+                }
+                d = curves_dist(&cs, pv);
                 nf++;
                 if (strcmp(f->name, "tubes") != 0 && d > maxd) maxd = d;
             }
