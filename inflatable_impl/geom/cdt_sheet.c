@@ -78,7 +78,7 @@ infl_status infl_sheet_mesh_ex(infl_ctx *ctx, const infl_curve_set *cs, const in
         double *rxy = NULL;
         const double *src = cv->points;
         if (opts->max_edge_length > 0) {
-            st = infl__polyline_resample(ctx, cv->num_points, cv->points, closed, opts->max_edge_length, 15.0, &n, &rxy);
+            st = infl__polyline_resample(ctx, cv->num_points, cv->points, closed, opts->max_edge_length, 1e-9, &n, &rxy);
             if (st) goto done;
             src = rxy;
         }

@@ -123,7 +123,7 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
                     if ((p[1] == o->y0 || p[1] == o->y1) && !infl__pc_val(ctx, &vx, p[0])) goto nomem;
                     if (n == 1) break;
                 }
-                st = infl__polyline_resample(ctx, closed ? n - 1 : n, pieces.xy + 2 * s0, closed, he, 20.0, &rn, &rxy);
+                st = infl__polyline_resample(ctx, closed ? n - 1 : n, pieces.xy + 2 * s0, closed, he, 1e-9, &rn, &rxy);
                 if (st) goto done;
                 {
                     int32_t p0 = -1;
@@ -164,7 +164,7 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
                 goto done;
             }
         }
-        st = infl__polyline_resample(ctx, l->num_points, l->xy, 1, he, 20.0, &rn, &rxy);
+        st = infl__polyline_resample(ctx, l->num_points, l->xy, 1, he, 1e-9, &rn, &rxy);
         if (st) goto done;
         for (j = 0; j < rn; j++) {
             int32_t p = infl__pc_point(&b, rxy[2 * j], rxy[2 * j + 1]);

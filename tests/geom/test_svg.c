@@ -158,7 +158,39 @@ static void test_sheet_mesh(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* resampling at max_edge_length keeps every input vertex (gentle corners too) */
+static void test_sheet_mesh_keeps_geometry(void) {
+    infl_ctx *ctx = ctx_new();
+    double circle[2 * 50], *pts = circle;
+    infl_curve c[2];
+    infl_curve_set cs;
+    infl_mesh m;
+    infl_sheet_mesh_opts o;
+    double fuse[] = {-10, -3, 0, 4, 12, 2};
+    int i;
+    double area = 0;
+    for (i = 0; i < 50; i++) { pts[2 * i] = 20 * cos(6.283185307179586 * i / 50); pts[2 * i + 1] = 15 * sin(6.283185307179586 * i / 50); }
+    c[0].kind = INFL_CURVE_OUTLINE; c[0].closed = 1; c[0].num_points = 50; c[0].points = circle;
+    c[1].kind = INFL_CURVE_FUSE; c[1].closed = 0; c[1].num_points = 3; c[1].points = fuse;
+    cs.num_curves = 2;
+    cs.curves = c;
+    infl_sheet_mesh_defaults(&o);
+    o.max_edge_length = 1.5;
+    o.min_angle_deg = 30;
+    CHECK_OK(infl_sheet_mesh(ctx, &cs, &o, &m));
+    for (i = 0; i < m.num_triangles; i++) {
+        const int32_t *t = m.triangles + 3 * i;
+        const double *a = m.vertices + 3 * t[0], *b = m.vertices + 3 * t[1], *d = m.vertices + 3 * t[2];
+        area += 0.5 * ((b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]));
+    }
+    CHECK_REL(area, infl__polygon_signed_area(50, circle), 1e-12);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_sheet_mesh_keeps_geometry),
     TEST(test_basic_elements),
     TEST(test_transforms_and_curves),
     TEST(test_errors),
