@@ -21,6 +21,9 @@
 #define INFL__ND_SEPS 2
 #endif
 #define INFL__ND_SEPS_MIN 1000
+#ifndef INFL__ND_SEPS_FRACTION /* two tries only on subgraphs above 1/16 of the graph */
+#define INFL__ND_SEPS_FRACTION 16
+#endif
 #ifndef INFL__ND_TRIES
 #define INFL__ND_TRIES 10
 #endif
@@ -780,7 +783,7 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     }
     {
         /* INFL__ND_SEPS tries on large graphs: keep the lightest separator */
-        int tries = n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
+        int tries = (n > INFL__ND_SEPS_MIN && (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n) ? INFL__ND_SEPS : 1, t;
         int64_t best_w = -1;
         int32_t *trial = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n) : part;
         if (!trial) {
