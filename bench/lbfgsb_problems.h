@@ -261,7 +261,7 @@ static int lbp_setup(lbp_problem *p, const char *name, int n_request) {
         }
         break;
     case LBP_BOXLS: {
-        double *xs = (double *)malloc(sizeof(double) * (size_t)n);
+        double *xs = (double *)calloc((size_t)n, sizeof(double));
         p->aux = (double *)malloc(sizeof(double) * 2 * (size_t)n);
         /* b = A x_ref + noise with x_ref partly outside [0, 1]: about half the bounds active */
         for (i = 0; i < n; i++) xs[i] = 2.0 * lbp_hash01((uint64_t)i) - 0.5;
