@@ -282,6 +282,11 @@ infl_status infl__mesh_write_obj(infl_ctx *ctx, const infl_mesh *mesh, infl__buf
     int32_t i, g = -1;
     infl_status s = infl__mesh_validate_arrays(ctx, mesh, "OBJ writer");
     if (s) return s;
+    for (i = 0; i < mesh->num_attributes; i++) { /* "# attr NAME ..." needs one word */
+        const char *n = mesh->attributes[i].name;
+        if (!*n || strpbrk(n, " \t\r\n\v\f"))
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "OBJ writer: attribute name '%s' must be one word", n);
+    }
     infl__buf_printf(o, "# inflatable %s OBJ: %d vertices, %d triangles\n", infl_version_string(), mesh->num_vertices,
                      mesh->num_triangles);
     for (i = 0; i < mesh->num_groups; i++) {
