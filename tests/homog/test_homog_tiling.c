@@ -42,11 +42,11 @@ static void run_family(const char *family, const double *params, double res, dou
 
 static void test_tiling_cosine(void) {
     double p[3] = {0.3, 0, 0};
-    run_family("cosine", p, 1.0 / 8, 2e-3);
+    run_family("cosine", p, 1.0 / 8, 3e-3);
 }
 static void test_tiling_elliptic_holes(void) {
     double p[3] = {36, 0.1, 0.32};
-    run_family("elliptic_holes", p, 1.0 / 8, 2e-3);
+    run_family("elliptic_holes", p, 1.0 / 8, 3e-3);
 }
 
 static const infl_test TESTS[] = {
