@@ -166,8 +166,8 @@ typedef enum infl_field_kind {
 
 typedef struct infl_line_field_opts {
     int align_boundary;     /* 1 (default): boundary vertices fixed to the boundary tangent */
-    int max_iterations;     /* inverse iterations when no boundary is fixed, default 500 */
-    double tolerance;       /* residual test, default 1e-9 */
+    int max_iterations;     /* inverse iterations when no boundary is fixed, default 300 */
+    double tolerance;       /* residual test (as in infl_stripe_opts), default 1e-7 */
     uint64_t seed;          /* default 1234567 */
 } infl_line_field_opts;
 void infl_line_field_defaults(infl_line_field_opts *opts);

@@ -7,8 +7,8 @@
 void infl_line_field_defaults(infl_line_field_opts *opts) {
     memset(opts, 0, sizeof *opts);
     opts->align_boundary = 1;
-    opts->max_iterations = 500;
-    opts->tolerance = 1e-9;
+    opts->max_iterations = 300;
+    opts->tolerance = 1e-7;
     opts->seed = 1234567;
 }
 
