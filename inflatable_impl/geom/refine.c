@@ -245,6 +245,7 @@ static void infl__rf_split_subsegment(infl__rf *r, int32_t u, int32_t v) {
         }
         x2 = infl__rf_split_at(r, t2, i2, Y);
         if (x2 < 0) return;
+        P = side <= 1 ? c->vpx : c->vpy; /* the vertex arrays may have moved */
         P[x] = x2;
         P[x2] = x;
     }
