@@ -270,8 +270,13 @@ void infl__design_triangle_jacobian(const double *uv, const int32_t *tri, int32_
 
 infl_status infl__design_factor(infl_ctx *ctx, const infl_sparse *a, double shift, infl_cholesky **out) {
     infl_status st;
+    infl_cholesky_opts co;
     *out = NULL;
-    st = infl_cholesky_analyze(ctx, a, NULL, out);
+    /* meshes of up to some 1e5 vertices: AMD alone orders well and is much cheaper to
+       compute than AUTO's nested dissection trial */
+    infl_cholesky_defaults(&co);
+    co.ordering = INFL_ORDER_AMD;
+    st = infl_cholesky_analyze(ctx, a, &co, out);
     if (st != INFL_OK) return st;
     st = infl_cholesky_factor(ctx, *out, a, shift);
     if (st != INFL_OK) {
