@@ -113,16 +113,55 @@ infl_status infl__fab_prune(infl_ctx *ctx, infl__fab_paths *ps, double min_lengt
 typedef struct infl__fab_cover_query {
     const double *p, *dir; /* sample point and unit tangent */
     double distance;
+    unsigned char cls;     /* 0 clear, 1 near (< distance), 2 core (< distance / 2) */
 } infl__fab_cover_query;
 
-/* covered: a weld segment within the distance, seen perpendicularly (projection inside
-   it), running within 30 degrees of the sample's direction */
+/* near: a weld segment within the distance, seen perpendicularly (projection inside
+   it), running within 30 degrees of the sample's direction; core: within half of it
+   (inside the other weld's band when the distance is the weld width) */
 static int infl__fab_cover_visit(void *user, const double *seg, int32_t owner) {
     infl__fab_cover_query *q = (infl__fab_cover_query *)user;
     double t, d = infl__fab_seg_dist(q->p, seg, seg + 2, &t), dx = seg[2] - seg[0], dy = seg[3] - seg[1], l = infl__fab_hypot(dx, dy);
     (void)owner;
     if (!(d < q->distance) || t < 0.0 || t > 1.0 || l <= 0.0) return 0;
-    return fabs(dx * q->dir[0] + dy * q->dir[1]) >= 0.8660254037844386 * l;
+    if (fabs(dx * q->dir[0] + dy * q->dir[1]) < 0.8660254037844386 * l) return 0;
+    if (d < 0.5 * q->distance) {
+        q->cls = 2;
+        return 1;
+    }
+    q->cls = 1;
+    return 0;
+}
+
+/* A run of near samples that reaches into the other weld's band (has core samples) is
+   a shallow crossing or a tangential approach: only its core is removed, so the rest
+   still meets the other band and no gap opens. A run that stays between half the
+   distance and the distance is a near-coincident parallel piece: removed whole. */
+static void infl__fab_refine_runs(unsigned char *cls, int32_t n, int closed) {
+    int32_t first = 0, r = 0, k;
+    if (closed) {
+        while (first < n && cls[first]) first++;
+        if (first == n) { /* covered all round */
+            int core = 0;
+            for (k = 0; k < n; k++) core |= cls[k] == 2;
+            if (core)
+                for (k = 0; k < n; k++) cls[k] = cls[k] == 2;
+            return;
+        }
+    }
+    while (r < n) {
+        int32_t run = 0, core = 0;
+        if (!cls[(first + r) % n]) { r++; continue; }
+        while (r + run < n && cls[(first + r + run) % n]) {
+            core |= cls[(first + r + run) % n] == 2;
+            run++;
+        }
+        for (k = 0; k < run; k++) {
+            unsigned char *c = &cls[(first + r + k) % n];
+            *c = core ? (unsigned char)(*c == 2) : (unsigned char)1;
+        }
+        r += run;
+    }
 }
 
 static int infl__fab_cmp_length_desc(const void *a, const void *b, const double *len) {
@@ -206,11 +245,14 @@ infl_status infl__fab_merge(infl_ctx *ctx, infl__fab_paths *ps, double distance,
                 cq.p = q;
                 cq.dir = dir;
                 cq.distance = distance;
-                covered[ns] = (unsigned char)infl__fab_grid_near(&grid, q, distance, infl__fab_cover_visit, &cq);
+                cq.cls = 0;
+                infl__fab_grid_near(&grid, q, distance, infl__fab_cover_visit, &cq);
+                covered[ns] = cq.cls;
                 ns++;
             }
             acc += l;
         }
+        infl__fab_refine_runs(covered, nsamples, p->closed);
         for (s = 0; s < nsamples; s++) {
             if (covered[s]) any = 1;
             else all = 0;

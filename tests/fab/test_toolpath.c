@@ -614,6 +614,34 @@ static void test_mirror(void) {
     infl_ctx_destroy(ctx);
 }
 
+static void test_shallow_crossing_keeps_seal(void) {
+    infl_ctx *ctx = new_ctx();
+    set_builder b = {{0, NULL}, 0};
+    infl_toolpath_opts o;
+    infl_toolpath tp;
+    double th = 15.0 * 3.14159265358979323846 / 180.0, removed;
+    int k;
+    REQUIRE(ctx);
+    add_segment(&b, 0, 100, 400, 100); /* the longer weld is kept */
+    add_segment(&b, 200 - 150 * cos(th), 100 - 150 * sin(th), 200 + 150 * cos(th), 100 + 150 * sin(th)); /* crosses it at 15 deg */
+    infl_toolpath_defaults(&o);
+    o.teardrops = 0;
+    CHECK_OK(infl_toolpath_plan(ctx, &b.set, &o, &tp));
+    CHECK(tp.num_merged == 1);
+    REQUIRE(tp.num_paths == 3);
+    removed = 300.0;
+    for (k = 0; k < tp.num_paths; k++)
+        if (tp.paths[k].source == 1) removed -= path_len(&tp.paths[k]);
+    /* only where it runs inside the other band (|offset| < 1.15 mm): 2 x 1.15 / sin 15 = 8.9 mm,
+       give or take a sample (1.15 mm) at each end; not the 17.8 mm of the whole 2.3 mm zone */
+    CHECK_NEAR(removed, 2 * 1.15 / sin(th), 2.4);
+    CHECK_NEAR(tp.merged_locations[0], 200.0, 1.2);
+    CHECK_NEAR(tp.merged_locations[1], 100.0, 0.4);
+    infl_toolpath_free(ctx, &tp);
+    free_set(&b);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_defaults),
@@ -628,6 +656,7 @@ int main(int argc, char **argv) {
         TEST(test_deterministic_and_cancel),
         TEST(test_degenerate_curves),
         TEST(test_mirror),
+        TEST(test_shallow_crossing_keeps_seal),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
