@@ -189,7 +189,69 @@ static void test_sheet_mesh_keeps_geometry(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* random star-shaped sheets with random fusing polylines (some leaving the outline,
+   nearly repeated points) and random quality settings: valid CCW meshes, area kept */
+static void test_sheet_mesh_random(void) {
+    infl_ctx *ctx = ctx_new();
+    infl__rng r;
+    int tr;
+    infl__rng_seed(&r, 21);
+    for (tr = 0; tr < 40; tr++) {
+        infl_curve c[12];
+        double buf[12][2 * 64];
+        int nc = 0, n = 5 + (int)(infl__rng_next(&r) % 50), i, k, nf = (int)(infl__rng_next(&r) % 10);
+        infl_curve_set cs;
+        infl_sheet_mesh_opts o;
+        infl_sheet_mesh_info info;
+        infl_mesh m;
+        for (i = 0; i < n; i++) {
+            double a = 6.2831853 * i / n, rr = 40 + 30 * infl__rng_uniform(&r);
+            buf[0][2 * i] = rr * cos(a);
+            buf[0][2 * i + 1] = rr * sin(a);
+        }
+        c[nc].kind = INFL_CURVE_OUTLINE; c[nc].closed = 1; c[nc].num_points = n; c[nc].points = buf[0]; nc++;
+        for (k = 0; k < nf; k++) {
+            int mm = 2 + (int)(infl__rng_next(&r) % 8);
+            double x = -60 + 120 * infl__rng_uniform(&r), y = -60 + 120 * infl__rng_uniform(&r);
+            for (i = 0; i < mm; i++) {
+                buf[nc][2 * i] = x;
+                buf[nc][2 * i + 1] = y;
+                if (i > 0 && infl__rng_next(&r) % 5 == 0) buf[nc][2 * i] = buf[nc][2 * i - 2] + 1e-9;
+                x += -15 + 30 * infl__rng_uniform(&r);
+                y += -15 + 30 * infl__rng_uniform(&r);
+            }
+            c[nc].kind = INFL_CURVE_FUSE; c[nc].closed = mm >= 3 && infl__rng_next(&r) % 4 == 0;
+            c[nc].num_points = mm; c[nc].points = buf[nc]; nc++;
+        }
+        cs.num_curves = nc;
+        cs.curves = c;
+        infl_sheet_mesh_defaults(&o);
+        o.min_angle_deg = 20 + 13 * infl__rng_uniform(&r);
+        if (infl__rng_next(&r) % 2) o.max_area = 4 + 20 * infl__rng_uniform(&r);
+        else o.max_edge_length = 2 + 5 * infl__rng_uniform(&r);
+        CHECK_OK(infl_sheet_mesh_ex(ctx, &cs, &o, &m, &info));
+        if (m.num_triangles) {
+            double area = 0;
+            int bad = 0;
+            for (i = 0; i < m.num_triangles; i++) {
+                const int32_t *t = m.triangles + 3 * i;
+                double A = infl__orient2d(m.vertices + 3 * t[0], m.vertices + 3 * t[1], m.vertices + 3 * t[2]);
+                /* orient2d reads x, y of the xyz rows */
+                if (!(A > 0)) bad++;
+                area += 0.5 * A;
+            }
+            CHECK(bad == 0);
+            CHECK_REL(area, infl__polygon_signed_area(n, buf[0]), 1e-9);
+            CHECK(info.min_angle_deg >= o.min_angle_deg - 1e-6 || info.small_input_angles > 0);
+        }
+        infl_mesh_free(ctx, &m);
+    }
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_sheet_mesh_random),
     TEST(test_sheet_mesh_keeps_geometry),
     TEST(test_basic_elements),
     TEST(test_transforms_and_curves),
