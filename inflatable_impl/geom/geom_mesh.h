@@ -36,8 +36,9 @@ typedef struct infl__mesh_topology {
     int32_t num_boundary_edges, num_nonmanifold_edges, num_orientation_flips, num_nonmanifold_vertices;
     int32_t first_nonmanifold_edge, first_flipped_edge, first_nonmanifold_vertex; /* -1 if none */
     /* boundary loops: loop k is the half-edges loop_halfedges[loop_offsets[k] .. loop_offsets[k+1]),
-       each starting where the previous ends (for a manifold boundary; a loop through a
-       non-manifold vertex or an orientation flip may be cut open) */
+       each starting where the previous ends; a loop closes as soon as it returns to its first
+       vertex (so a boundary through a non-manifold vertex is split there), and a loop that
+       meets an orientation flip may stay open */
     int32_t num_boundary_loops;
     int32_t *loop_offsets;    /* loops + 1 */
     int32_t *loop_halfedges;  /* num_boundary_edges */

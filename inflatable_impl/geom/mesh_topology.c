@@ -179,16 +179,18 @@ infl_status infl__mesh_topology_build(infl_ctx *ctx, const infl_mesh *m, infl__m
         for (h = 0; h < H; h++)
             if (t->edge_count[t->halfedge_edge[h]] == 1) bhe[fill[infl__he_from(m, h)]++] = h;
         memset(visited, 0, (size_t)(uint32_t)H + 1);
+        memcpy(fill, bstart, (size_t)V * sizeof(int32_t)); /* per vertex: first entry that may be unvisited */
         for (i = 0; i < nb; i++) {
             int32_t cur = bhe[i];
             if (visited[cur]) continue;
             t->loop_offsets[loops] = filled;
             for (;;) {
-                int32_t b = infl__he_to(m, cur), k, nxt = -1;
+                int32_t b = infl__he_to(m, cur), nxt = -1;
                 visited[cur] = 1;
                 t->loop_halfedges[filled++] = cur;
-                for (k = bstart[b]; k < bstart[b + 1]; k++)
-                    if (!visited[bhe[k]]) { nxt = bhe[k]; break; }
+                if (b == infl__he_from(m, t->loop_halfedges[t->loop_offsets[loops]])) break; /* closed */
+                while (fill[b] < bstart[b + 1] && visited[bhe[fill[b]]]) fill[b]++; /* amortized O(1) */
+                if (fill[b] < bstart[b + 1]) nxt = bhe[fill[b]];
                 if (nxt < 0) break;
                 cur = nxt;
             }

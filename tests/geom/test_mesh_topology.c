@@ -214,9 +214,41 @@ static void test_defects_reported(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* 10^5 triangles sharing only vertex 0: 10^5 boundary loops through one vertex, a
+   bowtie of 10^5 fans (linear time: a quadratic walk would not finish) */
+static void test_star_of_separate_triangles(void) {
+    infl_ctx *ctx = new_ctx();
+    infl_mesh m;
+    infl_mesh_report r;
+    int32_t i, n = 100000;
+    REQUIRE(ctx);
+    memset(&m, 0, sizeof m);
+    m.num_vertices = 2 * n + 1;
+    m.num_triangles = n;
+    m.vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m.num_vertices);
+    m.triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)n);
+    m.vertices[0] = m.vertices[1] = m.vertices[2] = 0;
+    for (i = 0; i < n; i++) {
+        double a = 2 * TEST_PI * i / n, b = 2 * TEST_PI * (i + 0.5) / n;
+        double *p = m.vertices + 3 * (2 * i + 1);
+        p[0] = cos(a); p[1] = sin(a); p[2] = 0;
+        p[3] = cos(b); p[4] = sin(b); p[5] = 0;
+        m.triangles[3 * i] = 0;
+        m.triangles[3 * i + 1] = 2 * i + 1;
+        m.triangles[3 * i + 2] = 2 * i + 2;
+    }
+    CHECK_OK(infl_mesh_check(ctx, &m, &r));
+    CHECK(r.num_boundary_loops == n && r.num_boundary_edges == 3 * n);
+    CHECK(r.num_nonmanifold_vertices == 1 && r.nonmanifold_vertex == 0 && r.num_components == 1);
+    CHECK(r.euler_characteristic == 2 * n + 1 - 3 * n + n);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_grid_disk), TEST(test_closed_surfaces), TEST(test_annulus_and_components), TEST(test_defects_reported),
+        TEST(test_star_of_separate_triangles),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
