@@ -8,8 +8,9 @@
        o.target_edge = h_e;            edge length everywhere (mm)
        o.min_angle_deg = 28;           quality (<= 33)
        o.fuse = lines; o.num_fuse = n;    fusing polylines (open or closed; clipped to
-                                          the cell; endpoints on a side get a mirrored
-                                          partner on the opposite side)
+                                          the cell; their points on a side (ends, or a
+                                          curve running along a side) get a partner at
+                                          the same coordinate on the opposite side)
        o.holes = polys; o.num_holes = m;  closed hole polygons (inside the cell)
        infl__mesh2d m;  status = infl__cell_mesh(ctx, &o, &m);
        ... m.xy (2 per vertex), m.tri (3 per triangle, CCW), m.vflags[v] & INFL__M2_FUSED,
