@@ -143,17 +143,29 @@ INFL__DK_AVX2 static void infl__dk_tile_avx2(int mb, int nb, int k, const double
     } else infl__dk_tile_c(mb, nb, k, ai, lda, bj, ldb, cp);
 }
 
-/* C (m x n) -= A B^T by tiles; row strips outer so that the A strip stays in cache */
+/* Cache blocking: a KC x NC block of B stays in L2 while 8-row strips of A
+   (8 x KC, in L1) sweep over it; no packing (the blocks are read in place). */
+#define INFL__DK_KC 256
+#define INFL__DK_NC 192
+
+/* C (m x n) -= A B^T by tiles */
 INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                                              double *c, int ldc) {
-    int i0, j0, j;
-    for (i0 = 0; i0 < m; i0 += 8) {
-        int mb = m - i0 < 8 ? m - i0 : 8;
-        for (j0 = 0; j0 < n; j0 += 4) {
-            int nb = n - j0 < 4 ? n - j0 : 4;
-            double *cp[4];
-            for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
-            infl__dk_tile_avx2(mb, nb, k, a + i0, lda, b + j0, ldb, cp);
+    int i0, j0, j, jc, pc;
+    for (jc = 0; jc < n; jc += INFL__DK_NC) {
+        int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
+        for (pc = 0; pc < k; pc += INFL__DK_KC) {
+            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
+            const double *ap = a + (size_t)pc * lda, *bp = b + (size_t)pc * ldb;
+            for (i0 = 0; i0 < m; i0 += 8) {
+                int mb = m - i0 < 8 ? m - i0 : 8;
+                for (j0 = jc; j0 < jc + jn; j0 += 4) {
+                    int nb = jc + jn - j0 < 4 ? jc + jn - j0 : 4;
+                    double *cp[4];
+                    for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
+                    infl__dk_tile_avx2(mb, nb, kb, ap + i0, lda, bp + j0, ldb, cp);
+                }
+            }
         }
     }
 }
@@ -161,24 +173,31 @@ INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *
 /* lower C (n x n) -= A A^T: tiles below the diagonal as gemm, diagonal tiles
    through a scratch tile of which only i >= j is added */
 INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc) {
-    int i0, j0, i, j;
-    for (i0 = 0; i0 < n; i0 += 8) {
-        int mb = n - i0 < 8 ? n - i0 : 8;
-        for (j0 = 0; j0 < i0 + mb; j0 += 4) {
-            int nb = n - j0 < 4 ? n - j0 : 4;
-            const double *ai = a + i0, *bj = a + j0;
-            double *cp[4];
-            for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
-            if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
-                infl__dk_tile_avx2(mb, nb, k, ai, lda, bj, lda, cp);
-            } else {
-                double t[32], *tp[4];
-                for (i = 0; i < 32; i++) t[i] = 0.0;
-                for (j = 0; j < 4; j++) tp[j] = t + 8 * j;
-                infl__dk_tile_avx2(mb, nb, k, ai, lda, bj, lda, tp);
-                for (j = 0; j < nb; j++)
-                    for (i = 0; i < mb; i++)
-                        if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
+    int i0, j0, i, j, jc, pc;
+    for (jc = 0; jc < n; jc += INFL__DK_NC) {
+        int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
+        for (pc = 0; pc < k; pc += INFL__DK_KC) {
+            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
+            const double *ap = a + (size_t)pc * lda;
+            for (i0 = (jc / 8) * 8; i0 < n; i0 += 8) {
+                int mb = n - i0 < 8 ? n - i0 : 8;
+                for (j0 = jc; j0 < jc + jn && j0 < i0 + mb; j0 += 4) {
+                    int nb = jc + jn - j0 < 4 ? jc + jn - j0 : 4;
+                    const double *ai = ap + i0, *bj = ap + j0;
+                    double *cp[4];
+                    for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
+                    if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
+                        infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, cp);
+                    } else {
+                        double t[32], *tp[4];
+                        for (i = 0; i < 32; i++) t[i] = 0.0;
+                        for (j = 0; j < 4; j++) tp[j] = t + 8 * j;
+                        infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, tp);
+                        for (j = 0; j < nb; j++)
+                            for (i = 0; i < mb; i++)
+                                if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
+                    }
+                }
             }
         }
     }

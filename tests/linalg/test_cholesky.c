@@ -558,7 +558,90 @@ static void test_general_storage_and_given_permutation(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* dense kernels against naive loops, sizes across the register and cache
+   blocks (8 x 4 tiles, KC = 256, NC = 192), square and packed syrk, panel potrf */
+static void test_dense_kernels(void) {
+    static const int sizes[] = {1, 3, 8, 13, 200, 300, 530};
+    infl__rng rng;
+    int a_i, b_i, c_i;
+    infl__rng_seed(&rng, 4);
+    for (a_i = 0; a_i < 7; a_i++)
+        for (b_i = 0; b_i < 7; b_i++)
+            for (c_i = 0; c_i < 7; c_i += 2) {
+                int m = sizes[a_i], n = sizes[b_i], k = sizes[c_i], i, j, p;
+                int lda = m + 3, ldb = n + 1, ldc = m + 2;
+                double *a, *b, *cc, *ref, *pk, err = 0.0;
+                if ((double)m * n * k > 3e7) continue;
+                a = malloc(sizeof(double) * (size_t)lda * (size_t)k);
+                b = malloc(sizeof(double) * (size_t)ldb * (size_t)k);
+                cc = malloc(sizeof(double) * (size_t)ldc * (size_t)n);
+                ref = malloc(sizeof(double) * (size_t)ldc * (size_t)n);
+                for (i = 0; i < lda * k; i++) a[i] = infl__rng_uniform(&rng) - 0.5;
+                for (i = 0; i < ldb * k; i++) b[i] = infl__rng_uniform(&rng) - 0.5;
+                for (i = 0; i < ldc * n; i++) cc[i] = ref[i] = infl__rng_uniform(&rng);
+                infl__dense_gemm_nt(m, n, k, a, lda, b, ldb, cc, ldc);
+                for (j = 0; j < n; j++)
+                    for (i = 0; i < m; i++) {
+                        double sum = 0.0;
+                        for (p = 0; p < k; p++) sum += a[(size_t)p * lda + i] * b[(size_t)p * ldb + j];
+                        err = fmax(err, fabs(ref[(size_t)j * ldc + i] - sum - cc[(size_t)j * ldc + i]));
+                    }
+                CHECK_MSG(err < 1e-12 * (k + 1), "gemm %d x %d x %d: error %g", m, n, k, err);
+                if (m == n) { /* syrk, square and packed */
+                    pk = malloc(sizeof(double) * ((size_t)n * (n + 1) / 2 + 1));
+                    for (i = 0; i < ldc * n; i++) cc[i] = ref[i];
+                    for (j = 0, p = 0; j < n; j++)
+                        for (i = j; i < n; i++) pk[p++] = ref[(size_t)j * ldc + i];
+                    infl__dense_syrk_ln(n, k, a, lda, cc, ldc);
+                    infl__dense_syrk_ln(n, k, a, lda, pk, 0);
+                    err = 0.0;
+                    for (j = 0, p = 0; j < n; j++)
+                        for (i = 0; i < n; i++) {
+                            double sum = 0.0;
+                            int q;
+                            for (q = 0; q < k; q++) sum += a[(size_t)q * lda + i] * a[(size_t)q * lda + j];
+                            if (i >= j) {
+                                err = fmax(err, fabs(ref[(size_t)j * ldc + i] - sum - cc[(size_t)j * ldc + i]));
+                                err = fmax(err, fabs(ref[(size_t)j * ldc + i] - sum - pk[p++]));
+                            } else CHECK(cc[(size_t)j * ldc + i] == ref[(size_t)j * ldc + i]); /* upper untouched */
+                        }
+                    CHECK_MSG(err < 1e-12 * (k + 1), "syrk %d x %d: error %g", n, k, err);
+                    free(pk);
+                }
+                free(a); free(b); free(cc); free(ref);
+            }
+    /* panel potrf of an m x n panel of an SPD matrix: L L^T reproduces it */
+    {
+        static const int ps[][2] = {{1, 1}, {9, 5}, {70, 70}, {300, 130}, {600, 290}};
+        int t;
+        for (t = 0; t < 5; t++) {
+            int m = ps[t][0], n = ps[t][1], i, j, p, lda = m + 1;
+            double *g = malloc(sizeof(double) * (size_t)m * (size_t)m), *f = malloc(sizeof(double) * (size_t)lda * (size_t)n);
+            double err = 0.0;
+            for (i = 0; i < m * m; i++) g[i] = 0.0;
+            for (j = 0; j < m; j++)
+                for (i = j; i < m; i++) {
+                    double v = i == j ? m + 1.0 : infl__rng_uniform(&rng) - 0.5;
+                    g[(size_t)j * m + i] = g[(size_t)i * m + j] = v;
+                }
+            for (j = 0; j < n; j++)
+                for (i = 0; i < m; i++) f[(size_t)j * lda + i] = g[(size_t)j * m + i];
+            CHECK(infl__dense_potrf_panel(m, n, f, lda) == -1);
+            for (j = 0; j < n; j++)
+                for (i = j; i < m; i++) {
+                    double sum = 0.0;
+                    for (p = 0; p <= j; p++) sum += f[(size_t)p * lda + i] * f[(size_t)p * lda + j];
+                    err = fmax(err, fabs(sum - g[(size_t)j * m + i]));
+                }
+            CHECK_MSG(err < 1e-11 * m, "potrf panel %d x %d: error %g", m, n, err);
+            free(g);
+            free(f);
+        }
+    }
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_dense_kernels),
     TEST(test_general_storage_and_given_permutation),
     TEST(test_threads_match_serial),
     TEST(test_dense_comparison_natural),
