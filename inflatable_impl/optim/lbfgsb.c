@@ -142,6 +142,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
     if (st) return st;
     tol = o.factr * INFL__LB_EPS;
     lb.theta = 1.0;
+    lb.ms = o.m < 2 ? o.m : 2;
     lb.boxed = 1;
     /* bound types, projection of x0 (BLNZ: the start is projected onto the box) */
     {

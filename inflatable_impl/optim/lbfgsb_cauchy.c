@@ -41,10 +41,10 @@ static void infl__lb_heap_pop(infl__lb_node *h, int size, double *tmin, int32_t 
 
 /* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
 static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *out) {
-    int k, col = lb->col, m = lb->m;
+    int k, col = lb->col, ms = lb->ms;
     for (k = 0; k < col; k++) {
         out[k] = slotsum[lb->slot[k]];
-        out[col + k] = lb->theta * slotsum[m + lb->slot[k]];
+        out[col + k] = lb->theta * slotsum[ms + lb->slot[k]];
     }
 }
 
@@ -52,7 +52,7 @@ static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *o
    the path parameter lb->tsum of the Cauchy point and p = -What^T g (free variables).
    Returns 0, or -1 if the model's curvature is not finite (refresh the memory). */
 static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
-    int n = lb->n, m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * lb->col, i, j;
+    int n = lb->n, ms = lb->ms, m2 = 2 * lb->ms, col = lb->col, col2 = 2 * lb->col, i, j;
     const double *lo = lb->lower, *hi = lb->upper, *g = lb->g;
     double *xcp = lb->z, *dc = lb->d, *bt = lb->rz + 8, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
     double *ps = lb->slotv;
@@ -195,7 +195,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                 for (j = 0; j < col2; j++) c[j] += dt * p[j];
                 for (j = 0; j < col; j++) {
                     wb[j] = wi[lb->slot[j]];
-                    wb[col + j] = lb->theta * wi[m + lb->slot[j]];
+                    wb[col + j] = lb->theta * wi[ms + lb->slot[j]];
                 }
                 infl__lb_bmv(lb, wb, v);
                 for (j = 0; j < col2; j++) { wmc += c[j] * v[j]; wmp += p[j] * v[j]; wmw += wb[j] * v[j]; }

@@ -14,7 +14,9 @@ typedef struct infl__lb {
     int8_t *nbd;         /* 0 free, 1 lower only, 2 both, 3 upper only */
     int8_t *iwhere;      /* -1 no bounds, 0 free, 1 at lower, 2 at upper, 3 fixed (l = u), -3 free with g = 0 */
     uint8_t *zflag;      /* side of each variable in the Z/A Gram blocks (1 = Z) */
-    double *w;           /* n x 2m */
+    double *w;           /* n rows of 2 ms: y of every slot, then s of every slot */
+    int ms;              /* slots laid out per row: grows 2, 4, ... m with the stored pairs, so
+                            a short run touches only the memory it uses */
     double *g, *d, *z, *t, *gold, *rz;   /* n each */
     int32_t *ind;        /* free variables at the Cauchy point */
     int32_t *brk;        /* Cauchy breakpoint variables (heap) */
@@ -148,14 +150,28 @@ static double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, double g
     return (wh != 0 && wh != -1) ? 0.0 : neggi;
 }
 
+/* Double the slots per row (up to m), moving the rows in place from the last one. */
+static void infl__lb_grow_stride(infl__lb *lb) {
+    int ms = lb->ms, nms = 2 * lb->ms < lb->m ? 2 * lb->ms : lb->m, i;
+    for (i = lb->n - 1; i >= 0; i--) {
+        double *from = lb->w + (size_t)i * (size_t)(2 * ms), *to = lb->w + (size_t)i * (size_t)(2 * nms);
+        memmove(to + nms, from + ms, sizeof(double) * (size_t)ms);
+        memmove(to, from, sizeof(double) * (size_t)ms);
+    }
+    lb->ms = nms;
+}
+
 /* Add the pair (s = d, y = g - gold) at the end of the memory: one pass over the rows
    writes it and forms the new rows/columns of every Gram block. sty and sts are the
    pair's s^T y and s^T s as the line search computed them. */
 static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double sts) {
-    int n = lb->n, m = lb->m, m2 = 2 * m, i, j, k, kn, slot;
+    int n = lb->n, m = lb->m, ms, ms2, i, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
     double *zyy = acc, *zss = acc + m, *zsyr = acc + 2 * m, *zsyc = acc + 3 * m;
     double *ass = acc + 4 * m, *asyr = acc + 5 * m, *asyc = acc + 6 * m;
+    if (lb->col == lb->ms && lb->ms < m) infl__lb_grow_stride(lb);
+    ms = lb->ms;
+    ms2 = 2 * ms;
     if (lb->col < m) {
         slot = (lb->head + lb->col) % m;
         lb->col++;
@@ -168,21 +184,21 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double 
     }
     infl__lb_update_slots(lb);
     memset(acc, 0, sizeof(double) * (size_t)(7 * m));
-    memset(lb->pnext, 0, sizeof(double) * (size_t)m2);
+    memset(lb->pnext, 0, sizeof(double) * (size_t)ms2);
     for (i = 0; i < n; i++) {
-        double *wi = lb->w + (size_t)i * (size_t)m2;
+        double *wi = lb->w + (size_t)i * (size_t)ms2;
         double s = lb->d[i], y = lb->g[i] - lb->gold[i];
         /* branch-free split by side: zs, zy on Z rows, as_ on A rows */
         double zmask = lb->zflag[i] ? 1.0 : 0.0, zs = zmask * s, zy = zmask * y, as_ = s - zs, ay = y - zy;
         double dci;
         int wh;
         wi[slot] = y;
-        wi[m + slot] = s;
+        wi[ms + slot] = s;
         dci = lb->constrained ? infl__lb_cauchy_dir(lb, i, x[i], lb->g[i], &wh) : -lb->g[i];
         if (dci != 0.0)
-            for (j = 0; j < m2; j++) lb->pnext[j] += wi[j] * dci;
-        for (j = 0; j < m; j++) {
-            double wy = wi[j], ws = wi[m + j];
+            for (j = 0; j < ms2; j++) lb->pnext[j] += wi[j] * dci;
+        for (j = 0; j < ms; j++) {
+            double wy = wi[j], ws = wi[ms + j];
             zyy[j] += zy * wy;
             zss[j] += zs * ws;
             zsyr[j] += zs * wy;
@@ -214,12 +230,12 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double 
 /* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution
    between the Gram blocks. */
 static void infl__lb_move_variable(infl__lb *lb, int i, int to_free) {
-    int m = lb->m, col = lb->col, a, b;
-    const double *wi = lb->w + (size_t)i * (size_t)(2 * m);
+    int m = lb->m, ms = lb->ms, col = lb->col, a, b;
+    const double *wi = lb->w + (size_t)i * (size_t)(2 * ms);
     double sign = to_free ? 1.0 : -1.0, *yv = lb->wb, *sv = lb->wb + m;
     for (a = 0; a < col; a++) {
         yv[a] = wi[lb->slot[a]];
-        sv[a] = wi[m + lb->slot[a]];
+        sv[a] = wi[ms + lb->slot[a]];
     }
     for (a = 0; a < col; a++) {
         double ya = sign * yv[a], sa = sign * sv[a];

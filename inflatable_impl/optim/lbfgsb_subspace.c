@@ -32,10 +32,10 @@ static double infl__lb_clamp(const infl__lb *lb, int i, double v) {
    c = W^T (z - x) from the Cauchy step); writes the result into lb->z. x is the iterate.
    Returns 0, or nonzero when the memory must be refreshed. */
 static int infl__lb_subspace(infl__lb *lb, const double *x) {
-    int m = lb->m, m2 = 2 * m, col = lb->col, col2 = 2 * col, nfree = lb->nfree, ii, j, k;
+    int m = lb->m, ms = lb->ms, m2 = 2 * lb->ms, col = lb->col, col2 = 2 * col, nfree = lb->nfree, ii, j, k;
     double th = lb->theta, *z = lb->z, *rz = lb->rz, *sv = lb->slotv, *wv = lb->v;
     const double *g = lb->g;
-    double *a = lb->acc, *bsl = lb->acc + m2;   /* slot vectors */
+    double *a = lb->acc, *bsl = lb->acc + 2 * m;   /* slot vectors (2 ms used) */
     int projected = 0;
     /* With q = -g - theta (z - x) on Z, the negated reduced gradient is
        r = q + What a, a = M c (BLNZ eq. 5.4), and the step is
@@ -49,7 +49,7 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         infl__lb_bmv(lb, lb->c, mc);
         for (k = 0; k < col; k++) {
             a[lb->slot[k]] = mc[k];
-            a[m + lb->slot[k]] = th * mc[col + k];
+            a[ms + lb->slot[k]] = th * mc[col + k];
         }
         for (k = 0; k < col; k++) {
             double s1 = scale * p[k], s2 = scale * p[col + k];
@@ -79,7 +79,7 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
     for (j = 0; j < m2; j++) bsl[j] = 0.0;
     for (k = 0; k < col; k++) {
         bsl[lb->slot[k]] = a[lb->slot[k]] + wv[k] / th;
-        bsl[m + lb->slot[k]] = a[m + lb->slot[k]] + wv[col + k];
+        bsl[ms + lb->slot[k]] = a[ms + lb->slot[k]] + wv[col + k];
     }
     (void)col2;
     /* projected step; lb->d keeps the Cauchy point of the free variables */
@@ -87,10 +87,10 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         int i = lb->ind[ii], nb = lb->nbd[i];
         const double *wi = lb->w + (size_t)i * (size_t)m2;
         double dk = -g[i] - th * (z[i] - x[i]), zk;
-        if (col == m) {
+        if (col == ms) {
             for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
         } else {   /* slots 0..col-1 only (head = 0); the others may hold stale values */
-            for (j = 0; j < col; j++) dk += wi[j] * bsl[j] + wi[m + j] * bsl[m + j];
+            for (j = 0; j < col; j++) dk += wi[j] * bsl[j] + wi[ms + j] * bsl[ms + j];
         }
         dk /= th;
         if (!isfinite(dk)) return -3;
