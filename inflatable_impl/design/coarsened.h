@@ -32,7 +32,7 @@ typedef struct infl__coarse_problem {
     double bend_scale;           /* 1 / (q_ref kappa_ref^2): E_bend dimensionless */
     int32_t num_dual_edges;
     const int32_t *dual_edges;   /* 2 per edge: adjacent triangles */
-    const double *dual_weight;   /* |shared edge| / |barycentre distance| */
+    const double *dual_weight;   /* IDT cotangent weights, or |shared edge| / |barycentre distance| */
     double w_bend, w_phi, w_s;
     int optimize_uv;
     const double *fixed_uv;      /* 2V, used when !optimize_uv */
@@ -45,4 +45,9 @@ double infl__coarse_objective(void *user, const double *x, double *grad);
 /* Pairs of triangles sharing an edge, weighted |edge| / |barycentre distance|. */
 infl_status infl__coarse_dual_edges(infl_ctx *ctx, const infl_mesh *m, int32_t **edges, double **weights,
                                     int32_t *count);
+/* E_reg stencil on the intrinsic Delaunay triangulation of the barycentric dual mesh
+   (Panetta et al. 2021): positive cotangent weights over pairs of dual vertices
+   (triangles; the pairs need not share an edge). Same output convention. */
+infl_status infl__coarse_dual_edges_idt(infl_ctx *ctx, const infl_mesh *m, int32_t **edges, double **weights,
+                                        int32_t *count);
 #endif

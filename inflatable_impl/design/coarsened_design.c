@@ -17,6 +17,7 @@ void infl_coarsened_defaults(infl_coarsened_opts *opts) {
     opts->continuation_steps = 2;
     opts->max_iterations = 300;
     opts->init_grid = 24;
+    opts->dual_weights = 0;
     infl_flatten_defaults(&opts->flatten);
 }
 
@@ -203,7 +204,8 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
         kappa2 /= pb.total_area;
         pb.bend_scale = (qref > 0 && kappa2 > 0) ? 1.0 / (2 * 3.14159265358979323846 * qref * kappa2) : 0;
     }
-    st = infl__coarse_dual_edges(ctx, target, &dual, &dual_w, &pb.num_dual_edges);
+    st = opts->dual_weights == 1 ? infl__coarse_dual_edges(ctx, target, &dual, &dual_w, &pb.num_dual_edges)
+                                 : infl__coarse_dual_edges_idt(ctx, target, &dual, &dual_w, &pb.num_dual_edges);
     if (st != INFL_OK) goto done;
     pb.dual_edges = dual;
     pb.dual_weight = dual_w;

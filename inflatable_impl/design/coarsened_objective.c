@@ -2,9 +2,11 @@
      E_fit  = 1/(2|M|) sum_T A_T [(sigma1 - 1/s1(p_T))^2 + (sigma2 - 1/s2(p_T))^2]      (10)
      E_bend = 1/|M|    sum_T A_T sum_i q_i(p_T) g_i(S_T, V_T)   (scaled dimensionless) (11)
      E_reg  = w_phi/4 sum_(T,U) w_TU |c_T - c_U|^2 + w_s/2 sum_(T,U) w_TU |p_T - p_U|^2 (12)
-   with c = (cos 2phi, sin 2phi) and p in units of the usable box. The dual-edge
-   weights w_TU = |shared edge| / |barycentre distance| discretize int |grad .|^2 dA
-   for piecewise constant fields. */
+   with c = (cos 2phi, sin 2phi) and p in units of the usable box. The weights w_TU
+   discretize int |grad .|^2 dA: by default the cotangent weights of the intrinsic
+   Delaunay triangulation of the barycentric dual mesh (infl__coarse_dual_edges_idt;
+   T, U need not be adjacent), optionally |shared edge| / |barycentre distance| over
+   adjacent triangles (infl__coarse_dual_edges). */
 #include "design.h"
 #include "coarsened.h"
 #include <math.h>

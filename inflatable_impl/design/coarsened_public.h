@@ -9,6 +9,8 @@ typedef struct infl_coarsened_opts {
     int max_iterations;          /* L-BFGS-B iterations per stage, default 300 */
     infl_flatten_opts flatten;   /* the local-global initialization */
     int init_grid;               /* samples per parameter of the initial per-triangle fit, default 24 */
+    int dual_weights;            /* E_reg stencil: 0 = cotangent weights of the intrinsic Delaunay triangulation of the
+                                    barycentric dual mesh (default), 1 = |shared edge| / |barycentre distance| over adjacent triangles */
 } infl_coarsened_opts;
 void infl_coarsened_defaults(infl_coarsened_opts *opts);
 

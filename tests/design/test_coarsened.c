@@ -175,7 +175,7 @@ static void test_objective_gradient(void) {
         memset(&pb, 0, sizeof pb);
         CHECK_OK(infl_curvature_compute(ctx, &target, NULL, &curv));
         CHECK_OK(infl_flat_frames_compute(ctx, &target, r.flat_positions, NULL, 0, &fr, NULL));
-        CHECK_OK(infl__coarse_dual_edges(ctx, &target, &dual, &w, &pb.num_dual_edges));
+        CHECK_OK(infl__coarse_dual_edges_idt(ctx, &target, &dual, &w, &pb.num_dual_edges));
         pb.target = &target; pb.nv = target.num_vertices; pb.nt = target.num_triangles; pb.np = 1;
         pb.area = fr.area; pb.grad_basis = fr.grad_basis; pb.shape = curv.triangle_shape_operator;
         for (k = 0; k < (size_t)pb.nt; k++) pb.total_area += fr.area[k];
@@ -211,6 +211,66 @@ static void test_objective_gradient(void) {
     }
     infl_coarsened_result_free(ctx, &r);
     infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+/* sum_ij w_ij (c_i - c_j)^2 of c = a.x at the barycentres against |a|^2 area: the IDT
+   cotangent weights integrate a linear field exactly over the dual mesh (a flat region
+   slightly smaller than the sheet), so they are isotropic; the simple weights are not. */
+static double dual_energy(const infl_mesh *m, const int32_t *e, const double *w, int32_t ne, const double a[2]) {
+    double sum = 0;
+    int32_t k;
+    for (k = 0; k < ne; k++) {
+        double c[2] = {0, 0};
+        int s, v;
+        for (s = 0; s < 2; s++)
+            for (v = 0; v < 3; v++) {
+                const double *p = m->vertices + 3 * (size_t)m->triangles[3 * (size_t)e[2 * k + s] + v];
+                c[s] += (a[0] * p[0] + a[1] * p[1]) / 3.0;
+            }
+        sum += w[k] * (c[0] - c[1]) * (c[0] - c[1]);
+    }
+    return sum;
+}
+
+static void test_dual_weights_linear_field(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    int32_t *e_idt = NULL, *e_sim = NULL, n_idt = 0, n_sim = 0, k, nonadjacent = 0;
+    double *w_idt = NULL, *w_sim = NULL, size = 100, area = size * size, err_idt = 0, err_sim = 0, ref = -1;
+    int d;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    grid_patch(ctx, 16, 2, size, &target); /* planar, jittered interior vertices */
+    CHECK_OK(infl__coarse_dual_edges_idt(ctx, &target, &e_idt, &w_idt, &n_idt));
+    CHECK_OK(infl__coarse_dual_edges(ctx, &target, &e_sim, &w_sim, &n_sim));
+    REQUIRE(n_idt > 0 && n_sim > 0);
+    for (k = 0; k < n_idt; k++) {
+        int32_t a = e_idt[2 * k], b = e_idt[2 * k + 1], s, t, shared = 0;
+        CHECK(a >= 0 && a < b && b < target.num_triangles); /* one weight per unordered pair: symmetric */
+        CHECK_MSG(w_idt[k] > 0 && isfinite(w_idt[k]), "pair %d: w %.3g", (int)k, w_idt[k]);
+        for (s = 0; s < 3; s++)
+            for (t = 0; t < 3; t++) shared += target.triangles[3 * a + s] == target.triangles[3 * b + t];
+        nonadjacent += shared < 2;
+    }
+    for (k = 0; k < n_sim; k++) CHECK(w_sim[k] >= 0);
+    for (d = 0; d < 8; d++) {
+        double ang = 3.14159265358979323846 * d / 8, a[2] = {2 * cos(ang), 2 * sin(ang)};
+        double ei = dual_energy(&target, e_idt, w_idt, n_idt, a) / (4 * area);
+        double es = dual_energy(&target, e_sim, w_sim, n_sim, a) / (4 * area);
+        if (ref < 0) ref = ei;
+        CHECK_NEAR(ei, ref, 1e-9); /* exact for linear fields: independent of the direction */
+        err_idt = fmax(err_idt, fabs(ei - 1));
+        err_sim = fmax(err_sim, fabs(es - 1));
+    }
+    CHECK_MSG(err_idt < 0.15, "IDT: sum w (dc)^2 / (|a|^2 area) off by %.3g", err_idt);
+    CHECK_MSG(err_idt <= err_sim, "IDT error %.3g, simple %.3g", err_idt, err_sim);
+    printf("    16x16 jittered grid: worst relative error IDT %.4f (%d pairs, %d not adjacent), simple %.4f (%d pairs)\n",
+           err_idt, (int)n_idt, (int)nonadjacent, err_sim, (int)n_sim);
+    infl_free(ctx, e_idt);
+    infl_free(ctx, w_idt);
+    infl_free(ctx, e_sim);
+    infl_free(ctx, w_sim);
     infl_mesh_free(ctx, &target);
     infl_ctx_destroy(ctx);
 }
@@ -283,7 +343,7 @@ static void test_cap_needs_varying_contraction(void) {
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_bend_basis_matches_quadrature), TEST(test_bend_basis_derivative), TEST(test_jacobian_terms),
-        TEST(test_objective_gradient), TEST(test_developable_fits_exactly), TEST(test_cap_needs_varying_contraction),
+        TEST(test_objective_gradient), TEST(test_dual_weights_linear_field), TEST(test_developable_fits_exactly), TEST(test_cap_needs_varying_contraction),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
