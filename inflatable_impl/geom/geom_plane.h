@@ -157,6 +157,8 @@ typedef struct infl__cell_mesh_opts {
     int32_t num_holes;
     const infl__polyline *holes;
     int64_t max_steiner;    /* default 20e6 */
+    int32_t non_periodic;   /* 1: plain rectangle (each side its own layout, no map), e.g. a
+                               quadrant to be mirrored with infl__mesh2d_mirror */
 } infl__cell_mesh_opts;
 void infl__cell_mesh_defaults(infl__cell_mesh_opts *o);
 infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__mesh2d *out);

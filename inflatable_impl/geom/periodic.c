@@ -72,7 +72,8 @@ static int infl__pc_val(infl_ctx *ctx, infl__pc_vals *s, double v) {
 
 infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__mesh2d *out) {
     infl__pc_build b;
-    infl__pc_vals vy = {0}, vx = {0};
+    infl__pc_vals vy = {0}, vx = {0}, vyr = {0}, vxt = {0};
+    int periodic = !o->non_periodic;
     infl__polyline_set pieces = {0};
     infl__pslg in;
     infl__cdt c;
@@ -100,7 +101,8 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
         rect[0] = o->x0; rect[1] = o->y0; rect[2] = o->x1; rect[3] = o->y0;
         rect[4] = o->x1; rect[5] = o->y1; rect[6] = o->x0; rect[7] = o->y1;
         if (!infl__pc_val(ctx, &vy, o->y0) || !infl__pc_val(ctx, &vy, o->y1) || !infl__pc_val(ctx, &vx, o->x0) ||
-            !infl__pc_val(ctx, &vx, o->x1))
+            !infl__pc_val(ctx, &vx, o->x1) || !infl__pc_val(ctx, &vyr, o->y0) || !infl__pc_val(ctx, &vyr, o->y1) ||
+            !infl__pc_val(ctx, &vxt, o->x0) || !infl__pc_val(ctx, &vxt, o->x1))
             goto nomem;
         for (k = 0; k < o->num_fuse; k++) {
             const infl__polyline *l = o->fuse + k;
@@ -119,8 +121,10 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
                     if (fabs(p[0] - o->x1) <= tol) p[0] = o->x1;
                     if (fabs(p[1] - o->y0) <= tol) p[1] = o->y0;
                     if (fabs(p[1] - o->y1) <= tol) p[1] = o->y1;
-                    if ((p[0] == o->x0 || p[0] == o->x1) && !infl__pc_val(ctx, &vy, p[1])) goto nomem;
-                    if ((p[1] == o->y0 || p[1] == o->y1) && !infl__pc_val(ctx, &vx, p[0])) goto nomem;
+                    if ((p[0] == o->x0 || (periodic && p[0] == o->x1)) && !infl__pc_val(ctx, &vy, p[1])) goto nomem;
+                    if ((p[0] == o->x1 || (periodic && p[0] == o->x0)) && !infl__pc_val(ctx, &vyr, p[1])) goto nomem;
+                    if ((p[1] == o->y0 || (periodic && p[1] == o->y1)) && !infl__pc_val(ctx, &vx, p[0])) goto nomem;
+                    if ((p[1] == o->y1 || (periodic && p[1] == o->y0)) && !infl__pc_val(ctx, &vxt, p[0])) goto nomem;
                     if (n == 1) break;
                 }
                 st = infl__polyline_resample(ctx, closed ? n - 1 : n, pieces.xy + 2 * s0, closed, he, 1e-9, &rn, &rxy);
@@ -135,8 +139,13 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
                         if (fabs(q[0] - o->x1) <= tol) q[0] = o->x1;
                         if (fabs(q[1] - o->y0) <= tol) q[1] = o->y0;
                         if (fabs(q[1] - o->y1) <= tol) q[1] = o->y1;
-                        if ((q[0] == o->x0 || q[0] == o->x1) && !infl__pc_val(ctx, &vy, q[1])) { infl__free(ctx, rxy); goto nomem; }
-                        if ((q[1] == o->y0 || q[1] == o->y1) && !infl__pc_val(ctx, &vx, q[0])) { infl__free(ctx, rxy); goto nomem; }
+                        if (((q[0] == o->x0 || (periodic && q[0] == o->x1)) && !infl__pc_val(ctx, &vy, q[1])) ||
+                            ((q[0] == o->x1 || (periodic && q[0] == o->x0)) && !infl__pc_val(ctx, &vyr, q[1])) ||
+                            ((q[1] == o->y0 || (periodic && q[1] == o->y1)) && !infl__pc_val(ctx, &vx, q[0])) ||
+                            ((q[1] == o->y1 || (periodic && q[1] == o->y0)) && !infl__pc_val(ctx, &vxt, q[0]))) {
+                            infl__free(ctx, rxy);
+                            goto nomem;
+                        }
                         p = infl__pc_point(&b, q[0], q[1]);
                         if (p < 0) { infl__free(ctx, rxy); goto nomem; }
                         if (j == 0) p0 = p;
@@ -178,9 +187,9 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
     }
     /* side layouts: the union of special values, gaps split evenly (<= he) */
     {
-        infl__pc_vals *S[2] = {&vy, &vx};
+        infl__pc_vals *S[4] = {&vy, &vx, &vyr, &vxt};
         int q;
-        for (q = 0; q < 2; q++) {
+        for (q = 0; q < 4; q++) {
             infl__pc_vals *s = S[q], full = {0};
             size_t u = 0;
             qsort(s->v, s->n, sizeof(double), infl__pc_cmp_double);
@@ -200,31 +209,36 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
             *s = full;
         }
     }
-    left = INFL__NEW(ctx, int32_t, vy.n);
-    right = INFL__NEW(ctx, int32_t, vy.n);
-    bottom = INFL__NEW(ctx, int32_t, vx.n);
-    top = INFL__NEW(ctx, int32_t, vx.n);
-    if (!left || !right || !bottom || !top) goto nomem;
-    for (i = 0; i < vy.n; i++) {
-        left[i] = infl__pc_point(&b, o->x0, vy.v[i]);
-        right[i] = infl__pc_point(&b, o->x1, vy.v[i]);
-        if (left[i] < 0 || right[i] < 0) goto nomem;
+    /* periodic: the sets of opposite sides hold the same values (identical layouts) */
+    if (periodic && (vy.n != vyr.n || vx.n != vxt.n)) {
+        st = infl__error(ctx, INFL_ERR_INTERNAL, "cell mesh: opposite side layouts differ");
+        goto done;
     }
+    left = INFL__NEW(ctx, int32_t, vy.n);
+    right = INFL__NEW(ctx, int32_t, vyr.n);
+    bottom = INFL__NEW(ctx, int32_t, vx.n);
+    top = INFL__NEW(ctx, int32_t, vxt.n);
+    if (!left || !right || !bottom || !top) goto nomem;
+    for (i = 0; i < vy.n; i++)
+        if ((left[i] = infl__pc_point(&b, o->x0, vy.v[i])) < 0) goto nomem;
+    for (i = 0; i < vyr.n; i++)
+        if ((right[i] = infl__pc_point(&b, o->x1, vyr.v[i])) < 0) goto nomem;
     bottom[0] = left[0];
     top[0] = left[vy.n - 1];
     bottom[vx.n - 1] = right[0];
-    top[vx.n - 1] = right[vy.n - 1];
-    for (i = 1; i + 1 < vx.n; i++) {
-        bottom[i] = infl__pc_point(&b, vx.v[i], o->y0);
-        top[i] = infl__pc_point(&b, vx.v[i], o->y1);
-        if (bottom[i] < 0 || top[i] < 0) goto nomem;
-    }
+    top[vxt.n - 1] = right[vyr.n - 1];
+    for (i = 1; i + 1 < vx.n; i++)
+        if ((bottom[i] = infl__pc_point(&b, vx.v[i], o->y0)) < 0) goto nomem;
+    for (i = 1; i + 1 < vxt.n; i++)
+        if ((top[i] = infl__pc_point(&b, vxt.v[i], o->y1)) < 0) goto nomem;
     for (i = 0; i + 1 < vy.n; i++)
-        if (!infl__pc_seg(&b, left[i], left[i + 1], side_base + 0) || !infl__pc_seg(&b, right[i], right[i + 1], side_base + 1))
-            goto nomem;
+        if (!infl__pc_seg(&b, left[i], left[i + 1], side_base + 0)) goto nomem;
+    for (i = 0; i + 1 < vyr.n; i++)
+        if (!infl__pc_seg(&b, right[i], right[i + 1], side_base + 1)) goto nomem;
     for (i = 0; i + 1 < vx.n; i++)
-        if (!infl__pc_seg(&b, bottom[i], bottom[i + 1], side_base + 2) || !infl__pc_seg(&b, top[i], top[i + 1], side_base + 3))
-            goto nomem;
+        if (!infl__pc_seg(&b, bottom[i], bottom[i + 1], side_base + 2)) goto nomem;
+    for (i = 0; i + 1 < vxt.n; i++)
+        if (!infl__pc_seg(&b, top[i], top[i + 1], side_base + 3)) goto nomem;
     /* triangulate */
     pv = INFL__NEW(ctx, int32_t, b.np ? b.np : 1);
     if (!pv) goto nomem;
@@ -239,7 +253,7 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
     in.inside_user = &ins;
     in.merge_tol = tol;
     in.point_vertex = pv;
-    c.periodic = 1;
+    c.periodic = periodic;
     c.cell[0] = o->x0; c.cell[1] = o->y0; c.cell[2] = o->x1; c.cell[3] = o->y1;
     st = infl__cdt_build(ctx, &in, &c);
     if (st) goto done;
@@ -247,12 +261,12 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
         int32_t id = c.seg[3 * k + 2];
         c.seg_side[k] = id >= side_base ? id - side_base : -1;
     }
-    for (i = 0; i < vy.n; i++) {
+    for (i = 0; periodic && i < vy.n; i++) {
         int32_t l = pv[left[i]], r = pv[right[i]];
         c.vpx[l] = r;
         c.vpx[r] = l;
     }
-    for (i = 0; i < vx.n; i++) {
+    for (i = 0; periodic && i < vx.n; i++) {
         int32_t l = pv[bottom[i]], r = pv[top[i]];
         c.vpy[l] = r;
         c.vpy[r] = l;
@@ -267,11 +281,11 @@ infl_status infl__cell_mesh(infl_ctx *ctx, const infl__cell_mesh_opts *o, infl__
     fl.nholes = o->num_holes;
     st = infl__cdt_extract(&c, infl__pc_flags_of, &fl, out);
     /* identification by exact coordinates (also verifies identical layouts) */
-    if (!st) st = infl__mesh2d_periodic_map(ctx, out, o->x0, o->y0, o->x1, o->y1);
+    if (!st && periodic) st = infl__mesh2d_periodic_map(ctx, out, o->x0, o->y0, o->x1, o->y1);
 done:
     infl__cdt_free(&c);
     infl__free(ctx, b.pts); infl__free(ctx, b.segs); infl__free(ctx, b.ids);
-    infl__free(ctx, vx.v); infl__free(ctx, vy.v);
+    infl__free(ctx, vx.v); infl__free(ctx, vy.v); infl__free(ctx, vxt.v); infl__free(ctx, vyr.v);
     infl__free(ctx, left); infl__free(ctx, right); infl__free(ctx, bottom); infl__free(ctx, top); infl__free(ctx, pv);
     infl__polyline_set_free(ctx, &pieces);
     if (st) infl__mesh2d_free(ctx, out);

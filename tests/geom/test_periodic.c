@@ -186,7 +186,45 @@ static void test_fuse_along_sides(void) {
     infl_ctx_destroy(ctx);
 }
 
+
+/* non-periodic quadrant with an arm along a mirror line, mirrored into a periodic cell */
+static void test_nonperiodic_quadrant(void) {
+    infl_ctx *ctx = ctx_new();
+    infl__cell_mesh_opts o;
+    infl__mesh2d q, a, b;
+    double arm[] = {-2.5, 0, -1.0, 0}, diag[] = {-2.5, -2.5, -0.4, -0.9};
+    infl__polyline f[2] = {{2, arm, 0}, {2, diag, 0}};
+    double lay[4096];
+    int n, i, on_left = 0;
+    infl__cell_mesh_defaults(&o);
+    o.x0 = -2.5; o.x1 = 0; o.y0 = -2.5; o.y1 = 0;
+    o.target_edge = 0.17;
+    o.fuse = f; o.num_fuse = 2;
+    o.non_periodic = 1;
+    CHECK_OK(infl__cell_mesh(ctx, &o, &q));
+    CHECK(q.periodic == NULL);
+    /* the arm's points on y = 0 are not copied to y = -2.5 */
+    n = side_layout(&q, 1, -2.5, lay);
+    for (i = 0; i < q.num_vertices; i++) on_left += q.xy[2 * i + 1] == 0.0;
+    CHECK(n > 2 && on_left > n);
+    CHECK_OK(infl__mesh2d_mirror(ctx, &q, 0, 0.0, &a));
+    CHECK_OK(infl__mesh2d_mirror(ctx, &a, 1, 0.0, &b));
+    CHECK_OK(infl__mesh2d_periodic_map(ctx, &b, -2.5, -2.5, 2.5, 2.5));
+    check_periodic(&b, -2.5, -2.5, 2.5, 2.5);
+    {
+        cdt_check_result r = cdt_check_mesh(&b);
+        CHECK(r.ccw_ok && r.manifold_ok);
+        CHECK_REL(r.area, 25.0, 1e-12);
+        CHECK(r.min_angle >= 28 - 1e-9);
+    }
+    infl__mesh2d_free(ctx, &q);
+    infl__mesh2d_free(ctx, &a);
+    infl__mesh2d_free(ctx, &b);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_nonperiodic_quadrant),
     TEST(test_fuse_along_sides),
     TEST(test_cell_with_fuse_and_hole),
     TEST(test_quadrant_mirror),
