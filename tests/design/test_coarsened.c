@@ -340,10 +340,121 @@ static void test_cap_needs_varying_contraction(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* nx x ny grid over w x h mm (interior vertices jittered): kind 0 = dome of height
+   depth (elliptic paraboloid, 0 at the corners), 1 = saddle z = (x^2 - y^2) depth / (w/2)^2 */
+static void grid_rect(infl_ctx *ctx, int nx, int ny, double w, double h, double depth, int kind, infl_mesh *m) {
+    int i, j, t = 0;
+    memset(m, 0, sizeof *m);
+    m->num_vertices = (nx + 1) * (ny + 1);
+    m->num_triangles = 2 * nx * ny;
+    m->vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m->num_vertices);
+    m->triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)m->num_triangles);
+    for (j = 0; j <= ny; j++)
+        for (i = 0; i <= nx; i++) {
+            double x = w * ((double)i / nx - 0.5), y = h * ((double)j / ny - 0.5), *p = m->vertices + 3 * (j * (nx + 1) + i);
+            double jitter = 0.13 * w / nx * sin(12.9898 * i + 78.233 * j), u, v;
+            if (i > 0 && i < nx && j > 0 && j < ny) { x += jitter; y -= 0.7 * jitter; }
+            u = 2 * x / w;
+            v = 2 * y / h;
+            p[0] = x;
+            p[1] = y;
+            p[2] = kind == 0 ? depth * (1 - 0.5 * (u * u + v * v)) : depth * (u * u - (2 * y / w) * (2 * y / w));
+        }
+    for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++) {
+            int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 1, d = c + 1;
+            m->triangles[3 * t] = a; m->triangles[3 * t + 1] = b; m->triangles[3 * t + 2] = d; t++;
+            m->triangles[3 * t] = a; m->triangles[3 * t + 1] = d; m->triangles[3 * t + 2] = c; t++;
+        }
+}
+
+static void test_saddle_needs_varying_contraction(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    infl_material_model *model;
+    infl_coarsened_opts opts;
+    infl_coarsened_result r;
+    infl_flat_frames fr;
+    int32_t t;
+    double smin = INFINITY, smax = 0;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    grid_rect(ctx, 12, 12, 200, 200, 15, 1, &target); /* K = -(2 * 15 / 100^2)^2 at the centre */
+    model = synthetic_model(ctx);
+    REQUIRE(model != NULL);
+    infl_coarsened_defaults(&opts);
+    opts.bend_weight = 0;
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, &opts, &r));
+    for (t = 0; t < r.num_triangles; t++) CHECK(r.triangle_params[t] >= 0 && r.triangle_params[t] <= 1); /* bounds */
+    /* Gauss: K < 0 is no uniform stretch of the plane either */
+    CHECK_OK(infl_flat_frames_compute(ctx, &target, r.flat_positions, NULL, 0, &fr, NULL));
+    for (t = 0; t < r.num_triangles; t++) {
+        double s1 = fmax(fr.sigma[2 * t], fr.sigma[2 * t + 1]);
+        smin = fmin(smin, s1);
+        smax = fmax(smax, s1);
+    }
+    CHECK_MSG(smax - smin > 0.02, "sigma1 in [%.4g, %.4g]", smin, smax);
+    CHECK_MSG(r.fit_energy < r.fit_energy_initial, "E_fit %.3g after vs %.3g at the start", r.fit_energy,
+              r.fit_energy_initial);
+    CHECK_MSG(r.fit_error_rms < 0.02, "rms stretch mismatch %.3g", r.fit_error_rms);
+    CHECK(r.overlap.overlapping == 0);
+    printf("    saddle: E_fit %.3g (start %.3g), rms %.3g, sigma1 in [%.4g, %.4g], %d iterations\n", r.fit_energy,
+           r.fit_energy_initial, r.fit_error_rms, smin, smax, r.iterations);
+    infl_flat_frames_free(ctx, &fr);
+    infl_coarsened_result_free(ctx, &r);
+    infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+/* the built-in cosine family's database on a small dome, default options */
+static void test_dome_with_builtin_cosine(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    infl_material_model *model = NULL;
+    infl_coarsened_result r, r2;
+    const infl_database *db = infl_database_builtin("cosine");
+    double lo[3], hi[3];
+    int32_t t;
+    int k, np, inside = 1;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    REQUIRE(db != NULL);
+    CHECK_OK(infl_material_model_create(ctx, db, &model));
+    REQUIRE(model != NULL);
+    np = infl_material_model_num_params(model);
+    infl_material_model_bounds(model, lo, hi);
+    grid_rect(ctx, 14, 10, 300, 200, 40, 0, &target);
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r));
+    for (t = 0; t < r.num_triangles; t++)
+        for (k = 0; k < np; k++) {
+            double p = r.triangle_params[(size_t)t * np + k];
+            if (!(p >= lo[k] && p <= hi[k])) inside = 0;
+        }
+    CHECK_MSG(inside, "parameters outside the usable box");
+    CHECK_MSG(r.fit_energy < r.fit_energy_initial, "E_fit %.3g after vs %.3g at the start", r.fit_energy,
+              r.fit_energy_initial);
+    /* one parameter: the reachable reciprocal stretches are a curve, not the hull the
+       local-global map fits, so the fit cannot be exact */
+    CHECK_MSG(r.fit_error_rms < 0.025, "rms stretch mismatch %.3g", r.fit_error_rms);
+    CHECK_MSG(r.bend_energy < r.fit_energy && r.reg_energy < r.fit_energy, "E_fit %.3g, w_b E_bend %.3g, E_reg %.3g",
+              r.fit_energy, r.bend_energy, r.reg_energy);
+    printf("    dome (cosine db): E_fit %.3g (start %.3g, local-global %.3g), rms %.4g, bend %.3g, reg %.3g, %d iterations, %.2f s\n",
+           r.fit_energy, r.fit_energy_initial, r.fit_energy_local_global, r.fit_error_rms, r.bend_energy, r.reg_energy,
+           r.iterations, r.seconds_flatten + r.seconds_optimize);
+    CHECK_OK(infl_coarsened_design(ctx, &target, model, NULL, &r2)); /* deterministic */
+    CHECK(memcmp(r.flat_positions, r2.flat_positions, sizeof(double) * 2 * (size_t)r.num_vertices) == 0);
+    CHECK(memcmp(r.triangle_params, r2.triangle_params, sizeof(double) * (size_t)np * r.num_triangles) == 0);
+    infl_coarsened_result_free(ctx, &r2);
+    infl_coarsened_result_free(ctx, &r);
+    infl_material_model_free(ctx, model);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_bend_basis_matches_quadrature), TEST(test_bend_basis_derivative), TEST(test_jacobian_terms),
         TEST(test_objective_gradient), TEST(test_dual_weights_linear_field), TEST(test_developable_fits_exactly), TEST(test_cap_needs_varying_contraction),
+        TEST(test_saddle_needs_varying_contraction), TEST(test_dome_with_builtin_cosine),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
