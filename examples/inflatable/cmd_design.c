@@ -206,6 +206,10 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     if (a.pressure > 0) opts.pressure_kpa = a.pressure;
     if (a.young > 0) opts.young_mpa = a.young;
     if (a.thickness > 0) opts.thickness_mm = a.thickness;
+    if (demo) {
+        /* the demo favours a short run: a coarser sheet mesh (edges h/3.3) */
+        opts.mesh_edge_fraction = 0.3;
+    }
     if (a.mesh_edge > 0) opts.mesh_edge_fraction = a.mesh_edge;
     st = infl_design(ctx, &target, &opts, &r);
     if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }

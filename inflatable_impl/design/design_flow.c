@@ -16,6 +16,10 @@ void infl_design_defaults(infl_design_opts *opts) {
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);
+    /* a design's equilibrium is used for its shape: a relative gradient of 1e-6 leaves
+       positions converged far below the shape tolerance */
+    opts->sim.tolerance = 1e-6;
+    opts->sim.max_iter = 150;
 }
 
 void infl_design_result_free(infl_ctx *ctx, infl_design_result *r) {
