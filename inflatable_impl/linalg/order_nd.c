@@ -21,7 +21,10 @@
 #define INFL__ND_SEPS 2
 #endif
 #define INFL__ND_SEPS_MIN 1000
-#ifndef INFL__ND_SEPS_FRACTION /* two tries only on subgraphs above 1/16 of the graph */
+#ifndef INFL__ND_SEPS_TOP /* tries on the subgraphs above 1/16 of the graph */
+#define INFL__ND_SEPS_TOP 8
+#endif
+#ifndef INFL__ND_SEPS_FRACTION
 #define INFL__ND_SEPS_FRACTION 16
 #endif
 #ifndef INFL__ND_TRIES
@@ -783,7 +786,8 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     }
     {
         /* INFL__ND_SEPS tries on large graphs: keep the lightest separator */
-        int tries = (n > INFL__ND_SEPS_MIN && (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n) ? INFL__ND_SEPS : 1, t;
+        int tries = (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n && n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS_TOP
+                    : n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
         int64_t best_w = -1;
         int32_t *trial = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n) : part;
         if (!trial) {
