@@ -40,6 +40,9 @@ typedef struct infl__coarse_problem {
     double *scratch_dframe;      /* 2 T */
     /* last evaluation's parts */
     double last_fit, last_bend, last_reg;
+    /* the orientation term uses m c with m = mu^2 / (mu^2 + frame_eps^2), mu = (sigma1 - sigma2)/2:
+       smooth where J becomes isotropic (c undefined, dc/dJ ~ 1/mu); 0 = plain c */
+    double frame_eps;
 } infl__coarse_problem;
 double infl__coarse_objective(void *user, const double *x, double *grad);
 /* Pairs of triangles sharing an edge, weighted |edge| / |barycentre distance|. */

@@ -18,6 +18,7 @@ void infl_coarsened_defaults(infl_coarsened_opts *opts) {
     opts->max_iterations = 300;
     opts->init_grid = 24;
     opts->dual_weights = 0;
+    opts->frame_isotropy = 0.02;
     infl_flatten_defaults(&opts->flatten);
 }
 
@@ -210,6 +211,7 @@ infl_status infl_coarsened_design(infl_ctx *ctx, const infl_mesh *target, const 
     pb.dual_edges = dual;
     pb.dual_weight = dual_w;
     pb.w_bend = opts->bend_weight;
+    pb.frame_eps = opts->frame_isotropy;
     pb.scratch_terms = INFL__NEW(ctx, infl__coarse_jterms, nt);
     pb.scratch_dframe = INFL__NEW(ctx, double, 2 * (size_t)nt);
     pb.scratch_swap = INFL__NEW(ctx, uint8_t, nt);

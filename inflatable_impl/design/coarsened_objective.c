@@ -6,11 +6,25 @@
    discretize int |grad .|^2 dA: by default the cotangent weights of the intrinsic
    Delaunay triangulation of the barycentric dual mesh (infl__coarse_dual_edges_idt;
    T, U need not be adjacent), optionally |shared edge| / |barycentre distance| over
-   adjacent triangles (infl__coarse_dual_edges). */
+   adjacent triangles (infl__coarse_dual_edges).
+   Near isotropic J the frame c is undefined and its derivative ~ 1/mu blows up, which
+   stalls L-BFGS-B (seen on domes with the cosine family, whose stretches cross); so
+   the orientation term compares m c with m = mu^2/(mu^2 + eps^2), mu = (sigma1-sigma2)/2
+   (our change: the frame of a nearly isotropic stretch is weighted down). */
 #include "design.h"
 #include "coarsened.h"
 #include <math.h>
 #include <string.h>
+
+/* m = mu^2/(mu^2 + eps^2) of the orientation term and dm/dmu */
+static double infl__coarse_frame_mass(const infl__coarse_problem *pb, const infl__coarse_jterms *jt, double *dm) {
+    double mu = 0.5 * (jt->sigma[0] - jt->sigma[1]), e2 = pb->frame_eps * pb->frame_eps, den;
+    *dm = 0;
+    if (!(e2 > 0)) return 1.0;
+    den = mu * mu + e2;
+    *dm = 2 * mu * e2 / (den * den);
+    return mu * mu / den;
+}
 
 double infl__coarse_objective(void *user, const double *x, double *grad) {
     infl__coarse_problem *pb = (infl__coarse_problem *)user;
@@ -40,8 +54,10 @@ double infl__coarse_objective(void *user, const double *x, double *grad) {
         int32_t a = pb->dual_edges[2 * e], b = pb->dual_edges[2 * e + 1];
         double w = pb->dual_weight[e];
         const double *fa = pb->scratch_terms[a].frame, *fb = pb->scratch_terms[b].frame;
-        double sa = pb->scratch_swap[a] ? -1.0 : 1.0, sb = pb->scratch_swap[b] ? -1.0 : 1.0;
-        double d0 = sa * fa[0] - sb * fb[0], d1 = sa * fa[1] - sb * fb[1];
+        double dm, sa = pb->scratch_swap[a] ? -1.0 : 1.0, sb = pb->scratch_swap[b] ? -1.0 : 1.0;
+        double ma = infl__coarse_frame_mass(pb, &pb->scratch_terms[a], &dm);
+        double mb = infl__coarse_frame_mass(pb, &pb->scratch_terms[b], &dm);
+        double d0 = sa * ma * fa[0] - sb * mb * fb[0], d1 = sa * ma * fa[1] - sb * mb * fb[1];
         reg_phi += 0.25 * pb->w_phi * w * (d0 * d0 + d1 * d1);
         pb->scratch_dframe[2 * a] += 0.5 * pb->w_phi * w * d0 * sa;
         pb->scratch_dframe[2 * a + 1] += 0.5 * pb->w_phi * w * d1 * sa;
@@ -110,9 +126,14 @@ double infl__coarse_objective(void *user, const double *x, double *grad) {
         if (guv) {
             const int32_t *tri = pb->target->triangles + 3 * t;
             const double *gb = pb->grad_basis + 6 * t;
-            for (c = 0; c < 4; c++)
-                dJ[c] += pb->scratch_dframe[2 * t] * jt->d[2][c] + pb->scratch_dframe[2 * t + 1] * jt->d[3][c] +
+            double dm, m = infl__coarse_frame_mass(pb, jt, &dm);
+            /* scratch_dframe holds dE/d(sign m c) * sign (sign^2 = 1): chain through m and c */
+            for (c = 0; c < 4; c++) {
+                double dmu = 0.5 * (jt->d[0][c] - jt->d[1][c]);
+                dJ[c] += pb->scratch_dframe[2 * t] * (m * jt->d[2][c] + dm * dmu * jt->frame[0]) +
+                         pb->scratch_dframe[2 * t + 1] * (m * jt->d[3][c] + dm * dmu * jt->frame[1]) +
                          drot[0] * jt->d[4][c] + drot[1] * jt->d[5][c];
+            }
             /* J[row][col] = sum_k uv[tri[k]][row] * gb[3*col + k] */
             for (k = 0; k < 3; k++) {
                 guv[2 * (size_t)tri[k]] += dJ[0] * gb[k] + dJ[1] * gb[3 + k];

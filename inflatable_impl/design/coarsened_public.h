@@ -11,6 +11,8 @@ typedef struct infl_coarsened_opts {
     int init_grid;               /* samples per parameter of the initial per-triangle fit, default 24 */
     int dual_weights;            /* E_reg stencil: 0 = cotangent weights of the intrinsic Delaunay triangulation of the
                                     barycentric dual mesh (default), 1 = |shared edge| / |barycentre distance| over adjacent triangles */
+    double frame_isotropy;       /* eps of the orientation term: frames of nearly isotropic stretches (sigma1 - sigma2 ~ 2 eps)
+                                    count with weight mu^2/(mu^2 + eps^2), mu = (sigma1 - sigma2)/2; default 0.02, 0 = plain eq. (12) */
 } infl_coarsened_opts;
 void infl_coarsened_defaults(infl_coarsened_opts *opts);
 

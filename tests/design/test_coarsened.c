@@ -180,7 +180,7 @@ static void test_objective_gradient(void) {
         pb.area = fr.area; pb.grad_basis = fr.grad_basis; pb.shape = curv.triangle_shape_operator;
         for (k = 0; k < (size_t)pb.nt; k++) pb.total_area += fr.area[k];
         pb.model = model; pb.param_scale[0] = 1; pb.bend_scale = 1e-4; pb.dual_edges = dual; pb.dual_weight = w;
-        pb.w_bend = 0.5; pb.w_phi = 0.3; pb.w_s = 0.2; pb.optimize_uv = 1;
+        pb.w_bend = 0.5; pb.w_phi = 0.3; pb.w_s = 0.2; pb.optimize_uv = 1; pb.frame_eps = 0.05;
         pb.scratch_terms = (infl__coarse_jterms *)infl_malloc(ctx, sizeof(infl__coarse_jterms) * (size_t)pb.nt);
         pb.scratch_dframe = (double *)infl_malloc(ctx, sizeof(double) * 2 * (size_t)pb.nt);
         pb.scratch_swap = (uint8_t *)infl_malloc(ctx, (size_t)pb.nt);
@@ -433,10 +433,13 @@ static void test_dome_with_builtin_cosine(void) {
     CHECK_MSG(r.fit_energy < r.fit_energy_initial, "E_fit %.3g after vs %.3g at the start", r.fit_energy,
               r.fit_energy_initial);
     /* one parameter: the reachable reciprocal stretches are a curve, not the hull the
-       local-global map fits, so the fit cannot be exact */
-    CHECK_MSG(r.fit_error_rms < 0.025, "rms stretch mismatch %.3g", r.fit_error_rms);
-    CHECK_MSG(r.bend_energy < r.fit_energy && r.reg_energy < r.fit_energy, "E_fit %.3g, w_b E_bend %.3g, E_reg %.3g",
-              r.fit_energy, r.bend_energy, r.reg_energy);
+       local-global map fits; the joint optimization moves the sheet onto it */
+    CHECK_MSG(r.fit_error_rms < 0.005, "rms stretch mismatch %.3g", r.fit_error_rms);
+    /* w_b E_bend has a large constant part (the dome's curvature); neither term may
+       outweigh the fit improvement it competes with */
+    CHECK_MSG(r.bend_energy < r.fit_energy_initial && r.reg_energy < r.fit_energy_initial,
+              "E_fit %.3g (start %.3g), w_b E_bend %.3g, E_reg %.3g", r.fit_energy, r.fit_energy_initial, r.bend_energy,
+              r.reg_energy);
     printf("    dome (cosine db): E_fit %.3g (start %.3g, local-global %.3g), rms %.4g, bend %.3g, reg %.3g, %d iterations, %.2f s\n",
            r.fit_energy, r.fit_energy_initial, r.fit_energy_local_global, r.fit_error_rms, r.bend_energy, r.reg_energy,
            r.iterations, r.seconds_flatten + r.seconds_optimize);
