@@ -400,6 +400,14 @@ static void test_saddle_needs_varying_contraction(void) {
     printf("    saddle: E_fit %.3g (start %.3g), rms %.3g, sigma1 in [%.4g, %.4g], %d iterations\n", r.fit_energy,
            r.fit_energy_initial, r.fit_error_rms, smin, smax, r.iterations);
     infl_flat_frames_free(ctx, &fr);
+    {
+        infl_coarsened_result r2; /* the simple dual-edge weights still work */
+        opts.dual_weights = 1;
+        CHECK_OK(infl_coarsened_design(ctx, &target, model, &opts, &r2));
+        CHECK_MSG(r2.fit_energy < r2.fit_energy_initial && r2.fit_error_rms < 0.02, "simple weights: E_fit %.3g, start %.3g",
+                  r2.fit_energy, r2.fit_energy_initial);
+        infl_coarsened_result_free(ctx, &r2);
+    }
     infl_coarsened_result_free(ctx, &r);
     infl_material_model_free(ctx, model);
     infl_mesh_free(ctx, &target);
