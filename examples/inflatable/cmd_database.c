@@ -92,6 +92,8 @@ static int infl_cli_db_plot(int argc, char **argv) {
    file is byte-identical whenever the samples are. */
 static void infl_cli_c_double(FILE *f, double v) {
     char buf[64];
+    if (v != v) { fputs("NAN", f); return; }
+    if (v > 1.7976931348623157e308 || v < -1.7976931348623157e308) { fputs(v > 0 ? "INFINITY" : "-INFINITY", f); return; }
     infl_format_double(buf, sizeof buf, v);
     if (!strchr(buf, '.') && !strchr(buf, 'e') && !strchr(buf, 'n') && !strchr(buf, 'i')) strcat(buf, ".0");
     fputs(buf, f);

@@ -1,6 +1,7 @@
 /* db — the built-in databases (generated C arrays, see db_builtin_*.c and
    `make builtin-db`). */
 #include "db.h"
+#include <math.h>
 #include <string.h>
 
 #include "db_builtin_data.h"

@@ -207,10 +207,12 @@ static infl_status infl__db_parse_sample(infl__db_reader *r, infl_database *db, 
     if (!(s->flags & INFL_DB_FAILED)) {
         for (c = 0; c < 2; c++)
             if (!(s->s[c] > 0) || !isfinite(s->s[c])) return infl__db_fail(r, "stretch must be positive unless failed");
+    }
+    if (s->flags & INFL_DB_PLANAR) { /* stiffnesses exist only for planar equilibria */
         for (c = 0; c < 4; c++)
-            if (!isfinite(s->cs[c])) return infl__db_fail(r, "non-finite modulus in a sample not marked failed");
+            if (!isfinite(s->cs[c])) return infl__db_fail(r, "non-finite modulus in a planar sample");
         for (c = 0; c < 3; c++)
-            if (!isfinite(s->q[c])) return infl__db_fail(r, "non-finite bending coefficient in a sample not marked failed");
+            if (!isfinite(s->q[c])) return infl__db_fail(r, "non-finite bending coefficient in a planar sample");
     }
     return INFL_OK;
 }

@@ -24,6 +24,15 @@ static infl_status infl__db_homog_sampler(void *user, infl_ctx *ctx, const doubl
     out->q[1] = r.q[2];
     out->q[2] = r.q[4];
     out->flags = (r.planar ? INFL_DB_PLANAR : 0) | (r.restarted ? INFL_DB_RESTARTED : 0);
+    if (r.planar) { /* a planar sample must have finite properties; otherwise it failed */
+        int k;
+        for (k = 0; k < 2; k++)
+            if (!isfinite(out->s[k]) || !(out->s[k] > 0)) out->flags = INFL_DB_FAILED;
+        for (k = 0; k < 4; k++)
+            if (!isfinite(out->cs[k])) out->flags = INFL_DB_FAILED;
+        for (k = 0; k < 3; k++)
+            if (!isfinite(out->q[k])) out->flags = INFL_DB_FAILED;
+    }
     out->newton_iterations = r.newton_iterations;
     out->seconds = r.seconds;
     return INFL_OK;

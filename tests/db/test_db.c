@@ -298,6 +298,12 @@ static void test_corrupt_files(void) {
          "shard 0 1\ncolumns index s1 s2 C11 C22 C12 C33 q0 q2 q4 flags newton_iterations seconds\nsamples 1\n"
          "0 nan 1 1 1 1 1 1 1 1 1 3 0.1\nend\n", "stretch"},
         {"inflatable-database 1\nfamily x\nparams 1\nparam A 0 1 3\nmaterial 300 0.075 5 300\npi 0.066666666666666666\n"
+         "shard 0 1\ncolumns index s1 s2 C11 C22 C12 C33 q0 q2 q4 flags newton_iterations seconds\nsamples 1\n"
+         "0 1 1 nan 1 1 1 1 1 1 1 3 0.1\nend\n", "planar"},
+        {"inflatable-database 1\nfamily x\nparams 1\nparam A 0 1 3\nmaterial 300 0.075 5 300\npi 0.066666666666666666\n"
+         "shard 0 1\ncolumns index s1 s2 C11 C22 C12 C33 q0 q2 q4 flags newton_iterations seconds\nsamples 1\n"
+         "0 1 1 nan 1 1 1 1 1 1 1 3 0.1\nend\n", "planar"},
+        {"inflatable-database 1\nfamily x\nparams 1\nparam A 0 1 3\nmaterial 300 0.075 5 300\npi 0.066666666666666666\n"
          "shard 0 1\ncolumns index s1 s2 C11 C22 C12 C33 q0 q2 q4 flags newton_iterations seconds\nsamples 2\n"
          "1 1 1 1 1 1 1 1 1 1 1 3 0.1\n0 1 1 1 1 1 1 1 1 1 1 3 0.1\nend\n", "increase"},
     };
@@ -353,11 +359,46 @@ static void test_scaling(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* The built-in cosine data equals a fresh run of the same samples (a few of the grid,
+   to stay fast; make builtin-db regenerates them all). */
+static void test_builtin_equals_fresh_run(void) {
+    const infl_database *db = infl_database_builtin("cosine");
+    const infl_pattern_family *fam = infl_pattern_family_find("cosine");
+    infl_ctx *ctx = new_ctx(1);
+    static const int32_t picks[] = {0, 13, 31}; /* 13 buckles: non-planar in the data */
+    size_t k;
+    REQUIRE(db != NULL && fam != NULL);
+    CHECK(db->num_params == 1 && db->counts[0] == 50 && db->num_samples == 50);
+    CHECK(infl_database_builtin("no_such_family") == NULL);
+    for (k = 0; k < sizeof picks / sizeof picks[0]; k++) {
+        infl_homog_opts o;
+        infl_homog_result r;
+        double a = infl_database_param_value(db, 0, picks[k]);
+        const infl_db_sample *s = &db->samples[picks[k]];
+        infl_homog_opts_defaults(&o);
+        o.cell_size_mm = db->cell_size_mm;
+        o.pressure_kpa = db->pressure_kpa;
+        o.young_mpa = db->young_mpa;
+        o.thickness_mm = db->thickness_mm;
+        CHECK_OK(infl_homogenize_cell(ctx, fam, &a, &o, &r));
+        CHECK(r.planar == !!(s->flags & INFL_DB_PLANAR));
+        CHECK_REL(r.s[0], s->s[0], 1e-9);
+        CHECK_REL(r.s[1], s->s[1], 1e-9);
+        if (!r.planar) continue;
+        CHECK_REL(r.Cs[0], s->cs[0], 1e-9);
+        CHECK_REL(r.Cs[8], s->cs[3], 1e-9);
+        CHECK_REL(r.q[0], s->q[0], 1e-7);
+        CHECK_REL(r.q[4], s->q[2], 1e-9);
+    }
+    infl_ctx_destroy(ctx);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
         TEST(test_spline_interpolates_nodes), TEST(test_spline_fourth_order), TEST(test_spline_derivatives),
         TEST(test_small_grids), TEST(test_hull_and_projection), TEST(test_sampling_shards_merge_and_files),
         TEST(test_sampling_cancel), TEST(test_corrupt_files), TEST(test_plot_png), TEST(test_scaling),
+        TEST(test_builtin_equals_fresh_run),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
