@@ -15,6 +15,7 @@ void infl_dehom_defaults(infl_dehom_opts *opts) {
     opts->segment_fraction = 1.0 / 25.0;
     opts->min_length_fraction = 0.1;
     infl_stripe_defaults(&opts->stripes);
+    opts->curve_spacing_fraction = 0.1;
 }
 
 /* ---- growable piece store */
@@ -186,8 +187,49 @@ static int infl__dehom_append(infl_ctx *ctx, double **buf, size_t *cap, size_t *
     return 1;
 }
 
+/* Uniform arc-length resampling of a polyline at about `spacing` (ends kept; a closed
+   curve keeps its first point). Writes into out (capacity: see the caller); returns
+   the point count. */
+static int32_t infl__dehom_resample(const double *xy, int32_t n, int closed, double spacing, double *out,
+                                    int32_t cap) {
+    double length = 0, step, next, walked = 0;
+    int32_t i, m = 0, segments, count;
+    for (i = 0; i + 1 < n + (closed ? 1 : 0); i++) {
+        const double *a = xy + 2 * (size_t)i, *b = xy + 2 * (size_t)((i + 1) % n);
+        length += hypot(b[0] - a[0], b[1] - a[1]);
+    }
+    segments = (int32_t)ceil(length / spacing);
+    if (segments < (closed ? 3 : 1)) segments = closed ? 3 : 1;
+    if (segments > cap - 1) segments = cap - 1;
+    step = length / segments;
+    count = closed ? segments : segments + 1;
+    out[m * 2] = xy[0];
+    out[m * 2 + 1] = xy[1];
+    m++;
+    next = step;
+    for (i = 0; i + 1 < n + (closed ? 1 : 0) && m < count; i++) {
+        const double *a = xy + 2 * (size_t)i, *b = xy + 2 * (size_t)((i + 1) % n);
+        double len = hypot(b[0] - a[0], b[1] - a[1]);
+        while (len > 0 && next <= walked + len + 1e-12 * length && m < count) {
+            double t = (next - walked) / len;
+            if (t > 1) t = 1;
+            out[2 * m] = a[0] + t * (b[0] - a[0]);
+            out[2 * m + 1] = a[1] + t * (b[1] - a[1]);
+            m++;
+            next += step;
+        }
+        walked += len;
+    }
+    if (!closed) { /* the last point exactly at the end */
+        out[2 * (count - 1)] = xy[2 * (size_t)(n - 1)];
+        out[2 * (count - 1) + 1] = xy[2 * (size_t)(n - 1) + 1];
+        m = count;
+    }
+    return m;
+}
+
 static infl_status infl__dehom_chains(infl_ctx *ctx, const infl__dehom_pieces *p, int32_t kind, double tol,
-                                      double min_open_length, infl_curve_set *cs, size_t *cap, int32_t *num_closed,
+                                      double min_open_length, double spacing, infl_curve_set *cs, size_t *cap, int32_t *num_closed,
                                       int32_t *num_open, int32_t *num_short) {
     infl__dehom_net net;
     uint8_t *used;
@@ -247,8 +289,17 @@ static infl_status infl__dehom_chains(infl_ctx *ctx, const infl__dehom_pieces *p
                 if (closed ? n < 3 : n < 2) continue;
                 if (kind == INFL_CURVE_HOLE && !closed) { (*num_open)++; continue; }
                 if (!closed && length < min_open_length) { (*num_short)++; continue; }
-                st = infl__dehom_add_curve(ctx, cs, cap, kind == INFL_CURVE_HOLE ? INFL_CURVE_HOLE : INFL_CURVE_FUSE,
-                                           closed, buf, (int32_t)n);
+                if (spacing > 0) {
+                    int32_t rcap = (int32_t)(length / spacing) + 8, rn;
+                    double *rs = INFL__NEW(ctx, double, 2 * (size_t)rcap);
+                    if (!rs) { st = infl__no_memory(ctx, "dehomogenization"); break; }
+                    rn = infl__dehom_resample(buf, (int32_t)n, closed, spacing, rs, rcap);
+                    st = infl__dehom_add_curve(ctx, cs, cap, kind == INFL_CURVE_HOLE ? INFL_CURVE_HOLE : INFL_CURVE_FUSE,
+                                               closed, rs, rn);
+                    infl__free(ctx, rs);
+                } else
+                    st = infl__dehom_add_curve(ctx, cs, cap, kind == INFL_CURVE_HOLE ? INFL_CURVE_HOLE : INFL_CURVE_FUSE,
+                                               closed, buf, (int32_t)n);
                 if (closed) (*num_closed)++;
             }
         }
@@ -436,13 +487,15 @@ infl_status infl_dehomogenize(infl_ctx *ctx, const infl_mesh *flat, const double
     {
         int32_t closed = 0, open_holes = 0, shorts = 0, dummy = 0, k;
         int32_t before = cs.num_curves;
-        st = infl__dehom_chains(ctx, &pieces, INFL_CURVE_FUSE, tol, opts->min_length_fraction * h, &cs, &cap, &dummy,
+        st = infl__dehom_chains(ctx, &pieces, INFL_CURVE_FUSE, tol, opts->min_length_fraction * h,
+                                opts->curve_spacing_fraction * h, &cs, &cap, &dummy,
                                 &open_holes, &shorts);
         if (st != INFL_OK) goto done;
         inf.fuse_curves = cs.num_curves - before;
         inf.short_curves_dropped = shorts;
         before = cs.num_curves;
-        st = infl__dehom_chains(ctx, &pieces, INFL_CURVE_HOLE, tol, 0, &cs, &cap, &closed, &open_holes, &shorts);
+        st = infl__dehom_chains(ctx, &pieces, INFL_CURVE_HOLE, tol, 0, opts->curve_spacing_fraction * h, &cs, &cap,
+                                &closed, &open_holes, &shorts);
         if (st != INFL_OK) goto done;
         inf.hole_curves = cs.num_curves - before;
         inf.open_hole_pieces_dropped = open_holes;

@@ -7,6 +7,8 @@ typedef struct infl_dehom_opts {
     double segment_fraction;    /* pattern curves sampled at this fraction of h, default 1/25 */
     double min_length_fraction; /* open fusing curves shorter than this fraction of h are dropped, default 0.1 */
     infl_stripe_opts stripes;
+    double curve_spacing_fraction; /* fusing curves and holes resampled by arc length at this fraction of h
+                                      (the sheet mesh follows their points), default 0.1 */
 } infl_dehom_opts;
 void infl_dehom_defaults(infl_dehom_opts *opts);
 
