@@ -1,4 +1,4 @@
-/* design — preview.png: the inflated surface in an oblique view, coloured by
+/* design — preview.png: the inflated mid-surface in an oblique view, coloured by
    distance to the target (blue 0 ... red at 1% of the bounding-box diagonal, as the
    paper's Fig. 16/20 colour-code), beside the welding toolpath. Own rasterizer. */
 #include "design.h"
@@ -95,24 +95,27 @@ infl_status infl_design_write_preview_png(infl_ctx *ctx, const char *path, const
                                           const infl_design_result *r, const infl_image *beside) {
     infl_image img;
     infl_mesh_bvh *bvh = NULL;
-    double *dist;
+    double *dist, *mid;
     int32_t v, x, y;
     infl_status st;
     const int32_t w = 1400, h = 700;
     if (!ctx || !path || !target || !r || !r->inflated_top) return INFL_ERR_INVALID_ARGUMENT;
-    dist = INFL__NEW(ctx, double, r->sheet.num_vertices);
+    /* the mid-surface of the two sheets (fused points lie on it) */
+    dist = INFL__NEW(ctx, double, 4 * (size_t)r->sheet.num_vertices);
     if (!dist) return infl__no_memory(ctx, path);
+    mid = dist + r->sheet.num_vertices;
+    for (v = 0; v < 3 * r->sheet.num_vertices; v++) mid[v] = 0.5 * (r->inflated_top[v] + r->inflated_bottom[v]);
     st = infl_mesh_bvh_build(ctx, target, &bvh);
     if (st != INFL_OK) { infl__free(ctx, dist); return st; }
     for (v = 0; v < r->sheet.num_vertices; v++) {
         infl_closest_point cp;
-        infl_mesh_bvh_closest(bvh, r->inflated_top + 3 * (size_t)v, &cp);
+        infl_mesh_bvh_closest(bvh, mid + 3 * (size_t)v, &cp);
         dist[v] = cp.distance;
     }
     infl_mesh_bvh_free(ctx, bvh);
     st = infl_image_create(ctx, w, h, 0xFFFFFFFFu, &img);
     if (st != INFL_OK) { infl__free(ctx, dist); return st; }
-    infl__preview_surface(ctx, &img, 0, w / 2, h, &r->sheet, r->inflated_top, dist, 0.01 * r->bbox_diagonal_mm);
+    infl__preview_surface(ctx, &img, 0, w / 2, h, &r->sheet, mid, dist, 0.01 * r->bbox_diagonal_mm);
     infl__free(ctx, dist);
     if (beside && beside->pixels) {
         int32_t ox = w / 2 + (w / 2 - beside->width) / 2, oy = (h - beside->height) / 2;

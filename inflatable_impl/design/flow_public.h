@@ -49,7 +49,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
    (nx x ny)-cell grid (the demo uses 40 x 28). */
 infl_status infl_demo_target(infl_ctx *ctx, int32_t nx, int32_t ny, infl_mesh *out);
 
-/* preview.png: the inflated surface coloured by distance to the target (blue 0, red at
+/* preview.png: the inflated mid-surface coloured by distance to the target (blue 0, red at
    1% of the bounding-box diagonal) beside another image (the welding toolpath rendered by
    infl_toolpath_render; may be NULL). */
 infl_status infl_design_write_preview_png(infl_ctx *ctx, const char *path, const infl_mesh *target,
