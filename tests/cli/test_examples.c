@@ -1,5 +1,6 @@
 /* The embedding examples of examples/ are built by make and run here. */
 #include "../harness.h"
+#include "../../inflatable.h"
 
 static const char *build_dir(void) {
     const char *b = getenv("INFL_BUILD");
@@ -49,9 +50,41 @@ static void test_homogenize_example(void) {
     }
 }
 
+/* target OBJ to G-code (the whole flow, coarse: a 600 x 400 mm canopy at cell size 80 mm) */
+static void test_design_to_gcode_example(void) {
+    infl_ctx *ctx = NULL;
+    infl_mesh target;
+    FILE *f;
+    char line[512] = "";
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    CHECK_OK(infl_demo_target(ctx, 12, 8, &target));
+    CHECK_OK(infl_mesh_write(ctx, "build/test-tmp/ex_canopy.obj", &target));
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+    CHECK(run("%s/examples/design_to_gcode build/test-tmp/ex_canopy.obj %s/ex_canopy.gcode 80 > build/test-tmp/ex_design.txt",
+              "build/test-tmp") == 0);
+    f = fopen("build/test-tmp/ex_design.txt", "r");
+    REQUIRE(f != NULL);
+    if (!fgets(line, sizeof line, f)) line[0] = 0;
+    fclose(f);
+    CHECK_MSG(strstr(line, "weld") != NULL && strstr(line, "kPa") != NULL, "'%s'", line);
+    f = fopen("build/test-tmp/ex_canopy.gcode", "r");
+    REQUIRE(f != NULL);
+    {
+        int g1 = 0, m2 = 0;
+        while (fgets(line, sizeof line, f)) {
+            if (strncmp(line, "G1 ", 3) == 0) g1++;
+            if (strncmp(line, "M2", 2) == 0) m2++;
+        }
+        CHECK(g1 > 100);
+        CHECK(m2 == 1);
+    }
+    fclose(f);
+}
+
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
-        TEST(test_cholesky_example), TEST(test_homogenize_example),
+        TEST(test_cholesky_example), TEST(test_homogenize_example), TEST(test_design_to_gcode_example),
     };
     return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
 }
