@@ -275,13 +275,26 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         }
     } else if (!a.quiet) {
         printf("%s: %s pattern, cell %.1f mm, inflate to %.1f kPa\n", a.out_dir, r.family, r.cell_size_mm, r.pressure_kpa);
-        printf("  sheet %d vertices, %d fusing curves, weld %.0f mm (about %.0f min on the bed)\n", r.sheet.num_vertices,
-               r.dehom.fuse_curves, tp.weld_length_mm, tp.estimated_seconds / 60.0);
+        double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+        int32_t k, v;
+        for (k = 0; k < r.curves.num_curves; k++)
+            if (r.curves.curves[k].kind == INFL_CURVE_OUTLINE)
+                for (v = 0; v < r.curves.curves[k].num_points; v++) {
+                    int c;
+                    for (c = 0; c < 2; c++) {
+                        double x = r.curves.curves[k].points[2 * v + c];
+                        if (x < lo[c]) lo[c] = x;
+                        if (x > hi[c]) hi[c] = x;
+                    }
+                }
+        printf("  sheet %.0f x %.0f mm, %d mesh vertices, %d fusing curves, weld %.0f mm (about %.0f min on the bed)\n",
+               hi[0] - lo[0], hi[1] - lo[1], r.sheet.num_vertices, r.dehom.fuse_curves, tp.weld_length_mm,
+               tp.estimated_seconds / 60.0);
         printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%%\n",
                100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel);
-        printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s\n",
+        printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s (%d Newton steps, %s)\n",
                r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract, r.seconds.mesh,
-               r.seconds.simulate);
+               r.seconds.simulate, r.sim.iterations, r.sim.converged ? "converged" : "not converged");
     }
 done:
     infl_toolpath_free(ctx, &tp);
