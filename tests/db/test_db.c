@@ -390,6 +390,23 @@ static void test_builtin_equals_fresh_run(void) {
         CHECK_REL(r.q[0], s->q[0], 1e-7);
         CHECK_REL(r.q[4], s->q[2], 1e-9);
     }
+    /* dash (2 parameters): one interior sample */
+    {
+        const infl_database *dd = infl_database_builtin("dash");
+        const infl_pattern_family *df = infl_pattern_family_find("dash");
+        infl_homog_opts o;
+        infl_homog_result r;
+        double p[2];
+        REQUIRE(dd != NULL && df != NULL);
+        CHECK(dd->num_params == 2 && dd->counts[0] == 10 && dd->counts[1] == 9);
+        p[0] = infl_database_param_value(dd, 0, 5);
+        p[1] = infl_database_param_value(dd, 1, 4);
+        infl_homog_opts_defaults(&o);
+        CHECK_OK(infl_homogenize_cell(ctx, df, p, &o, &r));
+        CHECK(r.planar == !!(dd->samples[5 + 10 * 4].flags & INFL_DB_PLANAR));
+        CHECK_REL(r.s[0], dd->samples[5 + 10 * 4].s[0], 1e-9);
+        CHECK_REL(r.s[1], dd->samples[5 + 10 * 4].s[1], 1e-9);
+    }
     infl_ctx_destroy(ctx);
 }
 
