@@ -69,25 +69,36 @@ static void infl_cli_path(char *buf, size_t cap, const char *dir, const char *na
     snprintf(buf, cap, "%s/%s", dir, name);
 }
 
+static double infl_cli_now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Width and height (mm) of the sheet: the bounding box of its outline curves. */
+static void infl_cli_sheet_size(const infl_curve_set *curves, double size[2]) {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    int32_t k, v;
+    int c;
+    for (k = 0; k < curves->num_curves; k++)
+        if (curves->curves[k].kind == INFL_CURVE_OUTLINE)
+            for (v = 0; v < curves->curves[k].num_points; v++)
+                for (c = 0; c < 2; c++) {
+                    double x = curves->curves[k].points[2 * v + c];
+                    if (x < lo[c]) lo[c] = x;
+                    if (x > hi[c]) hi[c] = x;
+                }
+    size[0] = hi[0] > lo[0] ? hi[0] - lo[0] : 0;
+    size[1] = hi[1] > lo[1] ? hi[1] - lo[1] : 0;
+}
+
 static infl_status infl_cli_write_report(const char *path, const infl_cli_design_args *a, const infl_mesh *target,
                                          const infl_design_result *r, const infl_toolpath *tp, double total) {
     FILE *f = fopen(path, "w");
     infl_cli_json j;
-    double size[2] = {0, 0}, lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    int32_t k, v;
+    double size[2];
     if (!f) return INFL_ERR_IO;
-    for (k = 0; k < r->curves.num_curves; k++)
-        if (r->curves.curves[k].kind == INFL_CURVE_OUTLINE)
-            for (v = 0; v < r->curves.curves[k].num_points; v++) {
-                int c;
-                for (c = 0; c < 2; c++) {
-                    double x = r->curves.curves[k].points[2 * v + c];
-                    if (x < lo[c]) lo[c] = x;
-                    if (x > hi[c]) hi[c] = x;
-                }
-            }
-    size[0] = hi[0] - lo[0];
-    size[1] = hi[1] - lo[1];
+    infl_cli_sheet_size(&r->curves, size);
     infl_cli_json_begin(&j, f);
     infl_cli_json_string(&j, "family", r->family);
     infl_cli_json_int(&j, "target_vertices", target->num_vertices);
@@ -186,12 +197,7 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     memset(&target, 0, sizeof target);
     memset(&r, 0, sizeof r);
     memset(&tp, 0, sizeof tp);
-    t0 = 0;
-    {
-        struct timespec ts;
-        clock_gettime(CLOCK_MONOTONIC, &ts);
-        t0 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-    }
+    t0 = infl_cli_now();
     st = demo ? infl_demo_target(ctx, 40, 28, &target) : infl_mesh_read(ctx, a.target, &target);
     if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }
     infl_design_defaults(&opts);
@@ -214,14 +220,10 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     st = infl_design(ctx, &target, &opts, &r);
     if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }
     {
-        struct timespec ts;
-        double t1;
-        clock_gettime(CLOCK_MONOTONIC, &ts);
-        t1 = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+        double t1 = infl_cli_now();
         infl_toolpath_defaults(&topts);
         st = infl_toolpath_plan(ctx, &r.curves, &topts, &tp);
-        clock_gettime(CLOCK_MONOTONIC, &ts);
-        r.seconds.toolpath = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - t1;
+        r.seconds.toolpath = infl_cli_now() - t1;
         if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }
     }
     if (mkdir(a.out_dir, 0777) != 0 && errno != EEXIST) {
@@ -251,10 +253,8 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }
     }
     {
-        struct timespec ts;
-        clock_gettime(CLOCK_MONOTONIC, &ts);
         infl_cli_path(path, sizeof path, a.out_dir, "report.json");
-        st = infl_cli_write_report(path, &a, &target, &r, &tp, (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec - t0);
+        st = infl_cli_write_report(path, &a, &target, &r, &tp, infl_cli_now() - t0);
         if (st != INFL_OK) {
             fprintf(stderr, "inflatable %s: cannot write %s\n", cmd, path);
             rc = INFL_CLI_ERROR;
@@ -275,20 +275,10 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         }
     } else if (!a.quiet) {
         printf("%s: %s pattern, cell %.1f mm, inflate to %.1f kPa\n", a.out_dir, r.family, r.cell_size_mm, r.pressure_kpa);
-        double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-        int32_t k, v;
-        for (k = 0; k < r.curves.num_curves; k++)
-            if (r.curves.curves[k].kind == INFL_CURVE_OUTLINE)
-                for (v = 0; v < r.curves.curves[k].num_points; v++) {
-                    int c;
-                    for (c = 0; c < 2; c++) {
-                        double x = r.curves.curves[k].points[2 * v + c];
-                        if (x < lo[c]) lo[c] = x;
-                        if (x > hi[c]) hi[c] = x;
-                    }
-                }
+        double size[2];
+        infl_cli_sheet_size(&r.curves, size);
         printf("  sheet %.0f x %.0f mm, %d mesh vertices, %d fusing curves, weld %.0f mm (about %.0f min on the bed)\n",
-               hi[0] - lo[0], hi[1] - lo[1], r.sheet.num_vertices, r.dehom.fuse_curves, tp.weld_length_mm,
+               size[0], size[1], r.sheet.num_vertices, r.dehom.fuse_curves, tp.weld_length_mm,
                tp.estimated_seconds / 60.0);
         printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%%\n",
                100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel);
