@@ -78,7 +78,7 @@ fuzz:
 	@mkdir -p build-fuzz
 	for f in $(FUZZ_SRCS); do \
 	  clang -std=c11 -O1 -g -D_POSIX_C_SOURCE=200809L -I. -fsanitize=fuzzer,address,undefined \
-	    -DINFLATABLE_IMPLEMENTATION $$f inflatable_impl/library.c -lm -lpthread -o build-fuzz/$$(basename $$f .c) || exit 1; \
+	    $$f inflatable_impl/library.c -lm -lpthread -o build-fuzz/$$(basename $$f .c) || exit 1; \
 	done
 
 test: all
