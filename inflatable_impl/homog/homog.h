@@ -33,6 +33,13 @@ double infl__homog_triangle_energy_ex(const double x[9], const double dinv[4], d
 void infl__homog_bend(const double v[5], double xhat[3], double *jac, double *hess);
 
 /* ---- the cell */
+/* CPU time (clock()) and counts per phase of one homogenization */
+typedef struct infl__homog_prof {
+    double assemble_s, energy_s, factor_s, solve_s;
+    int32_t assemblies, energies, factorizations, failed_factorizations, solves;
+} infl__homog_prof;
+double infl__homog_cpu_seconds(void);
+
 typedef struct infl__homog_cell {
     int32_t nv;              /* mesh vertices */
     int32_t nt;              /* mesh triangles */
@@ -67,6 +74,7 @@ typedef struct infl__homog_cell {
     double sym_penalty;      /* > 0: add mu |antisymmetric part|^2 / 2 to the u block (solver only) */
     double last_stiffness_shift; /* shift of the last stiffness factorization */
     int wall_tension_field;  /* 1 (reference): TFT also in fused regions (3 fused vertices); 0: plain NH there */
+    infl__homog_prof prof;   /* CPU seconds and counts per phase (INFL_HOMOG_DEBUG prints them) */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -116,13 +124,18 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *cell, double *x, 
 /* Stretching tensor (eq. 7, u relaxed; kappa, alpha fixed), d2E* / dS2 per unit inflated area,
    in the (s1, s2, s3) variables (no Voigt halving). Bending k_b(alpha_i) for the given angles
    (eq. 7 with S and u relaxed). At a planar equilibrium. */
-infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double c[9]);
+/* reuse_factor: the cell still holds the stiffness factorization of the u block at this x
+   (infl__homog_bending_samples just ran at the same x) */
+infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *cell, const double *x, int reuse_factor,
+                                       double c[9]);
 infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *cell, const double *x, int count,
                                         const double *alphas, double *kb);
 /* Pin the pinned node in the assembled u block: rows/columns zero, diagonal 1; hum rows zero. */
 void infl__homog_apply_pin(infl__homog_cell *cell, infl__homog_hess *hess);
 /* Factor the pinned u block (+ shift I), analysing on first use. */
 infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *cell, double shift);
+/* Solve with that factorization (n x nrhs column-major; x may equal b). */
+infl_status infl__homog_chol_solve(infl_ctx *ctx, infl__homog_cell *cell, int nrhs, const double *b, double *x);
 /* q from k_b at alpha_i = i pi / 5 + shift (exact 5x5 solve, eq. 8). */
 int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]);
 

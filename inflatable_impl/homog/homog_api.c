@@ -83,7 +83,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
     infl__homog_solve_opts so;
     infl__homog_solve_info si;
     infl_homog_result r;
-    double t0 = infl__seconds(), pi, kstiff, h, *x = NULL;
+    double t0 = infl__seconds(), cpu0 = infl__homog_cpu_seconds(), cpu_init = 0.0, pi, kstiff, h, *x = NULL;
     infl_status st;
     int nu3, i, attempt;
     if (!result) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "homogenize: result is NULL");
@@ -106,6 +106,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
     kstiff = opts.young_mpa * opts.thickness_mm / 6.0; /* N/mm */
     st = infl__homog_cell_init(ctx, &cell, mesh, h, 6.0 * pi);
     if (st) return st;
+    cpu_init = infl__homog_cpu_seconds() - cpu0;
     cell.wall_tension_field = opts.wall_tension_field;
     nu3 = 3 * cell.nu;
     x = INFL__NEW(ctx, double, cell.nvars);
@@ -177,7 +178,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
         }
         {
             double c[9];
-            st = infl__homog_stretch_tensor(ctx, &cell, x, c);
+            st = infl__homog_stretch_tensor(ctx, &cell, x, 1, c);
             if (st) goto done;
             for (i = 0; i < 9; i++) {
                 int a = i / 3, b = i % 3;
@@ -217,6 +218,15 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
         r.kb_min = r.kb_max = r.ks_min = r.ks_max = NAN;
     }
     r.seconds = infl__seconds() - t0;
+    if (getenv("INFL_HOMOG_DEBUG")) {
+        const infl__homog_prof *pf = &cell.prof;
+        fprintf(stderr,
+                "homog cpu: total %.3f s (cell init %.3f); assemble %.3f s (%d), energy %.3f s (%d), factor %.3f s (%d, %d "
+                "failed), solve %.3f s (%d rhs)\n",
+                infl__homog_cpu_seconds() - cpu0, cpu_init, pf->assemble_s, (int)pf->assemblies, pf->energy_s,
+                (int)pf->energies, pf->factor_s, (int)pf->factorizations, (int)pf->failed_factorizations, pf->solve_s,
+                (int)pf->solves);
+    }
     *result = r;
 done:
     infl__free(ctx, x);

@@ -14,6 +14,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static int32_t infl__hcell_find(int32_t *parent, int32_t i) {
     while (parent[i] != i) {
@@ -475,7 +476,7 @@ static double infl__hcell_pressure(const double *xa, const double *xb, const dou
     return coef * infl__hcell_det3(xa, xb, xd);
 }
 
-double infl__homog_cell_energy(infl__homog_cell *c, const double *x, double *grad, infl__homog_hess *hess) {
+static double infl__hcell_energy(infl__homog_cell *c, const double *x, double *grad, infl__homog_hess *hess) {
     int64_t e, ne = 2 * (int64_t)c->nt + c->num_caps, nel = infl__hcell_num_elements(c);
     int32_t nsv = 2 * c->nv, i;
     int derivs = hess ? 2 : (grad ? 1 : 0);
@@ -620,6 +621,15 @@ double infl__homog_cell_energy(infl__homog_cell *c, const double *x, double *gra
         infl_sparse_assemble(&c->huu, c->num_trip, c->slot, c->trip_val);
     }
     return infl__sd_ksum_value(&sum) * inv_a0;
+}
+
+double infl__homog_cpu_seconds(void) { return (double)clock() / CLOCKS_PER_SEC; }
+
+double infl__homog_cell_energy(infl__homog_cell *c, const double *x, double *grad, infl__homog_hess *hess) {
+    double t0 = infl__homog_cpu_seconds(), e = infl__hcell_energy(c, x, grad, hess);
+    if (hess || grad) { c->prof.assemble_s += infl__homog_cpu_seconds() - t0; c->prof.assemblies++; }
+    else { c->prof.energy_s += infl__homog_cpu_seconds() - t0; c->prof.energies++; }
+    return e;
 }
 
 infl_status infl__homog_cell_dense_hessian(infl_ctx *ctx, infl__homog_cell *c, const double *x, double *h) {

@@ -70,7 +70,22 @@ infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *c, double shift)
         st = infl_cholesky_analyze(ctx, &c->huu, NULL, &c->chol);
         if (st) return st;
     }
-    return infl_cholesky_factor(ctx, c->chol, &c->huu, shift);
+    {
+        double t0 = infl__homog_cpu_seconds();
+        st = infl_cholesky_factor(ctx, c->chol, &c->huu, shift);
+        c->prof.factor_s += infl__homog_cpu_seconds() - t0;
+        c->prof.factorizations++;
+        if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) c->prof.failed_factorizations++;
+    }
+    return st;
+}
+
+infl_status infl__homog_chol_solve(infl_ctx *ctx, infl__homog_cell *c, int nrhs, const double *b, double *x) {
+    double t0 = infl__homog_cpu_seconds();
+    infl_status st = infl_cholesky_solve(ctx, c->chol, nrhs, b, x);
+    c->prof.solve_s += infl__homog_cpu_seconds() - t0;
+    c->prof.solves += nrhs;
+    return st;
 }
 
 /* dense Cholesky of the n x n (row-major, n <= 5) matrix in place; 0 if not PD */
@@ -170,7 +185,7 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             /* rhs = [g_u | hum columns of the free macros] */
             memcpy(rhs, g, sizeof(double) * (size_t)nu3);
             for (a = 0; a < nf; a++) memcpy(rhs + (size_t)(1 + a) * nu3, hs.hum + (size_t)fm[a] * nu3, sizeof(double) * (size_t)nu3);
-            if ((st = infl_cholesky_solve(ctx, c->chol, 1 + nf, rhs, rhs))) goto done;
+            if ((st = infl__homog_chol_solve(ctx, c, 1 + nf, rhs, rhs))) goto done;
             for (a = 0; a < nf; a++) {
                 double ra = g[nu3 + fm[a]];
                 for (i = 0; i < nu3; i++) ra -= hs.hum[(size_t)fm[a] * nu3 + i] * rhs[i];

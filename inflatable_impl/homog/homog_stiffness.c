@@ -23,18 +23,37 @@ static double infl__hstiff_det_s(const infl__homog_cell *c, const double *x) {
 
 /* Factor the pinned u block; if it is not positive definite (a mechanism of
    the cell, e.g. the counter-rotating rings of straight tubes, whose stiffness
-   is ~0 and may be slightly negative) use the smallest shift tau mean|diag|
-   (tau = 1e-10 * 4^k) that is. Returns the shift used. */
+   is ~0 and may be slightly negative) use the smallest shift of the grid
+   tau_0 = 0, tau_k = 1e-10 * 4^(k-1) (k = 1..29), times mean|diag|, that is.
+   Positive definiteness is monotone in the shift, so the grid point is found by
+   bisection (at most 6 factorizations instead of a linear scan of up to 30);
+   the factor left in the cell is the one at that shift. Returns the shift used. */
+static double infl__hstiff_tau(int k) { return k == 0 ? 0.0 : 1e-10 * pow(4.0, (double)(k - 1)); }
 static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, double *shift_used) {
     double scale = 0.0, tau = 0.0;
-    int32_t j, k;
+    int32_t j;
+    int lo, hi, last;
     infl_status st;
     for (j = 0; j < c->huu.num_cols; j++) scale += fabs(c->huu.values[c->huu.col_ptr[j]]);
     scale /= c->huu.num_cols;
-    for (k = 0; k < 30; k++) {
-        st = infl__homog_factor(ctx, c, tau * scale);
-        if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) break;
-        tau = tau > 0 ? 4.0 * tau : 1e-10;
+    st = infl__homog_factor(ctx, c, 0.0);
+    if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
+        /* invariant: tau_lo fails, tau_hi succeeds (or hi = 30: none tried succeeds) */
+        lo = 0;
+        hi = 30;
+        last = 0;
+        while (hi - lo > 1) {
+            int mid = (lo + hi) / 2;
+            st = infl__homog_factor(ctx, c, infl__hstiff_tau(mid) * scale);
+            last = mid;
+            if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) lo = mid;
+            else if (st) return st;
+            else hi = mid;
+        }
+        if (hi == 30) return infl__error(ctx, INFL_ERR_NOT_POSITIVE_DEFINITE, "homogenization stiffness: the u block "
+                                         "is not positive definite for any shift up to %g", infl__hstiff_tau(29) * scale);
+        tau = infl__hstiff_tau(hi);
+        st = last == hi ? INFL_OK : infl__homog_factor(ctx, c, tau * scale);
     }
     if (st == INFL_OK) infl__clear_message(ctx);
     *shift_used = tau * scale;
@@ -53,7 +72,7 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
     int a, b, it;
     int32_t i;
     if (!y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
-    if ((st = infl_cholesky_solve(ctx, c->chol, k, hs->hum, y))) goto done;
+    if ((st = infl__homog_chol_solve(ctx, c, k, hs->hum, y))) goto done;
     {
         /* refinement converges when every eigenvalue l of A_uu has |shift / (l + shift)| < 1; with a
            negative eigenvalue (an unstable mechanism) it diverges: stop as soon as the residual grows
@@ -71,7 +90,7 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
             }
             if (!(rn < 0.25 * last)) break;
             last = rn;
-            if ((st = infl_cholesky_solve(ctx, c->chol, k, r, r))) goto done;
+            if ((st = infl__homog_chol_solve(ctx, c, k, r, r))) goto done;
             for (i = 0; i < nu3 * k; i++) y[i] += r[i];
         }
     }
@@ -89,15 +108,17 @@ done:
     return st;
 }
 
-infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const double *x, double out[9]) {
+infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const double *x, int reuse_factor,
+                                       double out[9]) {
     infl__homog_hess hs;
-    double s[9], det = infl__hstiff_det_s(c, x), shift;
+    double s[9], det = infl__hstiff_det_s(c, x), shift = c->last_stiffness_shift;
     int i;
     infl_status st;
     hs.hum = c->hum_buf;
     infl__homog_cell_energy(c, x, NULL, &hs);
     infl__homog_apply_pin(c, &hs);
-    if ((st = infl__hstiff_factor(ctx, c, &shift))) return st;
+    /* the u block at kappa = 0 does not depend on alpha: the bending factorization serves */
+    if (!reuse_factor && (st = infl__hstiff_factor(ctx, c, &shift))) return st;
     if ((st = infl__hstiff_schur(ctx, c, &hs, 3, shift, s))) return st;
     for (i = 0; i < 9; i++) out[i] = s[i] / det;
     return INFL_OK;

@@ -84,7 +84,7 @@ static void test_stretch_tensor_vs_fd(void) {
     cell_solve(&r, 16, diagonal, 1.0 / 15);
     nu3 = 3 * r.cell.nu;
     det = r.x[nu3] * r.x[nu3 + 1] - r.x[nu3 + 2] * r.x[nu3 + 2];
-    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, c));
+    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, 0, c));
     xp = malloc(sizeof(double) * r.cell.nvars);
     for (a = 0; a < 3; a++)
         for (b = a; b < 3; b++) {
