@@ -43,7 +43,7 @@ int main(int argc, char **argv) {
     infl_cholesky_stats st;
     infl_status s;
     double best_factor = INFINITY, best_solve = INFINITY, best_factor_cpu = INFINITY, best_solve_cpu = INFINITY, c0, t0, res = 0.0, nb = 0.0;
-    double *b, *x, *ax;
+    double *b, *x, *ax, rss_read = 0.0, rss_analyze = 0.0, rss_factor = 0.0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--order") && i + 1 < argc) order_name = argv[++i];
@@ -69,6 +69,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "%s\n", infl_ctx_message(ctx));
         return 1;
     }
+    rss_read = bench_rss_mb();
     infl_cholesky_defaults(&opts);
     if (!strcmp(order_name, "amd")) opts.ordering = INFL_ORDER_AMD;
     else if (!strcmp(order_name, "nd")) opts.ordering = INFL_ORDER_NESTED_DISSECTION;
@@ -83,6 +84,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "%s\n", infl_ctx_message(ctx));
         return 1;
     }
+    rss_analyze = bench_rss_mb();
     for (rep = 0; rep < 3; rep++) {
         t0 = bench_now();
         c0 = bench_now_cpu();
@@ -96,6 +98,7 @@ int main(int argc, char **argv) {
         if (t0 < best_factor) best_factor = t0;
         if (c0 < best_factor_cpu) best_factor_cpu = c0;
     }
+    rss_factor = bench_rss_mb();
     b = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
     x = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
     ax = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
@@ -122,12 +125,14 @@ int main(int argc, char **argv) {
     infl_cholesky_get_stats(chol, &st);
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"inflatable\",\"threads\":%d,\"n\":%d,\"nnz_a\":%lld,"
            "\"nnz_l\":%lld,\"nnz_l_stored\":%lld,\"supernodes\":%d,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f}\n",
+           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f,"
+           "\"rss_read_mb\":%.1f,\"rss_analyze_mb\":%.1f,\"rss_factor_mb\":%.1f}\n",
            case_name, threads, (int)st.n, (long long)st.nnz_a, (long long)st.nnz_l, (long long)st.nnz_l_stored,
            (int)st.supernodes, st.flops,
            st.ordering_used == INFL_ORDER_AMD ? "amd" : st.ordering_used == INFL_ORDER_NESTED_DISSECTION ? "nd"
            : st.ordering_used == INFL_ORDER_NATURAL ? "natural" : "given",
-           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb), bench_rss_mb());
+           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb), bench_rss_mb(),
+           rss_read, rss_analyze, rss_factor);
     free(b);
     free(x);
     free(ax);

@@ -35,6 +35,10 @@ void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     infl__free(ctx, c->super_valptr);
     infl__free(ctx, c->values);
     infl__free(ctx, c->amap);
+    infl__free(ctx, c->amap32);
+    infl__free(ctx, c->eager);
+    infl__free(ctx, c->begin_ptr);
+    infl__free(ctx, c->begin_list);
     infl__free(ctx, c->diag_pos);
     infl__free(ctx, c->task_of);
     infl__free(ctx, c->task_root);
@@ -205,188 +209,6 @@ static int32_t infl__chol_supernodes(int32_t n, const int32_t *parent, const int
     }
 }
 
-typedef struct infl__chol_key {
-    int64_t key;
-    int32_t id;
-} infl__chol_key;
-
-static int infl__chol_cmp_key_desc(const void *x, const void *y) {
-    const infl__chol_key *a = (const infl__chol_key *)x, *b = (const infl__chol_key *)y;
-    if (a->key != b->key) return a->key > b->key ? -1 : 1;
-    return (a->id > b->id) - (a->id < b->id);
-}
-
-/* Order the children of every supernode for a small update stack (Liu 1986):
-   by decreasing (peak of the child's subtree - size of its update matrix).
-   The factor's storage does not depend on this order, only the processing. */
-static infl_status infl__chol_sort_children(infl_ctx *ctx, infl_cholesky *c) {
-    int32_t ns = c->nsuper, s, k;
-    int64_t *peak = (int64_t *)infl__alloc(ctx, sizeof(int64_t) * ((size_t)ns + 1));
-    infl__chol_key *tmp = (infl__chol_key *)infl__alloc(ctx, sizeof(infl__chol_key) * ((size_t)ns + 1));
-    if (!peak || !tmp) {
-        infl__free(ctx, peak);
-        infl__free(ctx, tmp);
-        return infl__no_memory(ctx, "cholesky plan");
-    }
-    for (s = 0; s < ns; s++) { /* children have smaller indices */
-        int32_t nk = c->child_ptr[s + 1] - c->child_ptr[s];
-        int64_t nu = (c->super_rowptr[s + 1] - c->super_rowptr[s]) - (c->super_first[s + 1] - c->super_first[s]);
-        int64_t acc = 0, pk = 0;
-        for (k = 0; k < nk; k++) {
-            int32_t ch = c->child_list[c->child_ptr[s] + k];
-            int64_t cnu = (c->super_rowptr[ch + 1] - c->super_rowptr[ch]) - (c->super_first[ch + 1] - c->super_first[ch]);
-            tmp[k].key = peak[ch] - (int64_t)INFL__CHOL_PACKED(cnu);
-            tmp[k].id = ch;
-        }
-        if (nk > 1) qsort(tmp, (size_t)nk, sizeof *tmp, infl__chol_cmp_key_desc);
-        for (k = 0; k < nk; k++) {
-            int32_t ch = tmp[k].id;
-            int64_t cnu = (c->super_rowptr[ch + 1] - c->super_rowptr[ch]) - (c->super_first[ch + 1] - c->super_first[ch]);
-            c->child_list[c->child_ptr[s] + k] = ch;
-            if (acc + peak[ch] > pk) pk = acc + peak[ch];
-            acc += (int64_t)INFL__CHOL_PACKED(cnu);
-        }
-        if (acc + (int64_t)INFL__CHOL_PACKED(nu) > pk) pk = acc + (int64_t)INFL__CHOL_PACKED(nu);
-        peak[s] = pk;
-    }
-    infl__free(ctx, peak);
-    infl__free(ctx, tmp);
-    return INFL_OK;
-}
-
-/* Depth-first postorder from root along child_list, not entering nodes of
-   other tasks (when task >= -1 is given, only nodes with task_of == task). */
-static int32_t infl__chol_dfs(const infl_cholesky *c, int32_t root, int32_t task, int32_t *out, int32_t *stack,
-                              int32_t *next_child) {
-    int32_t top = 0, cnt = 0;
-    stack[0] = root;
-    next_child[root] = c->child_ptr[root];
-    while (top >= 0) {
-        int32_t v = stack[top];
-        if (next_child[v] < c->child_ptr[v + 1]) {
-            int32_t ch = c->child_list[next_child[v]++];
-            if (c->task_of[ch] != task) continue;
-            stack[++top] = ch;
-            next_child[ch] = c->child_ptr[ch];
-        } else {
-            out[cnt++] = v;
-            top--;
-        }
-    }
-    return cnt;
-}
-
-/* Subtree tasks for threads: split the heaviest subtree until every task has at
-   most total/(4T) work or there are enough tasks. */
-static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads) {
-    int32_t ns = c->nsuper, s, ncand = 0;
-    double *work = INFL__NEW(ctx, double, (size_t)ns + 1), total = 0.0;
-    int32_t *cand = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
-    infl_status st = INFL_OK;
-    int32_t *lo = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
-    c->task_of = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
-    if (!work || !cand || !lo || !c->task_of) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
-    for (s = 0; s < ns; s++) lo[s] = s;
-    for (s = 0; s < ns; s++) /* smallest supernode of each subtree */
-        if (c->super_parent[s] != -1 && lo[s] < lo[c->super_parent[s]]) lo[c->super_parent[s]] = lo[s];
-    for (s = 0; s < ns; s++) {
-        double nc = (double)(c->super_first[s + 1] - c->super_first[s]);
-        double nr = (double)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
-        work[s] += nc * nr * nr + 4.0 * nr;
-        total += nc * nr * nr + 4.0 * nr;
-        if (c->super_parent[s] != -1) work[c->super_parent[s]] += work[s];
-    }
-    for (s = 0; s < ns; s++) c->task_of[s] = -1;
-    c->ntasks = 0;
-    if (threads > 1 && ns > 1) {
-        double limit = total / (4.0 * threads);
-        for (s = 0; s < ns; s++)
-            if (c->super_parent[s] == -1) cand[ncand++] = s;
-        for (;;) {
-            int32_t best = -1, k, q;
-            for (k = 0; k < ncand; k++)
-                if (best < 0 || work[cand[k]] > work[cand[best]]) best = k;
-            if (best < 0 || work[cand[best]] <= limit || ncand > 16 * threads) break;
-            q = cand[best];
-            if (c->child_ptr[q + 1] == c->child_ptr[q]) break;
-            cand[best] = cand[--ncand];
-            for (k = c->child_ptr[q]; k < c->child_ptr[q + 1]; k++) cand[ncand++] = c->child_list[k];
-        }
-        /* sort by decreasing work (insertion sort; few tasks) */
-        {
-            int32_t a, b;
-            for (a = 1; a < ncand; a++) {
-                int32_t v = cand[a];
-                for (b = a; b > 0 && work[cand[b - 1]] < work[v]; b--) cand[b] = cand[b - 1];
-                cand[b] = v;
-            }
-        }
-        if (ncand >= 2) {
-            c->ntasks = ncand;
-            for (s = 0; s < ncand; s++) {
-                /* a subtree is contiguous in postorder: [root - size + 1, root] */
-                int32_t r = cand[s], x;
-                for (x = lo[r]; x <= r; x++) c->task_of[x] = s;
-            }
-        }
-    }
-    c->task_root = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 1);
-    c->stack_size = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
-    c->uoffset = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
-    c->utemp = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
-    c->order = INFL__NEW(ctx, int32_t, (size_t)ns + 1);
-    c->order_start = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 2);
-    if (!c->task_root || !c->stack_size || !c->uoffset || !c->utemp || !c->order || !c->order_start) {
-        st = infl__no_memory(ctx, "cholesky plan");
-        goto done;
-    }
-    for (s = 0; s < c->ntasks; s++) c->task_root[s] = cand[s];
-    /* processing orders: each task's subtree, then the top (roots in order) */
-    st = infl__chol_sort_children(ctx, c);
-    if (st != INFL_OK) goto done;
-    {
-        int32_t *next_child = lo, *stk = cand, pos = 0, t;
-        for (t = 0; t < c->ntasks; t++) {
-            c->order_start[t] = pos;
-            pos += infl__chol_dfs(c, c->task_root[t], t, c->order + pos, stk, next_child);
-        }
-        c->order_start[c->ntasks] = pos;
-        for (s = 0; s < ns; s++)
-            if (c->super_parent[s] == -1 && c->task_of[s] == -1) pos += infl__chol_dfs(c, s, -1, c->order + pos, stk, next_child);
-        c->order_start[c->ntasks + 1] = pos;
-        if (pos != ns) { st = infl__error(ctx, INFL_ERR_INTERNAL, "cholesky plan: %d of %d supernodes ordered", (int)pos, (int)ns); goto done; }
-    }
-    /* stack simulation per task (index ntasks: the serial top) in processing order */
-    {
-        int64_t *top = INFL__NEW(ctx, int64_t, (size_t)c->ntasks + 1);
-        int32_t q;
-        if (!top) { st = infl__no_memory(ctx, "cholesky plan"); goto done; }
-        for (q = 0; q < ns; q++) {
-            int32_t t, k;
-            s = c->order[q];
-            t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
-            int64_t nu = (c->super_rowptr[s + 1] - c->super_rowptr[s]) - (c->super_first[s + 1] - c->super_first[s]);
-            int64_t base = top[t], need;
-            for (k = c->child_ptr[s]; k < c->child_ptr[s + 1]; k++) {
-                int32_t ch = c->child_list[k];
-                int32_t tc = c->task_of[ch] < 0 ? c->ntasks : c->task_of[ch];
-                if (tc == t && c->uoffset[ch] < base) base = c->uoffset[ch];
-            }
-            need = top[t] + (int64_t)INFL__CHOL_PACKED(nu);
-            if (need > c->stack_size[t]) c->stack_size[t] = need;
-            c->utemp[s] = top[t];   /* where U_s is computed */
-            c->uoffset[s] = base;   /* where it stays after the move down */
-            top[t] = base + (int64_t)INFL__CHOL_PACKED(nu);
-        }
-        infl__free(ctx, top);
-    }
-done:
-    infl__free(ctx, work);
-    infl__free(ctx, cand);
-    infl__free(ctx, lo);
-    return st;
-}
-
 /* Predicted flops (sum of squared column counts) of the factor of P A P^T. */
 static infl_status infl__chol_predict(infl_ctx *ctx, const infl_sparse *a, const int32_t *perm, double *flops) {
     int32_t n = a->num_cols, k;
@@ -485,6 +307,51 @@ static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const i
     }
     infl__graph_free(ctx, &g);
     return st;
+}
+
+/* Position in the factor's storage of every stored entry of A (lower entries;
+   upper ones of a general matrix get -1), so a refactorization is one scatter.
+   32-bit positions while the factor has fewer than 2^31 entries. */
+infl_status infl__chol_build_amap(infl_ctx *ctx, infl_cholesky *c, const infl_sparse *a, int wide) {
+    int32_t n = c->n, j;
+    int64_t count = c->nnz_a > 0 ? c->nnz_a : 1;
+    infl__free(ctx, c->amap);
+    infl__free(ctx, c->amap32);
+    c->amap = NULL;
+    c->amap32 = NULL;
+    if (wide || c->super_valptr[c->nsuper] > INT32_MAX) c->amap = INFL__NEW(ctx, int64_t, count);
+    else c->amap32 = INFL__NEW(ctx, int32_t, count);
+    if (!c->amap && !c->amap32) return infl__no_memory(ctx, "cholesky assembly map");
+    for (j = 0; j < n; j++) {
+        int64_t p;
+        for (p = a->col_ptr[j]; p < a->col_ptr[j + 1]; p++) {
+            int32_t i = a->row_index[p], pi, pj, lo, hi, sidx, nr, nc0;
+            const int32_t *r;
+            int32_t L, R;
+            int64_t pos = -1;
+            if (i >= j) {
+                pi = c->pinv[i];
+                pj = c->pinv[j];
+                lo = pi < pj ? pi : pj;
+                hi = pi < pj ? pj : pi;
+                sidx = c->super_of_col[lo];
+                r = c->rows + c->super_rowptr[sidx];
+                nr = (int32_t)(c->super_rowptr[sidx + 1] - c->super_rowptr[sidx]);
+                nc0 = c->super_first[sidx];
+                L = 0;
+                R = nr - 1;
+                while (L < R) {
+                    int32_t mid = (L + R) / 2;
+                    if (r[mid] < hi) L = mid + 1;
+                    else R = mid;
+                }
+                pos = c->super_valptr[sidx] + (int64_t)(lo - nc0) * nr + L;
+            }
+            if (c->amap) c->amap[p] = pos;
+            else c->amap32[p] = (int32_t)pos;
+        }
+    }
+    return INFL_OK;
 }
 
 infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a, const infl_cholesky_opts *opts,
@@ -641,34 +508,8 @@ infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a, const inf
         c->values = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(v > 0 ? v : 1)); /* not zeroed: factor does */
         if (!c->values) { st = infl__no_memory(ctx, "cholesky factor values"); goto fail; }
     }
-    /* assembly map of A's entries */
-    c->amap = INFL__NEW(ctx, int64_t, c->nnz_a > 0 ? c->nnz_a : 1);
-    if (!c->amap) { st = infl__no_memory(ctx, "cholesky assembly map"); goto fail; }
-    for (j = 0; j < n; j++) {
-        int64_t p;
-        for (p = a->col_ptr[j]; p < a->col_ptr[j + 1]; p++) {
-            int32_t i = a->row_index[p], pi, pj, lo, hi, sidx, nr, nc0;
-            const int32_t *r;
-            int32_t L, R;
-            if (i < j) { c->amap[p] = -1; continue; }
-            pi = c->pinv[i];
-            pj = c->pinv[j];
-            lo = pi < pj ? pi : pj;
-            hi = pi < pj ? pj : pi;
-            sidx = c->super_of_col[lo];
-            r = c->rows + c->super_rowptr[sidx];
-            nr = (int32_t)(c->super_rowptr[sidx + 1] - c->super_rowptr[sidx]);
-            nc0 = c->super_first[sidx];
-            L = 0;
-            R = nr - 1;
-            while (L < R) {
-                int32_t mid = (L + R) / 2;
-                if (r[mid] < hi) L = mid + 1;
-                else R = mid;
-            }
-            c->amap[p] = c->super_valptr[sidx] + (int64_t)(lo - nc0) * nr + L;
-        }
-    }
+    st = infl__chol_build_amap(ctx, c, a, 0);
+    if (st != INFL_OK) goto fail;
     st = infl__chol_plan(ctx, c, c->num_threads);
     if (st != INFL_OK) goto fail;
     /* statistics */

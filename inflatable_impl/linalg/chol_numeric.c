@@ -23,12 +23,56 @@ static double *infl__chol_update_of(infl__chol_run *r, int32_t s) {
     return r->stacks[t] + c->uoffset[s];
 }
 
-/* Factor supernode s on stack t; returns -1 or the failing step. */
+/* Extend-add the packed update cu (order cnu) of a child into the front of its
+   parent: loc[i] = position of the child's update row i among the parent's nr
+   rows; columns below nc go to the parent's block ls (nr x nc), the others to
+   its packed update u (order nr - nc). */
+static void infl__chol_extend_add(const double *cu, int32_t cnu, const int32_t *loc, int32_t nc, int32_t nr,
+                                  double *ls, double *u) {
+    int32_t jj, ii, nu = nr - nc;
+    for (jj = 0; jj < cnu; jj++) {
+        const double *src = cu + INFL__CHOL_PCOL(cnu, jj); /* packed column jj, indexed by row */
+        int32_t tj = loc[jj];
+        if (tj < nc) {
+            double *dst = ls + (size_t)tj * nr;
+            for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
+        } else {
+            double *dst = u + INFL__CHOL_PCOL(nu, tj - nc) - nc;
+            for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
+        }
+    }
+}
+
+/* loc[i] = position of rows[i] (sorted, a subset of prow) in prow (sorted, np). */
+static void infl__chol_locate_rows(const int32_t *rows, int32_t cnt, const int32_t *prow, int32_t np, int32_t *loc) {
+    int32_t i, k = 0;
+    if (np > 16 * cnt) { /* few rows into a long list: binary search in what is left */
+        for (i = 0; i < cnt; i++) {
+            int32_t lo = k, hi = np - 1;
+            while (lo < hi) {
+                int32_t mid = lo + (hi - lo) / 2;
+                if (prow[mid] < rows[i]) lo = mid + 1;
+                else hi = mid;
+            }
+            loc[i] = k = lo;
+        }
+    } else {
+        for (i = 0; i < cnt; i++) {
+            while (prow[k] < rows[i]) k++;
+            loc[i] = k;
+        }
+    }
+}
+
+/* Factor supernode s (its stack is that of its task); returns -1 or the failing
+   step. Lazy s (chol_plan.c) extend-adds its children's waiting updates first;
+   eager s already holds them. When the parent is eager, U_s goes into it at once. */
 static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
     infl_cholesky *c = r->c;
     int32_t t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
     int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
     int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
+    int32_t p = c->super_parent[s];
     const int32_t *rows = c->rows + c->super_rowptr[s];
     double *ls = c->values + c->super_valptr[s];
     double *stack = r->stacks[t];
@@ -36,34 +80,36 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
     double *u = stack + top;
     int32_t *relpos = r->relpos[worker], *loc = r->loc[worker];
     int32_t k, q, fail;
-    for (k = 0; k < nr; k++) relpos[rows[k]] = k;
-    memset(u, 0, sizeof(double) * INFL__CHOL_PACKED(nu));
-    /* extend-add the children's update matrices */
-    for (q = c->child_ptr[s]; q < c->child_ptr[s + 1]; q++) {
-        int32_t ch = c->child_list[q];
-        int32_t cf = c->super_first[ch], cnc = c->super_first[ch + 1] - cf;
-        int32_t cnr = (int32_t)(c->super_rowptr[ch + 1] - c->super_rowptr[ch]), cnu = cnr - cnc;
-        const int32_t *crows = c->rows + c->super_rowptr[ch] + cnc;
-        const double *cu = infl__chol_update_of(r, ch);
-        int32_t jj, ii;
-        for (ii = 0; ii < cnu; ii++) loc[ii] = relpos[crows[ii]];
-        for (jj = 0; jj < cnu; jj++) {
-            const double *src = cu + INFL__CHOL_PCOL(cnu, jj); /* packed column jj, indexed by row */
-            int32_t tj = loc[jj];
-            if (tj < nc) {
-                double *dst = ls + (size_t)tj * nr;
-                for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
-            } else {
-                double *dst = u + INFL__CHOL_PCOL(nu, tj - nc) - nc;
-                for (ii = jj; ii < cnu; ii++) dst[loc[ii]] += src[ii];
-            }
+    for (q = c->begin_ptr[s]; q < c->begin_ptr[s + 1]; q++) { /* eager ancestors start here */
+        int32_t e = c->begin_list[q];
+        int64_t enu = (c->super_rowptr[e + 1] - c->super_rowptr[e]) - (c->super_first[e + 1] - c->super_first[e]);
+        memset(stack + c->uoffset[e], 0, sizeof(double) * INFL__CHOL_PACKED(enu));
+    }
+    if (!c->eager[s]) {
+        for (k = 0; k < nr; k++) relpos[rows[k]] = k;
+        memset(u, 0, sizeof(double) * INFL__CHOL_PACKED(nu));
+        for (q = c->child_ptr[s]; q < c->child_ptr[s + 1]; q++) {
+            int32_t ch = c->child_list[q];
+            int32_t cnc = c->super_first[ch + 1] - c->super_first[ch];
+            int32_t cnu = (int32_t)(c->super_rowptr[ch + 1] - c->super_rowptr[ch]) - cnc;
+            const int32_t *crows = c->rows + c->super_rowptr[ch] + cnc;
+            int32_t ii;
+            for (ii = 0; ii < cnu; ii++) loc[ii] = relpos[crows[ii]];
+            infl__chol_extend_add(infl__chol_update_of(r, ch), cnu, loc, nc, nr, ls, u);
         }
     }
     fail = infl__dense_potrf_panel(nr, nc, ls, nr);
     if (fail >= 0) return f + fail;
     if (nu > 0) {
         infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, 0);
-        if (base != top) memmove(stack + base, u, sizeof(double) * INFL__CHOL_PACKED(nu));
+        if (p >= 0 && c->eager[p]) {
+            int32_t pnc = c->super_first[p + 1] - c->super_first[p];
+            int32_t pnr = (int32_t)(c->super_rowptr[p + 1] - c->super_rowptr[p]);
+            infl__chol_locate_rows(rows + nc, nu, c->rows + c->super_rowptr[p], pnr, loc);
+            infl__chol_extend_add(u, nu, loc, pnc, pnr, c->values + c->super_valptr[p], stack + c->uoffset[p]);
+        } else if (base != top) {
+            memmove(stack + base, u, sizeof(double) * INFL__CHOL_PACKED(nu));
+        }
     }
     return -1;
 }
@@ -102,8 +148,13 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     /* scatter A (+ shift on the diagonal) into the supernode blocks */
     nv = c->super_valptr[c->nsuper];
     memset(c->values, 0, sizeof(double) * (size_t)(nv > 0 ? nv : 0));
-    for (p = 0; p < c->nnz_a; p++)
-        if (c->amap[p] >= 0) c->values[c->amap[p]] += a->values[p];
+    if (c->amap32) {
+        for (p = 0; p < c->nnz_a; p++)
+            if (c->amap32[p] >= 0) c->values[c->amap32[p]] += a->values[p];
+    } else {
+        for (p = 0; p < c->nnz_a; p++)
+            if (c->amap[p] >= 0) c->values[c->amap[p]] += a->values[p];
+    }
     if (shift != 0.0)
         for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
     memset(&run, 0, sizeof run);

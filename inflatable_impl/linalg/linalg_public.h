@@ -68,6 +68,7 @@ typedef struct infl_cholesky_stats {
     int32_t failed_step;    /* -1, or the elimination step (column of the permuted matrix) */
     int64_t nnz_l_stored;   /* entries stored in the supernodes (with amalgamation zeros) */
     int32_t num_threads;    /* threads the factorization may use */
+    int64_t update_stack_entries; /* doubles of the update-matrix stacks the factorization allocates */
 } infl_cholesky_stats;
 
 infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a,

@@ -58,6 +58,10 @@ void infl__dense_trsv_lt(int n, const double *l, int lda, double *x);
 void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                          double *c, int ldc);
 
+/* Assembly map of A's entries into the factor's storage (analysis; wide = 1:
+   64-bit positions even when 32 bits would do, for the tests). */
+infl_status infl__chol_build_amap(infl_ctx *ctx, infl_cholesky *c, const infl_sparse *a, int wide);
+
 /* Update matrices are packed lower triangles: size and start of column j. */
 #define INFL__CHOL_PACKED(nu) ((size_t)(nu) * ((size_t)(nu) + 1) / 2)
 #define INFL__CHOL_PCOL(nu, j) ((size_t)(j) * (size_t)(2 * (nu) - (j) - 1) / 2)
@@ -83,7 +87,10 @@ struct infl_cholesky {
     int32_t *rows;
     int64_t *super_valptr;  /* nsuper + 1 */
     double *values;
-    int64_t *amap;          /* A entry -> position in values, -1 when unused (upper entry) */
+    /* A entry -> position in values, -1 when unused (upper entry); 32-bit when
+       the factor has fewer than 2^31 entries (amap32), else 64-bit (amap) */
+    int32_t *amap32;
+    int64_t *amap;
     int64_t *diag_pos;      /* position of L(k,k) in values */
     int32_t max_nu;         /* largest update (nrows - ncols) */
     /* parallel plan: task_of[s] = subtree index or -1 for the serial top */
@@ -93,6 +100,8 @@ struct infl_cholesky {
     int64_t *stack_size;    /* ntasks + 1 (last: the top part) */
     int64_t *uoffset;       /* per supernode: offset of its update matrix in its stack */
     int64_t *utemp;         /* per supernode: where the update is computed before moving down */
+    char *eager;            /* per supernode: U allocated before its subtree, children add to it at once (chol_plan.c) */
+    int32_t *begin_ptr, *begin_list; /* eager supernodes zeroed just before supernode s: begin_list[begin_ptr[s] ..) */
     int32_t *order;         /* processing order: tasks' subtrees, then the top */
     int32_t *order_start;   /* ntasks + 2 offsets into order */
     int num_threads;

@@ -5,6 +5,7 @@
 #include "order_amd.c"      /* approximate minimum degree */
 #include "order_nd.c"       /* nested dissection */
 #include "chol_symbolic.c"  /* etree, postorder, column counts */
+#include "chol_plan.c"      /* thread tasks, processing order, update-stack layout */
 #include "chol_analyze.c"   /* ordering choice, supernodes, structure, plan */
 #include "dense_kernels.c"  /* potrf / trsm / syrk / gemm */
 #include "chol_numeric.c"   /* multifrontal supernodal factorization */
