@@ -63,6 +63,47 @@ static infl_status infl__hcell_match(infl_ctx *ctx, const double *rest, int32_t 
     return INFL_OK;
 }
 
+/* A mesh of another fundamental domain of the rectangular lattice, reaching past the rectangle
+   (e.g. zigzag sides following the edges of a triangular grid, as a mesh with a three-fold
+   symmetry needs): every boundary vertex is identified with the boundary vertices at its images
+   under the 8 lattice translations (+-Lx, 0), (0, +-Ly), (+-Lx, +-Ly); a boundary vertex outside
+   the rectangle must have one. bnd: the boundary vertices; keys: scratch of that size. */
+static infl_status infl__hcell_match_translations(infl_ctx *ctx, const double *rest, const int32_t *bnd, int32_t nb,
+                                                  const double size[2], double eps, double h_mm, int32_t *parent,
+                                                  infl__hcell_key *keys) {
+    int32_t i, t;
+    for (i = 0; i < nb; i++) { keys[i].coord = rest[2 * bnd[i]]; keys[i].vertex = bnd[i]; }
+    qsort(keys, (size_t)nb, sizeof *keys, infl__hcell_key_cmp);
+    for (i = 0; i < nb; i++) {
+        int32_t v = bnd[i];
+        int found = 0;
+        for (t = 0; t < 9; t++) {
+            double tx = (t % 3 - 1) * size[0], ty = (t / 3 - 1) * size[1], px, py;
+            int32_t lo = 0, hi = nb, k;
+            if (t == 4) continue;
+            px = rest[2 * v] + tx;
+            py = rest[2 * v + 1] + ty;
+            while (lo < hi) { /* first key with coord >= px - eps */
+                int32_t mid = lo + (hi - lo) / 2;
+                if (keys[mid].coord < px - eps) lo = mid + 1;
+                else hi = mid;
+            }
+            for (k = lo; k < nb && keys[k].coord <= px + eps; k++)
+                if (fabs(rest[2 * keys[k].vertex + 1] - py) <= eps) {
+                    infl__hcell_union(parent, v, keys[k].vertex);
+                    found = 1;
+                }
+        }
+        /* a vertex outside the rectangle must have an image (inside); others may be hole rims */
+        if (!found && (fabs(rest[2 * v]) > 0.5 * size[0] + eps || fabs(rest[2 * v + 1]) > 0.5 * size[1] + eps))
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                               "cell mesh is not periodic: boundary vertex %d at (%g, %g) mm (from the cell centre) "
+                               "has no image under the cell's periods",
+                               (int)v, rest[2 * v] * h_mm, rest[2 * v + 1] * h_mm);
+    }
+    return INFL_OK;
+}
+
 typedef struct infl__hcell_edge { int32_t a, b, lo, hi; } infl__hcell_edge;
 static int infl__hcell_edge_cmp(const void *pa, const void *pb) {
     const infl__hcell_edge *a = (const infl__hcell_edge *)pa, *b = (const infl__hcell_edge *)pb;
@@ -165,8 +206,9 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     eps = 1e-7 * (c->size[0] > c->size[1] ? c->size[0] : c->size[1]);
     for (i = 0; i < nv; i++) {
         double x = mesh->rest_positions[2 * i], y = mesh->rest_positions[2 * i + 1];
-        if (!isfinite(x) || !isfinite(y) || x < mesh->rect[0] - 1e-6 * h_mm || x > mesh->rect[2] + 1e-6 * h_mm ||
-            y < mesh->rect[1] - 1e-6 * h_mm || y > mesh->rect[3] + 1e-6 * h_mm) {
+        /* a fundamental domain other than the rectangle may reach past its sides (by less than a period) */
+        if (!isfinite(x) || !isfinite(y) || fabs(x - cx) > (mesh->rect[2] - mesh->rect[0]) ||
+            fabs(y - cy) > (mesh->rect[3] - mesh->rect[1])) {
             st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cell mesh: vertex %d at (%g, %g) outside the cell",
                              (int)i, x, y);
             goto done;
@@ -198,11 +240,52 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
         c->tri_dinv[4 * i] = e2y / det; c->tri_dinv[4 * i + 1] = -e2x / det;
         c->tri_dinv[4 * i + 2] = -e1y / det; c->tri_dinv[4 * i + 3] = e1x / det;
     }
-    /* periodic identification (corners end up in one class of four) */
-    st = infl__hcell_match(ctx, c->rest, nv, 0, -0.5 * c->size[0], 0.5 * c->size[0], eps, parent, ka, kb);
-    if (st) goto done;
-    st = infl__hcell_match(ctx, c->rest, nv, 1, -0.5 * c->size[1], 0.5 * c->size[1], eps, parent, ka, kb);
-    if (st) goto done;
+    /* boundary edges of the rest mesh (also the end caps below) */
+    for (i = 0; i < nt; i++) {
+        int k;
+        for (k = 0; k < 3; k++) {
+            int32_t a = c->tris[3 * i + k], b = c->tris[3 * i + (k + 1) % 3];
+            edges[3 * i + k].a = a; edges[3 * i + k].b = b;
+            edges[3 * i + k].lo = a < b ? a : b; edges[3 * i + k].hi = a < b ? b : a;
+        }
+    }
+    qsort(edges, 3 * (size_t)nt, sizeof *edges, infl__hcell_edge_cmp);
+    {
+        /* periodic identification (corners end up in one class of four). The mesh of the
+           rectangle itself: match the sides; another fundamental domain: match by translations */
+        size_t k = 0, m = 3 * (size_t)nt;
+        int32_t nb = 0;
+        int on_sides = 1;
+        memset(topn, 0, sizeof(int32_t) * (size_t)nv);
+        while (k < m) {
+            size_t j = k + 1;
+            while (j < m && edges[j].lo == edges[k].lo && edges[j].hi == edges[k].hi) j++;
+            if (j - k == 1) topn[edges[k].a] = topn[edges[k].b] = 1;
+            k = j;
+        }
+        for (i = 0; i < nv; i++) {
+            double x = c->rest[2 * i], y = c->rest[2 * i + 1];
+            if (fabs(x) > 0.5 * c->size[0] + eps || fabs(y) > 0.5 * c->size[1] + eps) on_sides = 0;
+            if (topn[i]) botn[nb++] = i;
+        }
+        if (on_sides) {
+            st = infl__hcell_match(ctx, c->rest, nv, 0, -0.5 * c->size[0], 0.5 * c->size[0], eps, parent, ka, kb);
+            if (st) goto done;
+            st = infl__hcell_match(ctx, c->rest, nv, 1, -0.5 * c->size[1], 0.5 * c->size[1], eps, parent, ka, kb);
+        } else {
+            /* at most one period (less with holes) */
+            double area = 0.0;
+            for (i = 0; i < nt; i++) area += c->tri_area[i];
+            if (area > c->area0 * (1.0 + 1e-6)) {
+                st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                                 "cell mesh: its area %g mm^2 exceeds the cell's %g mm^2 (more than one period)",
+                                 area * h_mm * h_mm, c->area0 * h_mm * h_mm);
+                goto done;
+            }
+            st = infl__hcell_match_translations(ctx, c->rest, botn, nb, c->size, eps, h_mm, parent, ka);
+        }
+        if (st) goto done;
+    }
     for (i = 0; i < nv; i++)
         if (c->fused[i]) c->fused[infl__hcell_find(parent, i)] = 1;
     for (i = 0; i < nv; i++) c->fused[i] = c->fused[infl__hcell_find(parent, i)];
@@ -219,15 +302,6 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     c->nu = nu;
     c->nvars = 3 * nu + INFL__HOMOG_NM;
     /* boundary edges of the rest mesh -> end caps */
-    for (i = 0; i < nt; i++) {
-        int k;
-        for (k = 0; k < 3; k++) {
-            int32_t a = c->tris[3 * i + k], b = c->tris[3 * i + (k + 1) % 3];
-            edges[3 * i + k].a = a; edges[3 * i + k].b = b;
-            edges[3 * i + k].lo = a < b ? a : b; edges[3 * i + k].hi = a < b ? b : a;
-        }
-    }
-    qsort(edges, 3 * (size_t)nt, sizeof *edges, infl__hcell_edge_cmp);
     {
         size_t k = 0, m = 3 * (size_t)nt, cap = 0;
         int32_t *caps = NULL;
