@@ -1,7 +1,7 @@
 /* L-BFGS-B: the generalized Cauchy point (BLNZ 1995 §4, Algorithm CP): the first local
    minimizer of the quadratic model along the projected steepest-descent path
    x(t) = P[x - t g]. Breakpoints t_i (where variable i reaches its bound) are taken in
-   increasing order from a binary heap; on each segment the model's first and second
+   increasing order (a heap for a few, a radix sort for many); on each segment the model's first and second
    derivatives f', f'' are updated in O(m^2) with p = W^T d and c = W^T (x(t) - x). */
 
 /* Breakpoint min-heap: 4-ary, nodes of 16 bytes placed so that the four children of a
@@ -39,6 +39,70 @@ static void infl__lb_heap_pop(infl__lb_node *h, int size, double *tmin, int32_t 
     if (size > 1) infl__lb_heap_sift(h, size - 1, 0);
 }
 
+/* Sort h[0..size) by t: LSD radix sort (4 digits of 11 bits: the 44 bits below the
+   common prefix of the keys, a t >= 0 compared as its bit pattern), ping-ponging with the
+   scratch arrays st/sv (size entries each), then an insertion pass for keys that agree in
+   those bits. Returns -1 (h then holds the same nodes, in some order) if the insertion
+   pass would be long, so the caller heaps them instead. cnt: 4 * 2048 counters. */
+#define INFL__LB_RADIX 11
+static int infl__lb_sort_nodes(infl__lb_node *h, int size, double *st, int32_t *sv, uint32_t *cnt) {
+    uint64_t kmin = UINT64_MAX, kmax = 0, span;
+    int i, p, shift = 0, top = 0, moves = 0, limit = 8 * size + 4096;
+    const int nb = 1 << INFL__LB_RADIX;
+    for (i = 0; i < size; i++) {
+        uint64_t k;
+        memcpy(&k, &h[i].t, sizeof k);
+        if (k < kmin) kmin = k;
+        if (k > kmax) kmax = k;
+    }
+    span = kmax - kmin;
+    while (top < 64 && (span >> top) != 0) top++;   /* bits that differ */
+    if (top > 4 * INFL__LB_RADIX) shift = top - 4 * INFL__LB_RADIX;
+    memset(cnt, 0, sizeof(uint32_t) * 4 * (size_t)nb);
+    for (i = 0; i < size; i++) {
+        uint64_t k;
+        memcpy(&k, &h[i].t, sizeof k);
+        k = (k - kmin) >> shift;
+        for (p = 0; p < 4; p++) cnt[p * nb + (int)((k >> (p * INFL__LB_RADIX)) & (uint64_t)(nb - 1))]++;
+    }
+    for (p = 0; p < 4; p++) {
+        uint32_t *c = cnt + p * nb, sum = 0;
+        int b, sh = shift + p * INFL__LB_RADIX;
+        for (b = 0; b < nb; b++) { uint32_t t = c[b]; c[b] = sum; sum += t; }
+        if (p % 2 == 0) {   /* nodes -> scratch */
+            for (i = 0; i < size; i++) {
+                uint64_t k;
+                uint32_t at;
+                memcpy(&k, &h[i].t, sizeof k);
+                at = c[(int)(((k - kmin) >> sh) & (uint64_t)(nb - 1))]++;
+                st[at] = h[i].t;
+                sv[at] = h[i].var;
+            }
+        } else {            /* scratch -> nodes */
+            for (i = 0; i < size; i++) {
+                uint64_t k;
+                uint32_t at;
+                memcpy(&k, &st[i], sizeof k);
+                at = c[(int)(((k - kmin) >> sh) & (uint64_t)(nb - 1))]++;
+                h[at].t = st[i];
+                h[at].var = sv[i];
+                h[at].pad = 0;
+            }
+        }
+    }
+    if (shift == 0) return 0;
+    for (i = 1; i < size; i++) {
+        infl__lb_node x = h[i];
+        int j = i;
+        while (j > 0 && x.t < h[j - 1].t) { h[j] = h[j - 1]; j--; }
+        h[j] = x;
+        moves += i - j;
+        if (moves > limit) return -1;
+    }
+    return 0;
+}
+#define INFL__LB_SORT_MIN 16384   /* windows with at least this many breakpoints are sorted */
+
 /* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
 static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *out) {
     int k, col = lb->col, ms = lb->ms;
@@ -48,23 +112,52 @@ static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *o
     }
 }
 
+/* The Cauchy point z (x moved by tsum along dc, breakpoint variables on their bounds;
+   moved = 0: z = x) and, in the same pass, the free set at z (lb->ind; variables that
+   changed sides move between the Gram blocks) and (z - x)^T g over the variables fixed at
+   z (the subspace step adds the free ones for its descent test). */
+static void infl__lb_cauchy_finish(infl__lb *lb, const double *x, double tsum, int moved) {
+    int n = lb->n, i, nfree = 0;
+    const double *lo = lb->lower, *hi = lb->upper, *dc = lb->d, *g = lb->g;
+    double *z = lb->z, ddp = 0.0;
+    const int8_t *wh = lb->iwhere;
+    for (i = 0; i < n; i++) {
+        int w = wh[i], is_free = w <= 0;
+        double zi = x[i];
+        if (moved) {
+            if (w == 1) zi = lo[i];
+            else if (w == 2) zi = hi[i];
+            else zi += tsum * dc[i];
+        }
+        z[i] = zi;
+        if (is_free) lb->ind[nfree++] = i;
+        else ddp += (zi - x[i]) * g[i];
+        if (is_free != lb->zflag[i]) {
+            if (lb->col > 0) infl__lb_move_variable(lb, i, is_free);
+            else lb->zflag[i] = (uint8_t)is_free;
+        }
+    }
+    lb->nfree = nfree;
+    lb->ddp_fixed = ddp;
+}
+
 /* Computes the Cauchy point into lb->z, c = W^T (z - x) into lb->c, the new iwhere,
-   the path parameter lb->tsum of the Cauchy point and p = -What^T g (free variables).
-   Returns 0, or -1 if the model's curvature is not finite (refresh the memory). */
+   the free set at z, the path parameter lb->tsum of the Cauchy point and
+   p = -What^T g (free variables). Returns 0, or -1 if the model's curvature is not
+   finite (refresh the memory). */
 static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     int n = lb->n, ms = lb->ms, m2 = 2 * lb->ms, col = lb->col, col2 = 2 * lb->col, i, j;
     const double *lo = lb->lower, *hi = lb->upper, *g = lb->g;
-    double *xcp = lb->z, *dc = lb->d, *bt = lb->rz + 8, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
+    double *dc = lb->d, *bt = lb->rz + 8, *p = lb->p, *c = lb->c, *v = lb->v, *wb = lb->wb;
     double *ps = lb->slotv;
     int32_t *bi = lb->brk;
     /* the heap lives in lb->t and lb->gold (2n doubles, unused until the line search),
        shifted so that node 1 starts a cache line; the slack reaches into lb->rz[0..6]
        (the breakpoint list starts at lb->rz + 8) */
     infl__lb_node *heap = (infl__lb_node *)(void *)lb->t;
-    int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter, hsize = 0, npool = 0;
+    int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter, hsize = 0, npool = 0, sorted = 0, spos = 0;
     double window = 0.0;
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
-    memcpy(xcp, x, sizeof(double) * (size_t)n);
     lb->nseg = 0;
     lb->tsum = 0.0;
     {
@@ -73,7 +166,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
         heap = (infl__lb_node *)addr;
     }
     for (j = 0; j < col2; j++) c[j] = 0.0;
-    if (sbgnrm <= 0.0) return 0;
+    if (sbgnrm <= 0.0) { infl__lb_cauchy_finish(lb, x, 0.0, 0); return 0; }
     memset(ps, 0, sizeof(double) * (size_t)m2);
     {
         /* W^T d_c was formed with the last pair when possible (no pass over W here) */
@@ -110,7 +203,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
         }
     }
     infl__lb_gather(lb, ps, p);
-    if (nbreak == 0 && nfree_dir == 0) return 0; /* the path is the point x */
+    if (nbreak == 0 && nfree_dir == 0) { infl__lb_cauchy_finish(lb, x, 0.0, 0); return 0; } /* the path is the point x */
     f2 = -lb->theta * f1;
     f2_org = f2;
     if (col > 0) {
@@ -141,8 +234,8 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                     if (!(window > tj)) window = 2.0 * tj;
                 }
                 if (hsize == 0) {
-                    /* heap the pooled breakpoints t <= window (all later ones are larger), so
-                       that breakpoints beyond the Cauchy point are never sorted */
+                    /* take the pooled breakpoints t <= window (all later ones are larger), so
+                       that breakpoints beyond the Cauchy point are never ordered */
                     for (;;) {
                         int b, keep = 0;
                         double pmin = INFINITY;
@@ -163,10 +256,20 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                         if (hsize > 0) break;
                         window = fmax(2.0 * window, pmin);
                     }
-                    infl__lb_heap_build(heap, hsize);
+                    /* many: sort them (the pool's free tail is the scratch); few: heap */
+                    sorted = hsize >= INFL__LB_SORT_MIN &&
+                             infl__lb_sort_nodes(heap, hsize, bt + npool, bi + npool, lb->hist) == 0;
+                    spos = 0;
+                    if (!sorted) infl__lb_heap_build(heap, hsize);
                     window = 2.0 * window;   /* small heaps stay in cache */
                 }
-                infl__lb_heap_pop(heap, hsize, &tj, &ibp);
+                if (sorted) {
+                    tj = heap[spos].t;
+                    ibp = heap[spos].var;
+                    spos++;
+                } else {
+                    infl__lb_heap_pop(heap, hsize, &tj, &ibp);
+                }
                 hsize--;
             }
             dt = tj - tj0;
@@ -177,12 +280,13 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             iter++;
             dibp = dc[ibp];
             dc[ibp] = 0.0;
-            if (dibp > 0.0) { zibp = hi[ibp] - x[ibp]; xcp[ibp] = hi[ibp]; lb->iwhere[ibp] = 2; }
-            else { zibp = lo[ibp] - x[ibp]; xcp[ibp] = lo[ibp]; lb->iwhere[ibp] = 1; }
+            if (dibp > 0.0) { zibp = hi[ibp] - x[ibp]; lb->iwhere[ibp] = 2; }
+            else { zibp = lo[ibp] - x[ibp]; lb->iwhere[ibp] = 1; }
             if (nleft == 0 && nbreak == n) {
                 /* every variable is on a bound */
                 for (j = 0; j < col2; j++) c[j] += dt * p[j];
                 lb->tsum = tsum;
+                infl__lb_cauchy_finish(lb, x, tsum, 1);
                 return 0;
             }
             lb->nseg++;
@@ -215,9 +319,9 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     }
     if (dtm <= 0.0) dtm = 0.0;
     tsum += dtm;
-    for (i = 0; i < n; i++) xcp[i] += tsum * dc[i];
     for (j = 0; j < col2; j++) c[j] += dtm * p[j];
     lb->tsum = tsum;
+    infl__lb_cauchy_finish(lb, x, tsum, 1);
     /* here p = -What^T g over the variables that are free at the Cauchy point (each fixed
        breakpoint variable was subtracted), which the subspace step reuses */
     return 0;

@@ -37,6 +37,8 @@ typedef struct infl__lb {
                             variables free to move), formed in the pass that adds a pair */
     int pnext_valid;
     double tsum;         /* path parameter of the Cauchy point */
+    double ddp_fixed;    /* (z - x)^T g over the variables fixed at the Cauchy point */
+    uint32_t *hist;      /* 4 x 2048 radix-sort counters (Cauchy breakpoints) */
 } infl__lb;
 
 #define INFL__LB_EPS 2.220446049250313e-16
@@ -135,7 +137,7 @@ static void infl__lb_shift(double *a, int m, int col) {
 
 /* The Cauchy search's rule for variable i at (x_i, g_i): its new iwhere code and its
    steepest-descent component (-g_i if it may move, else 0). */
-static double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, double gi, int *wh_out) {
+static inline double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, double gi, int *wh_out) {
     int nb = lb->nbd[i], wh = lb->iwhere[i];
     double neggi = -gi;
     if (wh != 3 && wh != -1) {
@@ -162,13 +164,21 @@ static void infl__lb_grow_stride(infl__lb *lb) {
 }
 
 /* Add the pair (s = d, y = g - gold) at the end of the memory: one pass over the rows
-   writes it and forms the new rows/columns of every Gram block. sty and sts are the
-   pair's s^T y and s^T s as the line search computed them. */
+   writes it and forms the new rows/columns of every Gram block (and W^T d_c for the next
+   Cauchy search). sty and sts are the pair's s^T y and s^T s as the line search computed
+   them. The rows are taken in chunks of INFL__LB_CHUNK: the chunk's rows are sorted into
+   lists (Z rows, A rows, rows that move along d_c), then for each slot the lists' sums run
+   with their accumulators in registers. Every sum still adds its terms in row order (the
+   same rounding as a plain row-by-row loop); rows of the other side add nothing. */
+#define INFL__LB_CHUNK 64
 static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double sts) {
-    int n = lb->n, m = lb->m, ms, ms2, i, j, k, kn, slot;
+    int n = lb->n, m = lb->m, ms, ms2, i0, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
     double *zyy = acc, *zss = acc + m, *zsyr = acc + 2 * m, *zsyc = acc + 3 * m;
     double *ass = acc + 4 * m, *asyr = acc + 5 * m, *asyc = acc + 6 * m;
+    double *pn = lb->pnext;
+    double uy[INFL__LB_CHUNK], us[INFL__LB_CHUNK], ud[INFL__LB_CHUNK];
+    int zl[INFL__LB_CHUNK], al[INFL__LB_CHUNK], dl[INFL__LB_CHUNK];
     if (lb->col == lb->ms && lb->ms < m) infl__lb_grow_stride(lb);
     ms = lb->ms;
     ms2 = 2 * ms;
@@ -184,28 +194,57 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double 
     }
     infl__lb_update_slots(lb);
     memset(acc, 0, sizeof(double) * (size_t)(7 * m));
-    memset(lb->pnext, 0, sizeof(double) * (size_t)ms2);
-    for (i = 0; i < n; i++) {
-        double *wi = lb->w + (size_t)i * (size_t)ms2;
-        double s = lb->d[i], y = lb->g[i] - lb->gold[i];
-        /* branch-free split by side: zs, zy on Z rows, as_ on A rows */
-        double zmask = lb->zflag[i] ? 1.0 : 0.0, zs = zmask * s, zy = zmask * y, as_ = s - zs, ay = y - zy;
-        double dci;
-        int wh;
-        wi[slot] = y;
-        wi[ms + slot] = s;
-        dci = lb->constrained ? infl__lb_cauchy_dir(lb, i, x[i], lb->g[i], &wh) : -lb->g[i];
-        if (dci != 0.0)
-            for (j = 0; j < ms2; j++) lb->pnext[j] += wi[j] * dci;
+    memset(pn, 0, sizeof(double) * (size_t)ms2);
+    for (i0 = 0; i0 < n; i0 += INFL__LB_CHUNK) {
+        int cn = n - i0 < INFL__LB_CHUNK ? n - i0 : INFL__LB_CHUNK, nz = 0, na = 0, nd = 0, r;
+        double *w0 = lb->w + (size_t)i0 * (size_t)ms2;
+        for (r = 0; r < cn; r++) {
+            int i = i0 + r, wh;
+            double *wi = w0 + (size_t)r * (size_t)ms2;
+            double s = lb->d[i], y = lb->g[i] - lb->gold[i];
+            double dci = lb->constrained ? infl__lb_cauchy_dir(lb, i, x[i], lb->g[i], &wh) : -lb->g[i];
+            wi[slot] = y;
+            wi[ms + slot] = s;
+            uy[r] = y;
+            us[r] = s;
+            ud[r] = dci;
+            if (lb->zflag[i]) zl[nz++] = r;
+            else al[na++] = r;
+            if (dci != 0.0) dl[nd++] = r;
+        }
         for (j = 0; j < ms; j++) {
-            double wy = wi[j], ws = wi[ms + j];
-            zyy[j] += zy * wy;
-            zss[j] += zs * ws;
-            zsyr[j] += zs * wy;
-            zsyc[j] += zy * ws;
-            ass[j] += as_ * ws;
-            asyr[j] += as_ * wy;
-            asyc[j] += ay * ws;
+            const double *wy = w0 + j, *ws = w0 + ms + j;
+            double a0, a1, a2, a3;
+            int q;
+            /* Z rows: y_new.y_j, s_new.s_j, s_new.y_j, y_new.s_j */
+            a0 = zyy[j]; a1 = zss[j]; a2 = zsyr[j]; a3 = zsyc[j];
+            for (q = 0; q < nz; q++) {
+                int rr = zl[q];
+                double vy = wy[(size_t)rr * (size_t)ms2], vs = ws[(size_t)rr * (size_t)ms2];
+                a0 += uy[rr] * vy;
+                a1 += us[rr] * vs;
+                a2 += us[rr] * vy;
+                a3 += uy[rr] * vs;
+            }
+            zyy[j] = a0; zss[j] = a1; zsyr[j] = a2; zsyc[j] = a3;
+            /* A rows: s_new.s_j, s_new.y_j, y_new.s_j */
+            a0 = ass[j]; a1 = asyr[j]; a2 = asyc[j];
+            for (q = 0; q < na; q++) {
+                int rr = al[q];
+                double vy = wy[(size_t)rr * (size_t)ms2], vs = ws[(size_t)rr * (size_t)ms2];
+                a0 += us[rr] * vs;
+                a1 += us[rr] * vy;
+                a2 += uy[rr] * vs;
+            }
+            ass[j] = a0; asyr[j] = a1; asyc[j] = a2;
+            /* W^T d_c */
+            a0 = pn[j]; a1 = pn[ms + j];
+            for (q = 0; q < nd; q++) {
+                int rr = dl[q];
+                a0 += wy[(size_t)rr * (size_t)ms2] * ud[rr];
+                a1 += ws[(size_t)rr * (size_t)ms2] * ud[rr];
+            }
+            pn[j] = a0; pn[ms + j] = a1;
         }
     }
     kn = lb->col - 1;

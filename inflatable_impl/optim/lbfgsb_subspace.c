@@ -4,23 +4,6 @@
    makes an ascent direction, in which case the step is truncated at the first bound
    (the 1995 rule). */
 
-/* Collect the free variables at the Cauchy point into lb->ind and move variables that
-   changed sides in the Gram blocks. Returns the number of variables that changed. */
-static int infl__lb_free_set(infl__lb *lb) {
-    int n = lb->n, i, nfree = 0, changed = 0;
-    for (i = 0; i < n; i++) {
-        int is_free = lb->iwhere[i] <= 0;
-        if (is_free) lb->ind[nfree++] = i;
-        if (is_free != lb->zflag[i]) {
-            if (lb->col > 0) infl__lb_move_variable(lb, i, is_free);
-            else lb->zflag[i] = (uint8_t)is_free;
-            changed++;
-        }
-    }
-    lb->nfree = nfree;
-    return changed;
-}
-
 static double infl__lb_clamp(const infl__lb *lb, int i, double v) {
     int nb = lb->nbd[i];
     if ((nb == 1 || nb == 2) && v < lb->lower[i]) v = lb->lower[i];
@@ -37,6 +20,7 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
     const double *g = lb->g;
     double *a = lb->acc, *bsl = lb->acc + 2 * m;   /* slot vectors (2 ms used) */
     int projected = 0;
+    double ddp = lb->ddp_fixed;   /* (z - x)^T g: the fixed variables' part from the Cauchy pass */
     /* With q = -g - theta (z - x) on Z, the negated reduced gradient is
        r = q + What a, a = M c (BLNZ eq. 5.4), and the step is
        d = (r + What u / theta) / theta, u = N^{-1} What^T r. What^T r is formed without a
@@ -102,12 +86,10 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
             if (((nb == 1 || nb == 2) && zk == lb->lower[i]) || (nb >= 2 && zk == lb->upper[i])) projected = 1;
         }
         z[i] = zk;
+        ddp += (zk - x[i]) * g[i];
     }
     if (projected) {
         /* is the projected point still a descent direction from x? */
-        int i, n = lb->n;
-        double ddp = 0.0;
-        for (i = 0; i < n; i++) ddp += (z[i] - x[i]) * g[i];
         if (ddp > 0.0) {
             /* no: back to the Cauchy point and truncate the step at the first bound */
             double alpha = 1.0, temp1 = 1.0;
