@@ -241,7 +241,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
     if (sbgnrm <= o.pgtol) res.stop_reason = INFL_LBFGSB_PGTOL;
     else if (o.max_iter == 0) res.stop_reason = INFL_LBFGSB_MAX_ITER;
     while (res.stop_reason < 0) {
-        double dtd = 0.0, gd, gdold, stp, stpmx, rr = 0.0;
+        double dtd = 0.0, gd, gdold, stp, stpmx, rr = 0.0, pgnew = 0.0;
         int ls_status, trials, failed;
         st = infl__progress(ctx, "lbfgsb", o.max_iter > 0 ? (double)iter / o.max_iter : 0.0);
         if (st) { res.stop_reason = INFL_LBFGSB_CANCELLED; break; }
@@ -257,6 +257,10 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
                 continue;
             }
             res.cauchy_segments += lb.nseg;
+#ifdef INFL__LB_PROFILE
+            if (getenv("INFL_LBFGSB_PROFILE") && getenv("INFL_LBFGSB_PROFILE")[0] == '2')
+                fprintf(stderr, "cauchy %d: %.4f s, %d segments\n", iter, infl__lb_prof_now() - infl__lb_prof_t0, lb.nseg);
+#endif
             INFL__LB_PROF_LAP(1);
         }
         /* ---- subspace minimization */
@@ -270,40 +274,41 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
         }
         INFL__LB_PROF_LAP(3);
         /* ---- line search along d = z - x */
+        /* one pass: d, d^T d, g^T d, the largest feasible step, and the copies of x and g
+           that the line search restores on failure */
         gd = 0.0;
-        for (i = 0; i < n; i++) {
-            double di = lb.z[i] - x[i];
-            lb.d[i] = di;
-            dtd += di * di;
-            gd += lb.g[i] * di;
-        }
-        stpmx = INFL__LB_BIG;
-        if (lb.constrained) {
-            if (iter == 0) {
-                stpmx = 1.0;
-            } else {
-                for (i = 0; i < n; i++) {
-                    int nb = lb.nbd[i];
-                    double a1 = lb.d[i], a2;
+        stpmx = lb.constrained && iter == 0 ? 1.0 : INFL__LB_BIG;
+        {
+            int find_max = lb.constrained && iter > 0;
+            for (i = 0; i < n; i++) {
+                double xi = x[i], gi = lb.g[i], di = lb.z[i] - xi;
+                lb.d[i] = di;
+                dtd += di * di;
+                gd += gi * di;
+                lb.t[i] = xi;
+                lb.gold[i] = gi;
+                if (find_max) {
+                    /* di < 0 towards a lower bound: a2 = l - x; a2 >= 0 -> no step, else
+                       di stpmx < a2 -> stpmx = a2 / di (mirrored for di > 0); the sign tests
+                       are selects, only the rare updates branch */
+                    int nb = lb.nbd[i], neg = di < 0.0, has;
+                    double a2, bd, pr;
                     if (nb == 0) continue;
-                    if (a1 < 0.0 && nb <= 2) {
-                        a2 = lower[i] - x[i];
-                        if (a2 >= 0.0) stpmx = 0.0;
-                        else if (a1 * stpmx < a2) stpmx = a2 / a1;
-                    } else if (a1 > 0.0 && nb >= 2) {
-                        a2 = upper[i] - x[i];
-                        if (a2 <= 0.0) stpmx = 0.0;
-                        else if (a1 * stpmx > a2) stpmx = a2 / a1;
-                    }
+                    if (nb == 2) { bd = neg ? lower[i] : upper[i]; has = 1; }
+                    else if (nb == 1) { bd = lower[i]; has = neg; }
+                    else { bd = upper[i]; has = !neg; }
+                    has &= di != 0.0;
+                    a2 = bd - xi;
+                    pr = di * stpmx;
+                    if (has & (neg ? a2 >= 0.0 : a2 <= 0.0)) stpmx = 0.0;
+                    else if (has & (neg ? pr < a2 : pr > a2)) stpmx = a2 / di;
                 }
             }
         }
         stp = (iter == 0 && !lb.boxed) ? fmin(1.0 / sqrt(dtd), stpmx) : 1.0;
         if (stp > stpmx) stp = stpmx;
         INFL__LB_PROF_LAP(4);
-        lb.pnext_valid = 0;   /* x and g change */
-        memcpy(lb.t, x, sizeof(double) * (size_t)n);
-        memcpy(lb.gold, lb.g, sizeof(double) * (size_t)n);
+        lb.pnext_valid = lb.setup_valid = 0;   /* x and g change */
         fold = f;
         gdold = gd;
         ls.ftol = INFL__LB_FTOL;
@@ -316,7 +321,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
         ls_status = (isfinite(gd) && dtd > 0.0) ? infl__ls_start(&ls, f, gd, stp) : INFL__LS_ERROR;
         if (ls_status != INFL__LS_EVALUATE) failed = 1;
         while (!failed) {
-            double yy = 0.0, sb = 0.0;
+            double yy = 0.0, sb = 0.0, pg = 0.0;
             if (trials >= INFL__LB_MAX_LS) { failed = 1; break; }
             if (res.evaluations >= o.max_eval) { failed = 2; break; }
             if (stp == 1.0) memcpy(x, lb.z, sizeof(double) * (size_t)n);
@@ -327,11 +332,21 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
             INFL__LB_PROF_LAP(15);
             trials++;
             gd = 0.0;
+            /* g^T d, |y|^2, the gradient's finiteness and (for the stopping test if this
+               trial is accepted) max |P[x - g] - x| in one pass */
             for (i = 0; i < n; i++) {
-                double gi = lb.g[i], yi = gi - lb.gold[i];
+                double gi = lb.g[i], yi = gi - lb.gold[i], pgi = gi;
+                int nb = lb.nbd[i];
                 gd += gi * lb.d[i];
                 yy += yi * yi;
                 sb += gi * 0.0;
+                if (nb != 0) {   /* x is feasible: tl >= 0 >= tu, so this is the projection */
+                    double tl = nb <= 2 ? x[i] - lower[i] : INFINITY, tu = nb >= 2 ? x[i] - upper[i] : -INFINITY;
+                    pgi = tl < pgi ? tl : pgi;
+                    pgi = tu > pgi ? tu : pgi;
+                }
+                pgi = fabs(pgi);
+                pg = pgi <= pg ? pg : pgi;   /* NaN propagates */
             }
             if (!isfinite(f) || !isfinite(gd) || sb != 0.0) {
                 infl__ls_reject(&ls, &stp);
@@ -339,6 +354,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
             }
             INFL__LB_PROF_LAP(6);
             rr = yy;
+            pgnew = pg;
             ls_status = infl__ls_next(&ls, f, gd, &stp);
             if (ls_status == INFL__LS_CONVERGED || ls_status == INFL__LS_WARNING) break;
             if (ls_status == INFL__LS_ERROR) { failed = 1; break; }
@@ -362,21 +378,19 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
         /* ---- new iterate */
         iter++;
         INFL__LB_PROF_LAP(7);
-        sbgnrm = infl__lb_projgr(&lb, x);
+        sbgnrm = pgnew;
         INFL__LB_PROF_LAP(8);
         if (sbgnrm <= o.pgtol) { res.stop_reason = INFL_LBFGSB_PGTOL; break; }
         if (fold - f <= tol * fmax(fmax(fabs(fold), fabs(f)), 1.0)) { res.stop_reason = INFL_LBFGSB_FACTR; break; }
         /* ---- limited-memory update with s = stp d, y = g - gold */
         {
             double dr = (gd - gdold) * stp, ddum = -gdold * stp;
-            if (stp != 1.0)
-                for (i = 0; i < n; i++) lb.d[i] *= stp;
             if (dr <= INFL__LB_EPS * ddum || dr <= INFL__LB_EPS * rr) {
                 res.skipped_updates++;
                 updatd = 0;
             } else {
                 INFL__LB_PROF_LAP(9);
-                infl__lb_add_pair(&lb, x, dr, stp * stp * dtd);
+                infl__lb_add_pair(&lb, x, stp, dr, stp * stp * dtd);
                 INFL__LB_PROF_LAP(10);
                 lb.theta = rr / dr;
                 updatd = 1;

@@ -122,16 +122,21 @@ static void infl__lb_cauchy_finish(infl__lb *lb, const double *x, double tsum, i
     double *z = lb->z, ddp = 0.0;
     const int8_t *wh = lb->iwhere;
     for (i = 0; i < n; i++) {
-        int w = wh[i], is_free = w <= 0;
-        double zi = x[i];
-        if (moved) {
-            if (w == 1) zi = lo[i];
-            else if (w == 2) zi = hi[i];
-            else zi += tsum * dc[i];
+        int w = wh[i], is_free = w <= 0, nb = lb->nbd[i];
+        double xi = x[i], zi = xi;
+        if (moved) {   /* selects on the side, branches on the bound type only */
+            zi += tsum * dc[i];
+            if (nb == 2) { double l = lo[i], u = hi[i]; zi = w == 1 ? l : (w == 2 ? u : zi); }
+            else if (nb == 1) { double l = lo[i]; zi = w == 1 ? l : zi; }
+            else if (nb == 3) { double u = hi[i]; zi = w == 2 ? u : zi; }
         }
         z[i] = zi;
-        if (is_free) lb->ind[nfree++] = i;
-        else ddp += (zi - x[i]) * g[i];
+        lb->ind[nfree] = i;
+        nfree += is_free;
+        {
+            double t = (zi - xi) * g[i];
+            ddp += is_free ? 0.0 : t;
+        }
         if (is_free != lb->zflag[i]) {
             if (lb->col > 0) infl__lb_move_variable(lb, i, is_free);
             else lb->zflag[i] = (uint8_t)is_free;
@@ -155,6 +160,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
        shifted so that node 1 starts a cache line; the slack reaches into lb->rz[0..6]
        (the breakpoint list starts at lb->rz + 8) */
     infl__lb_node *heap = (infl__lb_node *)(void *)lb->t;
+    struct infl__lb_cset cs;
     int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter, hsize = 0, npool = 0, sorted = 0, spos = 0;
     double window = 0.0;
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
@@ -172,35 +178,24 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
         /* W^T d_c was formed with the last pair when possible (no pass over W here) */
         int need_w = col > 0 && !lb->pnext_valid;
         if (col > 0 && lb->pnext_valid) memcpy(ps, lb->pnext, sizeof(double) * (size_t)m2);
-        for (i = 0; i < n; i++) {
-            int nb = lb->nbd[i], wh;
-            double neggi = infl__lb_cauchy_dir(lb, i, x[i], g[i], &wh);
-            lb->iwhere[i] = (int8_t)wh;
-            if (wh != 0 && wh != -1) {
-                dc[i] = 0.0;
-                continue;
-            }
-            dc[i] = neggi;
-            f1 -= neggi * neggi;
-            if (need_w) {
-                const double *wi = lb->w + (size_t)i * (size_t)m2;
-                for (j = 0; j < m2; j++) ps[j] += wi[j] * neggi;
-            }
-            if ((nb == 1 || nb == 2) && neggi < 0.0) {
-                bt[nbreak] = (x[i] - lo[i]) / (-neggi);
-                bi[nbreak] = i;
-                if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
-                nbreak++;
-            } else if (nb >= 2 && neggi > 0.0) {
-                bt[nbreak] = (hi[i] - x[i]) / neggi;
-                bi[nbreak] = i;
-                if (nbreak == 0 || bt[nbreak] < bkmin) { bkmin = bt[nbreak]; ibkmin = nbreak; }
-                nbreak++;
-            } else {
-                nfree_dir++;
-                if (fabs(neggi) > 0.0) bnded = 0;
+        if (lb->setup_valid) {
+            cs = lb->cs;   /* the first pass ran with the pair update */
+        } else {
+            infl__lb_cset_init(&cs);
+            for (i = 0; i < n; i++) {
+                double di = infl__lb_cauchy_var(lb, &cs, i, x[i], g[i], bt, bi);
+                if (need_w && di != 0.0) {
+                    const double *wi = lb->w + (size_t)i * (size_t)m2;
+                    for (j = 0; j < m2; j++) ps[j] += wi[j] * di;
+                }
             }
         }
+        f1 = cs.f1;
+        nbreak = cs.nbreak;
+        ibkmin = cs.ibkmin;
+        bkmin = cs.bkmin;
+        nfree_dir = cs.nfree_dir;
+        bnded = cs.bnded;
     }
     infl__lb_gather(lb, ps, p);
     if (nbreak == 0 && nfree_dir == 0) { infl__lb_cauchy_finish(lb, x, 0.0, 0); return 0; } /* the path is the point x */

@@ -36,9 +36,15 @@ typedef struct infl__lb {
     double *pnext;       /* 2m slot sums W^T d_c for the next Cauchy search (d_c = -g on
                             variables free to move), formed in the pass that adds a pair */
     int pnext_valid;
+    int setup_valid;     /* iwhere, d = d_c, the breakpoint list and lb->cs for the next Cauchy
+                            search were formed in that pass too */
     double tsum;         /* path parameter of the Cauchy point */
     double ddp_fixed;    /* (z - x)^T g over the variables fixed at the Cauchy point */
     uint32_t *hist;      /* 4 x 2048 radix-sort counters (Cauchy breakpoints) */
+    struct infl__lb_cset {
+        double f1, bkmin;   /* -d_c^T d_c; the smallest breakpoint */
+        int nbreak, ibkmin, nfree_dir, bnded;
+    } cs;                /* the Cauchy search's first pass (see infl__lb_cauchy_var) */
 } infl__lb;
 
 #define INFL__LB_EPS 2.220446049250313e-16
@@ -90,6 +96,7 @@ static void infl__lb_update_slots(infl__lb *lb) {
    other slots hold stale values that no result depends on. */
 static void infl__lb_reset_memory(infl__lb *lb) {
     lb->pnext_valid = 0;
+    lb->setup_valid = 0;
     lb->col = 0;
     lb->head = 0;
     lb->theta = 1.0;
@@ -141,15 +148,59 @@ static inline double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, d
     int nb = lb->nbd[i], wh = lb->iwhere[i];
     double neggi = -gi;
     if (wh != 3 && wh != -1) {
-        int xlower = (nb == 1 || nb == 2) && xi - lb->lower[i] <= 0.0;
-        int xupper = nb >= 2 && lb->upper[i] - xi <= 0.0;
-        wh = 0;
-        if (xlower) { if (neggi <= 0.0) wh = 1; }
-        else if (xupper) { if (neggi >= 0.0) wh = 2; }
-        else if (fabs(neggi) <= 0.0) wh = -3;
+        /* at lower and pushed down -> 1; else at upper and pushed up -> 2; else g = 0 -> -3;
+           else 0 (selects, no data-dependent branches) */
+        int xlower = 0, xupper = 0;
+        if (nb == 2) { xlower = xi - lb->lower[i] <= 0.0; xupper = lb->upper[i] - xi <= 0.0; }
+        else if (nb == 1) xlower = xi - lb->lower[i] <= 0.0;
+        else xupper = lb->upper[i] - xi <= 0.0;
+        wh = (xlower & (neggi <= 0.0)) + 2 * ((xlower == 0) & xupper & (neggi >= 0.0)) -
+             3 * ((xlower == 0) & (xupper == 0) & (neggi == 0.0));
     }
     *wh_out = wh;
     return (wh != 0 && wh != -1) ? 0.0 : neggi;
+}
+
+/* The Cauchy search's first pass for variable i: its side (iwhere), its steepest-descent
+   component d_c (returned, also stored in lb->d), -d_c^2 added to cs->f1, and its
+   breakpoint appended to (bt, bi) if it moves towards a bound: towards the lower bound
+   (d_c < 0) at (x - l) / -d_c, towards the upper one at (u - x) / d_c. Written without
+   data-dependent branches (the sign of g and the side are selects; only the bound type
+   branches). */
+static inline double infl__lb_cauchy_var(infl__lb *lb, struct infl__lb_cset *cs, int i, double xi, double gi,
+                                         double *bt, int32_t *bi) {
+    int nb = lb->nbd[i], wh, moves, brk = 0, fd;
+    double neggi = infl__lb_cauchy_dir(lb, i, xi, gi, &wh), di;
+    moves = wh == 0 || wh == -1;
+    di = moves ? neggi : 0.0;
+    lb->iwhere[i] = (int8_t)wh;
+    lb->d[i] = di;
+    cs->f1 -= di * di;   /* (a fixed variable subtracts +0) */
+    if (nb != 0) {
+        int down = di < 0.0, better, k = cs->nbreak;
+        double num, t;
+        if (nb == 2) { num = down ? xi - lb->lower[i] : lb->upper[i] - xi; brk = di != 0.0; }
+        else if (nb == 1) { num = xi - lb->lower[i]; brk = down; }
+        else { num = lb->upper[i] - xi; brk = di > 0.0; }
+        t = num / (down ? -di : di);
+        bt[k] = t;
+        bi[k] = i;
+        better = brk & ((k == 0) | (t < cs->bkmin));
+        cs->bkmin = better ? t : cs->bkmin;
+        cs->ibkmin = better ? k : cs->ibkmin;
+        cs->nbreak = k + brk;
+    }
+    fd = moves & (brk == 0);   /* moves without meeting a bound */
+    cs->nfree_dir += fd;
+    cs->bnded &= (fd & (fabs(di) > 0.0)) == 0;
+    return di;
+}
+
+static void infl__lb_cset_init(struct infl__lb_cset *cs) {
+    cs->f1 = 0.0;
+    cs->bkmin = 0.0;
+    cs->nbreak = cs->ibkmin = cs->nfree_dir = 0;
+    cs->bnded = 1;
 }
 
 /* Double the slots per row (up to m), moving the rows in place from the last one. */
@@ -163,7 +214,7 @@ static void infl__lb_grow_stride(infl__lb *lb) {
     lb->ms = nms;
 }
 
-/* Add the pair (s = d, y = g - gold) at the end of the memory: one pass over the rows
+/* Add the pair (s = stp d, y = g - gold) at the end of the memory: one pass over the rows
    writes it and forms the new rows/columns of every Gram block (and W^T d_c for the next
    Cauchy search). sty and sts are the pair's s^T y and s^T s as the line search computed
    them. The rows are taken in chunks of INFL__LB_CHUNK: the chunk's rows are sorted into
@@ -171,7 +222,7 @@ static void infl__lb_grow_stride(infl__lb *lb) {
    with their accumulators in registers. Every sum still adds its terms in row order (the
    same rounding as a plain row-by-row loop); rows of the other side add nothing. */
 #define INFL__LB_CHUNK 64
-static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double sts) {
+static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double sty, double sts) {
     int n = lb->n, m = lb->m, ms, ms2, i0, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
     double *zyy = acc, *zss = acc + m, *zsyr = acc + 2 * m, *zsyc = acc + 3 * m;
@@ -195,14 +246,17 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double 
     infl__lb_update_slots(lb);
     memset(acc, 0, sizeof(double) * (size_t)(7 * m));
     memset(pn, 0, sizeof(double) * (size_t)ms2);
+    infl__lb_cset_init(&lb->cs);
     for (i0 = 0; i0 < n; i0 += INFL__LB_CHUNK) {
         int cn = n - i0 < INFL__LB_CHUNK ? n - i0 : INFL__LB_CHUNK, nz = 0, na = 0, nd = 0, r;
         double *w0 = lb->w + (size_t)i0 * (size_t)ms2;
         for (r = 0; r < cn; r++) {
-            int i = i0 + r, wh;
+            int i = i0 + r;
             double *wi = w0 + (size_t)r * (size_t)ms2;
-            double s = lb->d[i], y = lb->g[i] - lb->gold[i];
-            double dci = lb->constrained ? infl__lb_cauchy_dir(lb, i, x[i], lb->g[i], &wh) : -lb->g[i];
+            double s = lb->d[i] * stp, y = lb->g[i] - lb->gold[i];
+            /* (overwrites lb->d[i], already read) */
+            double dci = lb->constrained ? infl__lb_cauchy_var(lb, &lb->cs, i, x[i], lb->g[i], lb->rz + 8, lb->brk)
+                                         : -lb->g[i];
             wi[slot] = y;
             wi[ms + slot] = s;
             uy[r] = y;
@@ -264,6 +318,7 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double sty, double 
     lb->ss[kn * m + kn] = sts;
     lb->kvalid = 0;
     lb->pnext_valid = 1;
+    lb->setup_valid = lb->constrained;
 }
 
 /* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution

@@ -66,27 +66,58 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         bsl[ms + lb->slot[k]] = a[ms + lb->slot[k]] + wv[col + k];
     }
     (void)col2;
-    /* projected step; lb->d keeps the Cauchy point of the free variables */
-    for (ii = 0; ii < nfree; ii++) {
-        int i = lb->ind[ii], nb = lb->nbd[i];
-        const double *wi = lb->w + (size_t)i * (size_t)m2;
-        double dk = -g[i] - th * (z[i] - x[i]), zk;
-        if (col == ms) {
-            for (j = 0; j < m2; j++) dk += wi[j] * bsl[j];
-        } else {   /* slots 0..col-1 only (head = 0); the others may hold stale values */
-            for (j = 0; j < col; j++) dk += wi[j] * bsl[j] + wi[ms + j] * bsl[ms + j];
+    /* projected step; lb->d keeps the Cauchy point of the free variables. Two rows at a
+       time: their dot products with bsl are independent chains (each still summed in slot
+       order). */
+    for (ii = 0; ii < nfree; ii += 2) {
+        int two = ii + 1 < nfree, q;
+        int iv[2];
+        double dk[2];
+        iv[0] = lb->ind[ii];
+        iv[1] = two ? lb->ind[ii + 1] : iv[0];
+        {
+            const double *w0 = lb->w + (size_t)iv[0] * (size_t)m2, *w1 = lb->w + (size_t)iv[1] * (size_t)m2;
+            double d0 = -g[iv[0]] - th * (z[iv[0]] - x[iv[0]]), d1 = -g[iv[1]] - th * (z[iv[1]] - x[iv[1]]);
+            if (col == ms) {
+                for (j = 0; j < m2; j++) {
+                    d0 += w0[j] * bsl[j];
+                    d1 += w1[j] * bsl[j];
+                }
+            } else {   /* slots 0..col-1 only (head = 0); the others may hold stale values */
+                for (j = 0; j < col; j++) {
+                    d0 += w0[j] * bsl[j] + w0[ms + j] * bsl[ms + j];
+                    d1 += w1[j] * bsl[j] + w1[ms + j] * bsl[ms + j];
+                }
+            }
+            dk[0] = d0 / th;
+            dk[1] = d1 / th;
         }
-        dk /= th;
-        if (!isfinite(dk)) return -3;
-        rz[ii] = dk;
-        lb->d[i] = z[i];
-        zk = z[i] + dk;
-        if (nb != 0) {
-            zk = infl__lb_clamp(lb, i, zk);
-            if (((nb == 1 || nb == 2) && zk == lb->lower[i]) || (nb >= 2 && zk == lb->upper[i])) projected = 1;
+        for (q = 0; q < 1 + two; q++) {
+            int i = iv[q], nb = lb->nbd[i];
+            double zi = z[i], zk;
+            if (!isfinite(dk[q])) return -3;
+            rz[ii + q] = dk[q];
+            lb->d[i] = zi;
+            zk = zi + dk[q];
+            if (nb != 0) {   /* clamp by selects; projected if the result lies on a bound */
+                if (nb == 2) {
+                    double l = lb->lower[i], u = lb->upper[i];
+                    zk = zk < l ? l : zk;
+                    zk = zk > u ? u : zk;
+                    projected |= (zk == l) | (zk == u);
+                } else if (nb == 1) {
+                    double l = lb->lower[i];
+                    zk = zk < l ? l : zk;
+                    projected |= zk == l;
+                } else {
+                    double u = lb->upper[i];
+                    zk = zk > u ? u : zk;
+                    projected |= zk == u;
+                }
+            }
+            z[i] = zk;
+            ddp += (zk - x[i]) * g[i];
         }
-        z[i] = zk;
-        ddp += (zk - x[i]) * g[i];
     }
     if (projected) {
         /* is the projected point still a descent direction from x? */
