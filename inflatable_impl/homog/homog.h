@@ -33,6 +33,17 @@ double infl__homog_triangle_energy_ex(const double x[9], const double dinv[4], d
 void infl__homog_bend(const double v[5], double xhat[3], double *jac, double *hess);
 
 /* ---- the cell */
+/* One diagonal block of the u block in the eigenspaces of the sheet exchange (homog_symmetry.c) */
+typedef struct infl__homog_reduced {
+    int32_t n;               /* unknowns */
+    int32_t *dof;            /* per u unknown (3 nu): its reduced unknown or -1 */
+    double *coef;            /* per u unknown: the basis weight (+-1, +-1/sqrt 2) */
+    infl_sparse a;           /* lower; P^T H_uu P */
+    int64_t *slot;           /* per triplet of the u block: slot in a, or -1 */
+    double *tcoef;           /* per triplet: weight */
+    infl_cholesky *chol;     /* analysed on first use */
+} infl__homog_reduced;
+
 /* CPU time (clock()) and counts per phase of one homogenization */
 typedef struct infl__homog_prof {
     double assemble_s, energy_s, factor_s, solve_s;
@@ -75,6 +86,8 @@ typedef struct infl__homog_cell {
     double last_stiffness_shift; /* shift of the last stiffness factorization */
     int wall_tension_field;  /* 1 (reference): TFT also in fused regions (3 fused vertices); 0: plain NH there */
     infl__homog_prof prof;   /* CPU seconds and counts per phase (INFL_HOMOG_DEBUG prints them) */
+    int has_reduced;         /* the pin is fused: reduced[0] (symmetric) and reduced[1] (antisymmetric) exist */
+    infl__homog_reduced reduced[2];
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -99,6 +112,17 @@ double infl__homog_cell_energy(infl__homog_cell *cell, const double *x, double *
 double infl__homog_cell_volume(infl__homog_cell *cell, const double *x);
 /* Full dense Hessian (tests only; nvars^2). */
 infl_status infl__homog_cell_dense_hessian(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double *h);
+
+/* ---- the blocks of the sheet-exchange symmetry (valid at symmetric states with kappa = 0) */
+infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int which, const int32_t *ti,
+                                     const int32_t *tj, int64_t first_skip);
+void infl__homog_reduced_free(infl_ctx *ctx, infl__homog_reduced *r);
+void infl__homog_reduced_assemble(infl__homog_cell *c, int which);
+void infl__homog_reduced_project(const infl__homog_cell *c, int which, int ncols, const double *x, double *y);
+void infl__homog_reduced_expand_add(const infl__homog_cell *c, int which, const double *y, double *x);
+infl_status infl__homog_reduced_factor(infl_ctx *ctx, infl__homog_cell *c, int which, double shift);
+infl_status infl__homog_reduced_solve(infl_ctx *ctx, infl__homog_cell *c, int which, int nrhs, const double *b,
+                                      double *x);
 
 /* ---- solver and stiffness */
 typedef struct infl__homog_solve_opts {

@@ -156,6 +156,8 @@ void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *c) {
     infl__free(ctx, c->trip_val);
     infl__free(ctx, c->hum_buf);
     if (c->chol) infl_cholesky_free(ctx, c->chol);
+    infl__homog_reduced_free(ctx, &c->reduced[0]);
+    infl__homog_reduced_free(ctx, &c->reduced[1]);
     memset(c, 0, sizeof *c);
 }
 
@@ -406,6 +408,18 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     }
     for (i = 0; i < 3; i++) { ti[nk + i] = 3 * c->pin_node + i; tj[nk + i] = 3 * c->pin_node + i; }
     st = infl_sparse_pattern_from_triplets(ctx, 3 * nu, 3 * nu, c->num_trip, ti, tj, 1, &c->huu, c->slot);
+    if (st == INFL_OK) {
+        /* the blocks of the sheet exchange (the pin must be fused: on the mid-plane) */
+        int pin_fused = 0;
+        for (i = 0; i < nv; i++)
+            if (c->node_of[i] == c->pin_node && c->node_of[nv + i] == c->pin_node) pin_fused = 1;
+        if (pin_fused) {
+            int64_t first_skip = c->elem_trip[ne - nv]; /* the penalty pairs and the pin diagonal */
+            st = infl__homog_reduced_init(ctx, c, 0, ti, tj, first_skip);
+            if (st == INFL_OK) st = infl__homog_reduced_init(ctx, c, 1, ti, tj, first_skip);
+            c->has_reduced = st == INFL_OK;
+        }
+    }
 done:
     infl__free(ctx, parent);
     infl__free(ctx, topn);

@@ -7,7 +7,9 @@
    factorization then serves the stiffness analysis, eq. 7). An indefinite
    Hessian gets the shift tau * mean|diag| on the whole system, raised until
    both factorizations succeed (notes §4); backtracking Armijo line search with
-   a cap on the step length. */
+   a cap on the step length. In the planar stage (states symmetric under the
+   exchange of the sheets) only the symmetric block of the u block is factored
+   (homog_symmetry.c): the same step at a third of the cost. */
 #include "homog.h"
 #include <math.h>
 #include <stdlib.h>
@@ -123,7 +125,8 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
                               infl__homog_solve_info *info) {
     int n = c->nvars, nu3 = 3 * c->nu, nf = 0, fm[INFL__HOMOG_NM], it, i, k;
     double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, *d2 = NULL, tau = 0.0, tau_failed = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
-    int fails_this = 0, stalls = 0;
+    int fails_this = 0, stalls = 0, use_reduced = 0;
+    double *red_rhs = NULL, *red_y = NULL, *red_hum = NULL;
     infl__homog_hess hs;
     infl_status st = INFL_OK;
     memset(info, 0, sizeof *info);
@@ -136,6 +139,13 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     xt = INFL__NEW(ctx, double, n);
     d2 = INFL__NEW(ctx, double, n);
     if (!g || !rhs || !d || !xt || !d2) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
+    if (c->has_reduced) {
+        size_t nr = (size_t)c->reduced[0].n;
+        red_rhs = INFL__NEW(ctx, double, nr * (1 + INFL__HOMOG_NM));
+        red_y = INFL__NEW(ctx, double, nr * (1 + INFL__HOMOG_NM));
+        red_hum = INFL__NEW(ctx, double, nr * INFL__HOMOG_NM);
+        if (!red_rhs || !red_y || !red_hum) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
+    }
     if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
     for (it = 0; it < opts->max_iterations; it++) {
         double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
@@ -168,7 +178,69 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             }
             diag_scale = s / nu3;
         }
-        for (tries = 0; tries < 60 && !ok; tries++) {
+        /* at a symmetric planar state the step lies in the symmetric space: solve with that block
+           of the u block only (homog_symmetry.c; the same step as the penalized full system) */
+        use_reduced = opts->top_bottom_symmetric && c->has_reduced && opts->fixed_macro[INFL__HOMOG_KAPPA] &&
+                      x[nu3 + INFL__HOMOG_KAPPA] == 0.0;
+        if (use_reduced) {
+            int a;
+            int32_t nr = c->reduced[0].n;
+            infl__homog_reduced_assemble(c, 0);
+            memcpy(rhs, g, sizeof(double) * (size_t)nu3);
+            for (a = 0; a < nf; a++) memcpy(rhs + (size_t)(1 + a) * nu3, hs.hum + (size_t)fm[a] * nu3, sizeof(double) * (size_t)nu3);
+            infl__homog_reduced_project(c, 0, 1 + nf, rhs, red_rhs);
+            memcpy(red_hum, red_rhs + nr, sizeof(double) * (size_t)nr * (size_t)nf);
+        }
+        for (tries = 0; tries < 60 && !ok && use_reduced; tries++) {
+            double shift = tau * diag_scale;
+            int a, b;
+            int32_t nr = c->reduced[0].n;
+            st = infl__homog_reduced_factor(ctx, c, 0, shift);
+            info->factorizations++;
+            if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
+                tau_failed = tau;
+                fails_this++;
+                if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  symmetric block not PD at tau %g\n", tau);
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-4;
+                st = INFL_OK;
+                continue;
+            }
+            if (st) goto done;
+            if ((st = infl__homog_reduced_solve(ctx, c, 0, 1 + nf, red_rhs, red_y))) goto done;
+            for (a = 0; a < nf; a++) {
+                double ra = g[nu3 + fm[a]];
+                const double *ya = red_hum + (size_t)a * nr;
+                for (i = 0; i < nr; i++) ra -= ya[i] * red_y[i];
+                r[a] = ra;
+                for (b = 0; b < nf; b++) {
+                    double sv = hs.hmm[5 * fm[a] + fm[b]] + (a == b ? shift : 0.0);
+                    const double *yb = red_y + (size_t)(1 + b) * nr;
+                    for (i = 0; i < nr; i++) sv -= ya[i] * yb[i];
+                    sch[nf * a + b] = sv;
+                }
+            }
+            for (a = 0; a < nf; a++)
+                for (b = 0; b < a; b++) sch[nf * a + b] = sch[nf * b + a] = 0.5 * (sch[nf * a + b] + sch[nf * b + a]);
+            if (nf > 0 && !infl__hsolve_potrf(nf, sch)) {
+                tau_failed = tau;
+                fails_this++;
+                if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "  schur not PD at tau %g (nf %d)\n", tau, nf);
+                tau = tau > 0 ? INFL__HSOLVE_GROW * tau : 1e-4;
+                continue;
+            }
+            if (nf > 0) infl__hsolve_potrs(nf, sch, r);
+            memset(d, 0, sizeof(double) * (size_t)n);
+            for (a = 0; a < nf; a++) d[nu3 + fm[a]] = -r[a];
+            for (i = 0; i < nr; i++) {
+                double sv = -red_y[i];
+                for (a = 0; a < nf; a++) sv += r[a] * red_y[(size_t)(1 + a) * nr + i];
+                red_y[i] = sv;
+            }
+            infl__homog_reduced_expand_add(c, 0, red_y, d);
+            for (k = 0; k < 3; k++) d[3 * c->pin_node + k] = 0.0;
+            ok = 1;
+        }
+        for (tries = 0; tries < 60 && !ok && !use_reduced; tries++) {
             double shift = tau * diag_scale;
             int a, b;
             st = infl__homog_factor(ctx, c, shift);
@@ -240,6 +312,17 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
             for (i = 0; i < n; i++) xt[i] = x[i] + step * d[i];
             et = infl__homog_cell_energy(c, xt, NULL, NULL);
             if (isfinite(et) && et <= e + 1e-4 * step * gd) break;
+            if (k == 0 && isfinite(et) && fabs(et - e) <= 1e-12 * fabs(e) && -gd <= 1e-12 * fabs(e)) {
+                /* the predicted decrease is at the round-off of the energy, which cannot tell a
+                   descent any more: accept the full (Newton) step if it halves the gradient */
+                double gt = 0.0;
+                infl__homog_cell_energy(c, xt, d2, NULL);
+                for (i = 0; i < 3; i++) d2[3 * c->pin_node + i] = 0.0;
+                for (i = 0; i < INFL__HOMOG_NM; i++)
+                    if (opts->fixed_macro[i]) d2[nu3 + i] = 0.0;
+                for (i = 0; i < n; i++) gt += d2[i] * d2[i];
+                if (sqrt(gt) < 0.5 * gnorm) break;
+            }
             if (isfinite(et) && fabs(et - e) <= 1e-15 * fabs(e) && step * dmax < 1e-12) { stalled = 1; break; }
             step *= 0.5;
         }
@@ -296,5 +379,8 @@ done:
     infl__free(ctx, d);
     infl__free(ctx, xt);
     infl__free(ctx, d2);
+    infl__free(ctx, red_rhs);
+    infl__free(ctx, red_y);
+    infl__free(ctx, red_hum);
     return st;
 }
