@@ -266,11 +266,96 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
             else al[na++] = r;
             if (dci != 0.0) dl[nd++] = r;
         }
-        for (j = 0; j < ms; j++) {
+        /* four, then two slots at a time (the compiler pairs them into 2-wide vector
+           operations; more independent sums hide the adder latency); every sum still
+           runs over the rows in order */
+        for (j = 0; j + 3 < ms; j += 4) {
+            const double *wy = w0 + j, *ws = w0 + ms + j;
+            double a[16];
+            int q, t;
+            for (t = 0; t < 4; t++) {
+                a[t] = zyy[j + t]; a[4 + t] = zss[j + t]; a[8 + t] = zsyr[j + t]; a[12 + t] = zsyc[j + t];
+            }
+            for (q = 0; q < nz; q++) {
+                int rr = zl[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double u = uy[rr], v = us[rr];
+                double vy0 = py[0], vy1 = py[1], vy2 = py[2], vy3 = py[3];
+                double vs0 = psv[0], vs1 = psv[1], vs2 = psv[2], vs3 = psv[3];
+                a[0] += u * vy0; a[1] += u * vy1; a[2] += u * vy2; a[3] += u * vy3;
+                a[4] += v * vs0; a[5] += v * vs1; a[6] += v * vs2; a[7] += v * vs3;
+                a[8] += v * vy0; a[9] += v * vy1; a[10] += v * vy2; a[11] += v * vy3;
+                a[12] += u * vs0; a[13] += u * vs1; a[14] += u * vs2; a[15] += u * vs3;
+            }
+            for (t = 0; t < 4; t++) {
+                zyy[j + t] = a[t]; zss[j + t] = a[4 + t]; zsyr[j + t] = a[8 + t]; zsyc[j + t] = a[12 + t];
+            }
+            for (t = 0; t < 4; t++) { a[t] = ass[j + t]; a[4 + t] = asyr[j + t]; a[8 + t] = asyc[j + t]; }
+            for (q = 0; q < na; q++) {
+                int rr = al[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double u = uy[rr], v = us[rr];
+                double vy0 = py[0], vy1 = py[1], vy2 = py[2], vy3 = py[3];
+                double vs0 = psv[0], vs1 = psv[1], vs2 = psv[2], vs3 = psv[3];
+                a[0] += v * vs0; a[1] += v * vs1; a[2] += v * vs2; a[3] += v * vs3;
+                a[4] += v * vy0; a[5] += v * vy1; a[6] += v * vy2; a[7] += v * vy3;
+                a[8] += u * vs0; a[9] += u * vs1; a[10] += u * vs2; a[11] += u * vs3;
+            }
+            for (t = 0; t < 4; t++) { ass[j + t] = a[t]; asyr[j + t] = a[4 + t]; asyc[j + t] = a[8 + t]; }
+            for (t = 0; t < 4; t++) { a[t] = pn[j + t]; a[4 + t] = pn[ms + j + t]; }
+            for (q = 0; q < nd; q++) {
+                int rr = dl[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double u = ud[rr];
+                a[0] += py[0] * u; a[1] += py[1] * u; a[2] += py[2] * u; a[3] += py[3] * u;
+                a[4] += psv[0] * u; a[5] += psv[1] * u; a[6] += psv[2] * u; a[7] += psv[3] * u;
+            }
+            for (t = 0; t < 4; t++) { pn[j + t] = a[t]; pn[ms + j + t] = a[4 + t]; }
+        }
+        for (; j + 1 < ms; j += 2) {
+            const double *wy = w0 + j, *ws = w0 + ms + j;
+            double a0, b0, a1, b1, a2, b2, a3, b3;
+            int q;
+            /* Z rows: y_new.y_j, s_new.s_j, s_new.y_j, y_new.s_j */
+            a0 = zyy[j]; b0 = zyy[j + 1]; a1 = zss[j]; b1 = zss[j + 1];
+            a2 = zsyr[j]; b2 = zsyr[j + 1]; a3 = zsyc[j]; b3 = zsyc[j + 1];
+            for (q = 0; q < nz; q++) {
+                int rr = zl[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double vy0 = py[0], vy1 = py[1], vs0 = psv[0], vs1 = psv[1], u = uy[rr], v = us[rr];
+                a0 += u * vy0; b0 += u * vy1;
+                a1 += v * vs0; b1 += v * vs1;
+                a2 += v * vy0; b2 += v * vy1;
+                a3 += u * vs0; b3 += u * vs1;
+            }
+            zyy[j] = a0; zyy[j + 1] = b0; zss[j] = a1; zss[j + 1] = b1;
+            zsyr[j] = a2; zsyr[j + 1] = b2; zsyc[j] = a3; zsyc[j + 1] = b3;
+            /* A rows: s_new.s_j, s_new.y_j, y_new.s_j */
+            a0 = ass[j]; b0 = ass[j + 1]; a1 = asyr[j]; b1 = asyr[j + 1]; a2 = asyc[j]; b2 = asyc[j + 1];
+            for (q = 0; q < na; q++) {
+                int rr = al[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double vy0 = py[0], vy1 = py[1], vs0 = psv[0], vs1 = psv[1], u = uy[rr], v = us[rr];
+                a0 += v * vs0; b0 += v * vs1;
+                a1 += v * vy0; b1 += v * vy1;
+                a2 += u * vs0; b2 += u * vs1;
+            }
+            ass[j] = a0; ass[j + 1] = b0; asyr[j] = a1; asyr[j + 1] = b1; asyc[j] = a2; asyc[j + 1] = b2;
+            /* W^T d_c */
+            a0 = pn[j]; b0 = pn[j + 1]; a1 = pn[ms + j]; b1 = pn[ms + j + 1];
+            for (q = 0; q < nd; q++) {
+                int rr = dl[q];
+                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
+                double u = ud[rr];
+                a0 += py[0] * u; b0 += py[1] * u;
+                a1 += psv[0] * u; b1 += psv[1] * u;
+            }
+            pn[j] = a0; pn[j + 1] = b0; pn[ms + j] = a1; pn[ms + j + 1] = b1;
+        }
+        for (; j < ms; j++) {   /* odd slot count */
             const double *wy = w0 + j, *ws = w0 + ms + j;
             double a0, a1, a2, a3;
             int q;
-            /* Z rows: y_new.y_j, s_new.s_j, s_new.y_j, y_new.s_j */
             a0 = zyy[j]; a1 = zss[j]; a2 = zsyr[j]; a3 = zsyc[j];
             for (q = 0; q < nz; q++) {
                 int rr = zl[q];
@@ -281,7 +366,6 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
                 a3 += uy[rr] * vs;
             }
             zyy[j] = a0; zss[j] = a1; zsyr[j] = a2; zsyc[j] = a3;
-            /* A rows: s_new.s_j, s_new.y_j, y_new.s_j */
             a0 = ass[j]; a1 = asyr[j]; a2 = asyc[j];
             for (q = 0; q < na; q++) {
                 int rr = al[q];
@@ -291,7 +375,6 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
                 a2 += uy[rr] * vs;
             }
             ass[j] = a0; asyr[j] = a1; asyc[j] = a2;
-            /* W^T d_c */
             a0 = pn[j]; a1 = pn[ms + j];
             for (q = 0; q < nd; q++) {
                 int rr = dl[q];
