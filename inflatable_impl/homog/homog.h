@@ -39,8 +39,8 @@ typedef struct infl__homog_reduced {
     int32_t *dof;            /* per u unknown (3 nu): its reduced unknown or -1 */
     double *coef;            /* per u unknown: the basis weight (+-1, +-1/sqrt 2) */
     infl_sparse a;           /* lower; P^T H_uu P */
-    int64_t *slot;           /* per triplet of the u block: slot in a, or -1 */
-    double *tcoef;           /* per triplet: weight */
+    int64_t *slot;           /* per stored entry of the u block (huu): slot in a, or -1 */
+    double *tcoef;           /* per stored entry: weight */
     infl_cholesky *chol;     /* analysed on first use */
 } infl__homog_reduced;
 
@@ -88,6 +88,7 @@ typedef struct infl__homog_cell {
     infl__homog_prof prof;   /* CPU seconds and counts per phase (INFL_HOMOG_DEBUG prints them) */
     int has_reduced;         /* the pin is fused: reduced[0] (symmetric) and reduced[1] (antisymmetric) exist */
     infl__homog_reduced reduced[2];
+    int stiff_blocks;        /* the stiffness factorization is of the two blocks (symmetric state, kappa = 0) */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */
@@ -114,9 +115,9 @@ double infl__homog_cell_volume(infl__homog_cell *cell, const double *x);
 infl_status infl__homog_cell_dense_hessian(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double *h);
 
 /* ---- the blocks of the sheet-exchange symmetry (valid at symmetric states with kappa = 0) */
-infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int which, const int32_t *ti,
-                                     const int32_t *tj, int64_t first_skip);
+infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int which);
 void infl__homog_reduced_free(infl_ctx *ctx, infl__homog_reduced *r);
+/* values from the assembled u block (after infl__homog_apply_pin or not: pin rows map to nothing) */
 void infl__homog_reduced_assemble(infl__homog_cell *c, int which);
 void infl__homog_reduced_project(const infl__homog_cell *c, int which, int ncols, const double *x, double *y);
 void infl__homog_reduced_expand_add(const infl__homog_cell *c, int which, const double *y, double *x);
@@ -134,6 +135,8 @@ typedef struct infl__homog_solve_opts {
 } infl__homog_solve_opts;
 /* The projection (keeps the pinned node where it is). */
 void infl__homog_symmetrize(const infl__homog_cell *cell, double *x);
+/* x is symmetric under the exchange of the sheets (to 1e-12) */
+int infl__homog_is_symmetric(const infl__homog_cell *cell, const double *x);
 typedef struct infl__homog_solve_info {
     int iterations;
     int factorizations;

@@ -148,6 +148,9 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
         }
         if (!opts.compute_stiffness) break;
         infl__happi_center_height(&cell, x);
+        if (getenv("INFL_HOMOG_DEBUG"))
+            fprintf(stderr, "homog cpu before stiffness: %.3f s; factor %.3f s (%d)\n", infl__homog_cpu_seconds() - cpu0,
+                    cell.prof.factor_s, (int)cell.prof.factorizations);
         /* bending at alpha_i = i pi / 5 (+ 0.1 pi per retry) -> q (eq. 8) */
         for (i = 0; i < 5; i++) alphas[i] = i * M_PI / 5.0;
         st = infl__homog_bending_samples(ctx, &cell, x, 5, alphas, kb);

@@ -414,9 +414,8 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
         for (i = 0; i < nv; i++)
             if (c->node_of[i] == c->pin_node && c->node_of[nv + i] == c->pin_node) pin_fused = 1;
         if (pin_fused) {
-            int64_t first_skip = c->elem_trip[ne - nv]; /* the penalty pairs and the pin diagonal */
-            st = infl__homog_reduced_init(ctx, c, 0, ti, tj, first_skip);
-            if (st == INFL_OK) st = infl__homog_reduced_init(ctx, c, 1, ti, tj, first_skip);
+            st = infl__homog_reduced_init(ctx, c, 0);
+            if (st == INFL_OK) st = infl__homog_reduced_init(ctx, c, 1);
             c->has_reduced = st == INFL_OK;
         }
     }

@@ -66,6 +66,23 @@ void infl__homog_symmetrize(const infl__homog_cell *c, double *x) {
         for (k = 0; k < 3; k++) x[3 * i + k] += d[k];
 }
 
+int infl__homog_is_symmetric(const infl__homog_cell *c, const double *x) {
+    /* the mid-plane of the pair heights and fused heights; pairs mirror about it */
+    double zc = 0.0;
+    int32_t i, count = 0;
+    const int32_t *nt = c->node_of, *nb = c->node_of + c->nv;
+    for (i = 0; i < c->nv; i++)
+        if (nt[i] == nb[i]) { zc += x[3 * nt[i] + 2]; count++; }
+    if (count == 0) return 0;
+    zc /= count;
+    for (i = 0; i < c->nv; i++) {
+        const double *a = x + 3 * nt[i], *b = x + 3 * nb[i];
+        double tol = 1e-12 * (1.0 + fabs(a[2]) + fabs(b[2]));
+        if (fabs(a[0] - b[0]) > tol || fabs(a[1] - b[1]) > tol || fabs(a[2] + b[2] - 2.0 * zc) > tol) return 0;
+    }
+    return 1;
+}
+
 infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *c, double shift) {
     infl_status st;
     if (!c->chol) {

@@ -29,6 +29,16 @@ static double infl__hstiff_det_s(const infl__homog_cell *c, const double *x) {
    bisection (at most 6 factorizations instead of a linear scan of up to 30);
    the factor left in the cell is the one at that shift. Returns the shift used. */
 static double infl__hstiff_tau(int k) { return k == 0 ? 0.0 : 1e-10 * pow(4.0, (double)(k - 1)); }
+/* u block + shift I; with c->stiff_blocks its two diagonal blocks of the sheet exchange, which
+   is positive definite exactly when both are (the antisymmetric one, holding the hinge-like
+   mechanisms, is tried first) */
+static infl_status infl__hstiff_factor_at(infl_ctx *ctx, infl__homog_cell *c, double shift) {
+    infl_status st;
+    if (!c->stiff_blocks) return infl__homog_factor(ctx, c, shift);
+    st = infl__homog_reduced_factor(ctx, c, 1, shift);
+    if (st == INFL_OK) st = infl__homog_reduced_factor(ctx, c, 0, shift);
+    return st;
+}
 static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, double *shift_used) {
     double scale = 0.0, tau = 0.0;
     int32_t j;
@@ -36,7 +46,11 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
     infl_status st;
     for (j = 0; j < c->huu.num_cols; j++) scale += fabs(c->huu.values[c->huu.col_ptr[j]]);
     scale /= c->huu.num_cols;
-    st = infl__homog_factor(ctx, c, 0.0);
+    if (c->stiff_blocks) {
+        infl__homog_reduced_assemble(c, 0);
+        infl__homog_reduced_assemble(c, 1);
+    }
+    st = infl__hstiff_factor_at(ctx, c, 0.0);
     if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) {
         /* invariant: tau_lo fails, tau_hi succeeds (or hi = 30: none tried succeeds) */
         lo = 0;
@@ -44,7 +58,7 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
         last = 0;
         while (hi - lo > 1) {
             int mid = (lo + hi) / 2;
-            st = infl__homog_factor(ctx, c, infl__hstiff_tau(mid) * scale);
+            st = infl__hstiff_factor_at(ctx, c, infl__hstiff_tau(mid) * scale);
             last = mid;
             if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) lo = mid;
             else if (st) return st;
@@ -53,7 +67,7 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
         if (hi == 30) return infl__error(ctx, INFL_ERR_NOT_POSITIVE_DEFINITE, "homogenization stiffness: the u block "
                                          "is not positive definite for any shift up to %g", infl__hstiff_tau(29) * scale);
         tau = infl__hstiff_tau(hi);
-        st = last == hi ? INFL_OK : infl__homog_factor(ctx, c, tau * scale);
+        st = last == hi ? INFL_OK : infl__hstiff_factor_at(ctx, c, tau * scale);
     }
     if (st == INFL_OK) infl__clear_message(ctx);
     *shift_used = tau * scale;
@@ -64,6 +78,8 @@ static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, doubl
 
 /* Schur complement S = A_bb - A_ub^T A_uu^-1 A_ub (k columns of hum) with the
    factor of A_uu + shift I and iterative refinement towards the unshifted A_uu. */
+static infl_status infl__hstiff_schur_blocks(infl_ctx *ctx, infl__homog_cell *c, const infl__homog_hess *hs, int k,
+                                             double shift, double *s);
 static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const infl__homog_hess *hs, int k,
                                       double shift, double *s /* k x k column-major */) {
     int32_t nu3 = 3 * c->nu;
@@ -71,6 +87,11 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
     infl_status st = INFL_OK;
     int a, b, it;
     int32_t i;
+    if (c->stiff_blocks) {
+        infl__free(ctx, y);
+        infl__free(ctx, r);
+        return infl__hstiff_schur_blocks(ctx, c, hs, k, shift, s);
+    }
     if (!y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
     if ((st = infl__homog_chol_solve(ctx, c, k, hs->hum, y))) goto done;
     {
@@ -108,6 +129,67 @@ done:
     return st;
 }
 
+/* The same on the two blocks of the sheet exchange: A_ub^T A_uu^-1 A_ub is the sum over the
+   blocks of (P^T A_ub)^T A_blk^-1 (P^T A_ub); the refinement and its stopping rule act on the
+   residual of both blocks together (the full residual in exact arithmetic). */
+static infl_status infl__hstiff_schur_blocks(infl_ctx *ctx, infl__homog_cell *c, const infl__homog_hess *hs, int k,
+                                             double shift, double *s) {
+    int32_t n0 = c->reduced[0].n, n1 = c->reduced[1].n, nt = n0 + n1, i;
+    double *b = INFL__NEW(ctx, double, (size_t)nt * k), *y = INFL__NEW(ctx, double, (size_t)nt * k);
+    double *r = INFL__NEW(ctx, double, (size_t)nt * k);
+    infl_status st = INFL_OK;
+    int a, bb, it, blk;
+    /* layout: block 0 (k columns of n0), then block 1 (k columns of n1) */
+    if (!b || !y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
+    infl__homog_reduced_project(c, 0, k, hs->hum, b);
+    infl__homog_reduced_project(c, 1, k, hs->hum, b + (size_t)n0 * k);
+    if ((st = infl__homog_reduced_solve(ctx, c, 0, k, b, y))) goto done;
+    if ((st = infl__homog_reduced_solve(ctx, c, 1, k, b + (size_t)n0 * k, y + (size_t)n0 * k))) goto done;
+    {
+        double last = INFINITY;
+        for (it = 0; shift > 0 && it < 6; it++) {
+            double rn = 0.0;
+            for (blk = 0; blk < 2; blk++) {
+                int32_t nb = blk ? n1 : n0;
+                size_t off = blk ? (size_t)n0 * k : 0;
+                for (a = 0; a < k; a++) {
+                    double *rc = r + off + (size_t)a * nb;
+                    const double *bc = b + off + (size_t)a * nb;
+                    infl_sparse_matvec(&c->reduced[blk].a, y + off + (size_t)a * nb, rc);
+                    for (i = 0; i < nb; i++) {
+                        double v = bc[i] - rc[i];
+                        rc[i] = v;
+                        rn += v * v;
+                    }
+                }
+            }
+            if (!(rn < 0.25 * last)) break;
+            last = rn;
+            if ((st = infl__homog_reduced_solve(ctx, c, 0, k, r, r))) goto done;
+            if ((st = infl__homog_reduced_solve(ctx, c, 1, k, r + (size_t)n0 * k, r + (size_t)n0 * k))) goto done;
+            for (i = 0; i < nt * k; i++) y[i] += r[i];
+        }
+    }
+    for (a = 0; a < k; a++)
+        for (bb = 0; bb < k; bb++) {
+            double v = hs->hmm[5 * a + bb];
+            for (blk = 0; blk < 2; blk++) {
+                int32_t nb = blk ? n1 : n0;
+                size_t off = blk ? (size_t)n0 * k : 0;
+                const double *ba = b + off + (size_t)a * nb, *yb = y + off + (size_t)bb * nb;
+                for (i = 0; i < nb; i++) v -= ba[i] * yb[i];
+            }
+            s[k * bb + a] = v;
+        }
+    for (a = 0; a < k; a++)
+        for (bb = 0; bb < a; bb++) s[k * bb + a] = s[k * a + bb] = 0.5 * (s[k * bb + a] + s[k * a + bb]);
+done:
+    infl__free(ctx, b);
+    infl__free(ctx, y);
+    infl__free(ctx, r);
+    return st;
+}
+
 infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const double *x, int reuse_factor,
                                        double out[9]) {
     infl__homog_hess hs;
@@ -118,7 +200,10 @@ infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const
     infl__homog_cell_energy(c, x, NULL, &hs);
     infl__homog_apply_pin(c, &hs);
     /* the u block at kappa = 0 does not depend on alpha: the bending factorization serves */
-    if (!reuse_factor && (st = infl__hstiff_factor(ctx, c, &shift))) return st;
+    if (!reuse_factor) {
+        c->stiff_blocks = c->has_reduced && x[3 * c->nu + INFL__HOMOG_KAPPA] == 0.0 && infl__homog_is_symmetric(c, x);
+        if ((st = infl__hstiff_factor(ctx, c, &shift))) return st;
+    }
     if ((st = infl__hstiff_schur(ctx, c, &hs, 3, shift, s))) return st;
     for (i = 0; i < 9; i++) out[i] = s[i] / det;
     return INFL_OK;
@@ -141,7 +226,10 @@ infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *c, cons
         infl__homog_cell_energy(c, x, NULL, &hs);
         infl__homog_apply_pin(c, &hs);
         /* one factorization for every direction (the u block does not depend on alpha at kappa = 0) */
-        if (i == 0 && (st = infl__hstiff_factor(ctx, c, &shift))) goto done;
+        if (i == 0) {
+            c->stiff_blocks = c->has_reduced && infl__homog_is_symmetric(c, x);
+            if ((st = infl__hstiff_factor(ctx, c, &shift))) goto done;
+        }
         /* Schur over u of the columns s1 s2 s3 kappa */
         if ((st = infl__hstiff_schur(ctx, c, &hs, 4, shift, s4))) goto done;
         /* eliminate S: k = S4_kk - S4_ks S4_ss^-1 S4_sk (dense 3x3 Cholesky) */

@@ -31,23 +31,24 @@ void infl__homog_reduced_free(infl_ctx *ctx, infl__homog_reduced *r) {
     memset(r, 0, sizeof *r);
 }
 
-/* which 0: symmetric space, 1: antisymmetric. ti, tj: the full triplets (c->num_trip);
-   triplets from first_skip on (the solver's symmetry penalty and the pin diagonal) are not mapped. */
-infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int which, const int32_t *ti,
-                                     const int32_t *tj, int64_t first_skip) {
+/* which 0: symmetric space, 1: antisymmetric. The block's pattern and weights come from the
+   entries of the assembled u block (c->huu, lower): (P^T H P)_ab = sum c_g c_g' H_gg'; a stored
+   lower entry (g > g') stands for both (g, g') and (g', g), so it counts twice when both map to
+   one reduced unknown. Pin rows map to nothing. */
+infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int which) {
     infl__homog_reduced *r = &c->reduced[which];
-    int32_t nu3 = 3 * c->nu, i, n, next = 0, *kind = NULL, *partner = NULL, *ri = NULL, *rj = NULL;
-    int64_t k, m = 0;
+    int32_t nu3 = 3 * c->nu, i, j, n, next = 0, *kind = NULL, *partner = NULL, *ri = NULL, *rj = NULL;
+    int64_t p, m = 0, nnz = c->huu.col_ptr[c->huu.num_cols];
     infl_status st = INFL_OK;
     memset(r, 0, sizeof *r);
     r->dof = INFL__NEW(ctx, int32_t, nu3);
     r->coef = INFL__NEW(ctx, double, nu3);
-    r->slot = INFL__NEW(ctx, int64_t, c->num_trip);
-    r->tcoef = INFL__NEW(ctx, double, c->num_trip);
+    r->slot = INFL__NEW(ctx, int64_t, nnz);
+    r->tcoef = INFL__NEW(ctx, double, nnz);
     kind = INFL__NEW(ctx, int32_t, c->nu);
     partner = INFL__NEW(ctx, int32_t, c->nu);
-    ri = INFL__NEW(ctx, int32_t, c->num_trip);
-    rj = INFL__NEW(ctx, int32_t, c->num_trip);
+    ri = INFL__NEW(ctx, int32_t, nnz);
+    rj = INFL__NEW(ctx, int32_t, nnz);
     if (!r->dof || !r->coef || !r->slot || !r->tcoef || !kind || !partner || !ri || !rj) {
         st = infl__no_memory(ctx, "symmetry blocks");
         goto done;
@@ -84,32 +85,29 @@ infl_status infl__homog_reduced_init(infl_ctx *ctx, infl__homog_cell *c, int whi
     }
     r->n = next;
     if (next == 0) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cell mesh: no free unknowns"); goto done; }
-    /* reduced triplets: (P^T H P)_ab = sum c_g c_g' H_gg'; a stored lower pair (g > g') stands for
-       both (g, g') and (g', g), so it counts twice when both map to one reduced unknown */
-    for (k = 0; k < c->num_trip; k++) {
-        int32_t ga = ti[k], gb = tj[k], a, b;
-        double w;
-        r->slot[k] = -1;
-        r->tcoef[k] = 0.0;
-        if (k >= first_skip) continue;
-        a = r->dof[ga];
-        b = r->dof[gb];
-        if (a < 0 || b < 0) continue;
-        w = (fabs(r->coef[ga]) < 1.0 && fabs(r->coef[gb]) < 1.0) ? 0.5 : fabs(r->coef[ga] * r->coef[gb]);
-        if ((r->coef[ga] < 0) != (r->coef[gb] < 0)) w = -w;
-        if (a == b && ga != gb) w *= 2.0;
-        r->tcoef[k] = w;
-        ri[m] = a > b ? a : b;
-        rj[m] = a > b ? b : a;
-        r->slot[k] = m++; /* index into the compact triplet list for now */
-    }
+    for (j = 0; j < c->huu.num_cols; j++)
+        for (p = c->huu.col_ptr[j]; p < c->huu.col_ptr[j + 1]; p++) {
+            int32_t g = c->huu.row_index[p], a = r->dof[g], b = r->dof[j];
+            double w;
+            r->slot[p] = -1;
+            r->tcoef[p] = 0.0;
+            if (a < 0 || b < 0) continue;
+            /* 1/sqrt(2)^2 = 1/2 exactly, so that the penalty of the antisymmetric space cancels exactly */
+            w = (fabs(r->coef[g]) < 1.0 && fabs(r->coef[j]) < 1.0) ? 0.5 : fabs(r->coef[g] * r->coef[j]);
+            if ((r->coef[g] < 0) != (r->coef[j] < 0)) w = -w;
+            if (a == b && g != j) w *= 2.0;
+            r->tcoef[p] = w;
+            ri[m] = a > b ? a : b;
+            rj[m] = a > b ? b : a;
+            r->slot[p] = m++; /* index into the compact list for now */
+        }
     {
         int64_t *cslot = INFL__NEW(ctx, int64_t, m > 0 ? m : 1);
         if (!cslot) { st = infl__no_memory(ctx, "symmetry blocks"); goto done; }
         st = infl_sparse_pattern_from_triplets(ctx, r->n, r->n, m, ri, rj, 1, &r->a, cslot);
         if (st == INFL_OK)
-            for (k = 0; k < c->num_trip; k++)
-                if (r->slot[k] >= 0) r->slot[k] = cslot[r->slot[k]];
+            for (p = 0; p < nnz; p++)
+                if (r->slot[p] >= 0) r->slot[p] = cslot[r->slot[p]];
         infl__free(ctx, cslot);
     }
 done:
@@ -121,13 +119,13 @@ done:
     return st;
 }
 
-/* values of the block from the assembled triplet values (c->trip_val) */
+/* values of the block from the assembled u block (c->huu) */
 void infl__homog_reduced_assemble(infl__homog_cell *c, int which) {
     infl__homog_reduced *r = &c->reduced[which];
-    int64_t k, nnz = r->a.col_ptr[r->a.num_cols];
+    int64_t p, nnz = r->a.col_ptr[r->a.num_cols], nfull = c->huu.col_ptr[c->huu.num_cols];
     memset(r->a.values, 0, sizeof(double) * (size_t)nnz);
-    for (k = 0; k < c->num_trip; k++)
-        if (r->slot[k] >= 0) r->a.values[r->slot[k]] += r->tcoef[k] * c->trip_val[k];
+    for (p = 0; p < nfull; p++)
+        if (r->slot[p] >= 0) r->a.values[r->slot[p]] += r->tcoef[p] * c->huu.values[p];
 }
 
 /* y (r->n x ncols) = P^T x (3nu x ncols), column-major */
