@@ -1,10 +1,13 @@
 /* bench_homog: one cell per family at the reference resolution (mesh edge h/25):
-   equilibrium plus full stiffness on one thread. One JSON object per line.
+   mesh + equilibrium + full stiffness on one thread. One JSON object per line;
+   "cpu_seconds" is the process CPU time (clock()) of the best run, "seconds" its wall time
+   (the machine may be shared, so CPU time is the figure to compare).
    Usage: bench_homog [--family F] [--params a,b,c] [--resolution R] [--repeat N] */
 #include "../inflatable.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static void run(const char *family, const double *params, double resolution, int repeat) {
     infl_ctx_config cfg;
@@ -12,7 +15,7 @@ static void run(const char *family, const double *params, double resolution, int
     infl_homog_opts o;
     infl_homog_result r;
     const infl_pattern_family *f = infl_pattern_family_find(family);
-    double best = 1e300;
+    double best = 1e300, best_cpu = 1e300;
     int k;
     infl_ctx_config_defaults(&cfg);
     cfg.num_threads = 1;
@@ -20,7 +23,10 @@ static void run(const char *family, const double *params, double resolution, int
     infl_homog_opts_defaults(&o);
     o.resolution = resolution;
     for (k = 0; k < repeat; k++) {
+        clock_t c0 = clock();
         infl_status st = infl_homogenize_cell(ctx, f, params, &o, &r);
+        double cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+        if (cpu < best_cpu) best_cpu = cpu;
         if (st) {
             printf("{\"bench\":\"homog\",\"case\":\"%s\",\"error\":\"%s\"}\n", family, infl_ctx_message(ctx));
             infl_ctx_destroy(ctx);
@@ -29,11 +35,11 @@ static void run(const char *family, const double *params, double resolution, int
         if (r.seconds < best) best = r.seconds;
     }
     printf("{\"bench\":\"homog\",\"case\":\"%s\",\"params\":[%.6g,%.6g,%.6g],\"n\":%d,\"resolution\":%.6g,"
-           "\"seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
+           "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
            "\"Cs\":[%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g],\"q\":[%.6g,%.6g,%.6g,%.6g,%.6g],"
            "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d}\n",
            family, params[0], f->num_params > 1 ? params[1] : 0.0, f->num_params > 2 ? params[2] : 0.0,
-           (int)r.num_vertices, resolution, best, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
+           (int)r.num_vertices, resolution, best, best_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
            r.Cs[2], r.Cs[3], r.Cs[4], r.Cs[5], r.Cs[6], r.Cs[7], r.Cs[8], r.q[0], r.q[1], r.q[2], r.q[3], r.q[4],
            r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted);
     fflush(stdout);
