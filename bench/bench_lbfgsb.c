@@ -3,7 +3,9 @@
    box least squares; a QP with ~60% active bounds).
      build/bench_lbfgsb                       the suite (n = 10 ... 1e6)
      build/bench_lbfgsb --quick               n <= 1e4 only
-     build/bench_lbfgsb --case NAME --n N [--m M]
+     build/bench_lbfgsb --case NAME --n N [--m M] [--perturb K] [--trace]
+   --perturb K multiplies the start point by 1 + K 2^-52 (bench/lbfgsb_peer.py --noise
+   does the same to SciPy's start); --trace prints f of every evaluation to stderr.
    One JSON line per case: f, evaluations, iterations, seconds, fn_seconds and the
    solver's own time per iteration (overhead_per_iter_s = (seconds - fn_seconds) /
    iterations, in CPU seconds of the calling thread). bench/lbfgsb_peer.py runs SciPy's Fortran L-BFGS-B on the same cases
@@ -20,13 +22,16 @@ static double cpu_now(void) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
-typedef struct timed { lbp_problem *p; double cpu; } timed;
+typedef struct timed { lbp_problem *p; double cpu; int trace, evals; } timed;
 static double timed_eval(void *user, const double *x, double *g) {
     timed *t = (timed *)user;
     double t0 = cpu_now(), f = lbp_eval(t->p, x, g);
     t->cpu += cpu_now() - t0;
+    if (t->trace) fprintf(stderr, "eval %d %.17g\n", t->evals, f);
+    t->evals++;
     return f;
 }
+static int g_trace = 0, g_perturb = 0;
 
 static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     lbp_problem p;
@@ -39,6 +44,8 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     if (lbp_setup(&p, name, n)) { fprintf(stderr, "unknown case %s\n", name); return 1; }
     x = (double *)malloc(sizeof(double) * (size_t)p.n);
     memcpy(x, p.x0, sizeof(double) * (size_t)p.n);
+    if (g_perturb)
+        for (i = 0; i < p.n; i++) x[i] *= 1.0 + g_perturb * 2.220446049250313e-16;
     infl_lbfgsb_defaults(&o);
     o.m = m;
     {
@@ -46,6 +53,8 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
         double c0;
         tm.p = &p;
         tm.cpu = 0.0;
+        tm.trace = g_trace;
+        tm.evals = 0;
         c0 = cpu_now();
         st = infl_lbfgsb(ctx, p.n, x, p.lower, p.upper, timed_eval, &tm, &o, &r);
         cpu_total = cpu_now() - c0;
@@ -86,7 +95,9 @@ int main(int argc, char **argv) {
         else if (!strcmp(argv[i], "--n") && i + 1 < argc) n = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--m") && i + 1 < argc) m = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--quick")) quick = 1;
-        else { fprintf(stderr, "usage: %s [--quick] [--case NAME --n N] [--m M]\n", argv[0]); return 2; }
+        else if (!strcmp(argv[i], "--trace")) g_trace = 1;
+        else if (!strcmp(argv[i], "--perturb") && i + 1 < argc) g_perturb = atoi(argv[++i]);
+        else { fprintf(stderr, "usage: %s [--quick] [--case NAME --n N] [--m M] [--perturb K] [--trace]\n", argv[0]); return 2; }
     }
     if (infl_ctx_create(&ctx, NULL)) return 1;
     if (one) {

@@ -10,6 +10,9 @@ objective wrapper is not counted). For each case it runs build/bench_lbfgsb --ca
 
   bench/lbfgsb_peer.py [--bench build/bench_lbfgsb] [--quick] [--case NAME] [--n N]
   bench/lbfgsb_peer.py --write-reference   # regenerate bench/lbfgsb_reference.h (tests)
+  bench/lbfgsb_peer.py --noise NAME N K [--bench B]
+      rounding sensitivity: both solvers from x0 (1 + k 2^-52), k = 0 .. K-1; prints the
+      evaluation counts and, for k = 0, the first evaluation where the f sequences differ
 
 Installs python3-scipy with apt-get when missing (Debian packages only).
 """
@@ -66,7 +69,8 @@ def build_shim():
     return lib
 
 
-def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxfun=15000, maxls=20):
+def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxfun=15000, maxls=20,
+              perturb=0, trace=None):
     import numpy as np
     from scipy.optimize import _lbfgsb
     p = lib.shim_setup(name.encode(), n_req)
@@ -78,6 +82,8 @@ def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxf
     hl, hu = np.isfinite(lo), np.isfinite(hi)
     nbd[hl & ~hu] = 1; nbd[hl & hu] = 2; nbd[~hl & hu] = 3
     low = np.where(hl, lo, 0.0); up = np.where(hu, hi, 0.0)
+    if perturb:
+        x = x * (1.0 + perturb * 2.220446049250313e-16)
     x = np.clip(x, lo, hi).astype(np.float64)
     f = np.array(0.0, np.float64); g = np.zeros(n)
     wa = np.zeros(2 * m * n + 5 * n + 11 * m * m + 8 * m)
@@ -98,6 +104,8 @@ def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxf
             t0 = time.thread_time()
             f[()] = lib.shim_eval(p, x.ctypes.data, g.ctypes.data)
             t_fn += time.thread_time() - t0
+            if trace is not None:
+                trace.append(float(f))
             nfev += 1
         elif ts.startswith(b'NEW_X'):
             nit += 1
@@ -164,6 +172,39 @@ def ours(bench, name, n, m):
     raise RuntimeError("no JSON from " + bench)
 
 
+def noise(lib, bench, name, n, k_count, m):
+    """Evaluation counts of both solvers from start points that differ by rounding."""
+    rows = []
+    for k in range(k_count):
+        st = []
+        s = run_scipy(lib, name, n, m=m, perturb=k, trace=st)
+        cmd = [bench, "--case", name, "--n", str(n), "--m", str(m), "--perturb", str(k), "--trace"]
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True)
+        o = json.loads([l for l in out.stdout.splitlines() if l.startswith("{")][0])
+        ot = [float(l.split()[2]) for l in out.stderr.splitlines() if l.startswith("eval ")]
+        first = None
+        for i in range(min(len(st), len(ot))):
+            if abs(st[i] - ot[i]) > 1e-12 * max(abs(st[i]), 1.0):
+                first = i
+                break
+        row = {"bench": "lbfgsb_noise", "case": name, "n": o["n"], "m": m, "perturb": k,
+               "evaluations": o["evaluations"], "scipy_evaluations": s["evaluations"],
+               "iterations": o["iterations"], "scipy_iterations": s["iterations"],
+               "f": o["f"], "scipy_f": s["f"], "first_f_difference_at_eval": first}
+        rows.append(row)
+        print(json.dumps(row), flush=True)
+    import math, statistics
+    eo = [r["evaluations"] for r in rows]
+    es = [r["scipy_evaluations"] for r in rows]
+    print(json.dumps({"bench": "lbfgsb_noise", "case": name, "n": rows[0]["n"], "summary": True,
+                      "evaluations_mean": statistics.mean(eo), "evaluations_min": min(eo), "evaluations_max": max(eo),
+                      "scipy_evaluations_mean": statistics.mean(es), "scipy_evaluations_min": min(es),
+                      "scipy_evaluations_max": max(es),
+                      "ratio_of_means": statistics.mean(eo) / statistics.mean(es),
+                      "geomean_of_ratios": math.exp(sum(math.log(a / b) for a, b in zip(eo, es)) / len(eo))}),
+          flush=True)
+
+
 def main():
     ensure_scipy()
     args = sys.argv[1:]
@@ -174,6 +215,11 @@ def main():
     bench = os.path.join(ROOT, "build", "bench_lbfgsb")
     if "--bench" in args:
         bench = args[args.index("--bench") + 1]
+    if "--noise" in args:
+        a = args.index("--noise")
+        m = int(args[args.index("--m") + 1]) if "--m" in args else 10
+        noise(lib, bench, args[a + 1], int(args[a + 2]), int(args[a + 3]), m)
+        return
     m = int(args[args.index("--m") + 1]) if "--m" in args else 10
     if "--case" in args:
         suite = [(args[args.index("--case") + 1], int(args[args.index("--n") + 1]))]

@@ -66,33 +66,59 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         bsl[ms + lb->slot[k]] = a[ms + lb->slot[k]] + wv[col + k];
     }
     (void)col2;
-    /* projected step; lb->d keeps the Cauchy point of the free variables. Two rows at a
+    /* projected step; lb->d keeps the Cauchy point of the free variables. Eight rows at a
        time: their dot products with bsl are independent chains (each still summed in slot
-       order). */
-    for (ii = 0; ii < nfree; ii += 2) {
-        int two = ii + 1 < nfree, q;
-        int iv[2];
-        double dk[2];
-        iv[0] = lb->ind[ii];
-        iv[1] = two ? lb->ind[ii + 1] : iv[0];
+       order), which hides the adder latency. */
+    for (ii = 0; ii < nfree; ii += 8) {
+        int cnt = nfree - ii < 8 ? nfree - ii : 8, q;
+        int iv[8];
+        double dk[8];
+        for (q = 0; q < 8; q++) iv[q] = lb->ind[ii + (q < cnt ? q : 0)];
         {
-            const double *w0 = lb->w + (size_t)iv[0] * (size_t)m2, *w1 = lb->w + (size_t)iv[1] * (size_t)m2;
-            double d0 = -g[iv[0]] - th * (z[iv[0]] - x[iv[0]]), d1 = -g[iv[1]] - th * (z[iv[1]] - x[iv[1]]);
+            const double *w0 = lb->w + (size_t)iv[0] * (size_t)m2, *w1 = lb->w + (size_t)iv[1] * (size_t)m2, *w2 = lb->w + (size_t)iv[2] * (size_t)m2, *w3 = lb->w + (size_t)iv[3] * (size_t)m2, *w4 = lb->w + (size_t)iv[4] * (size_t)m2, *w5 = lb->w + (size_t)iv[5] * (size_t)m2, *w6 = lb->w + (size_t)iv[6] * (size_t)m2, *w7 = lb->w + (size_t)iv[7] * (size_t)m2;
+            double d0 = -g[iv[0]] - th * (z[iv[0]] - x[iv[0]]);
+            double d1 = -g[iv[1]] - th * (z[iv[1]] - x[iv[1]]);
+            double d2 = -g[iv[2]] - th * (z[iv[2]] - x[iv[2]]);
+            double d3 = -g[iv[3]] - th * (z[iv[3]] - x[iv[3]]);
+            double d4 = -g[iv[4]] - th * (z[iv[4]] - x[iv[4]]);
+            double d5 = -g[iv[5]] - th * (z[iv[5]] - x[iv[5]]);
+            double d6 = -g[iv[6]] - th * (z[iv[6]] - x[iv[6]]);
+            double d7 = -g[iv[7]] - th * (z[iv[7]] - x[iv[7]]);
             if (col == ms) {
                 for (j = 0; j < m2; j++) {
-                    d0 += w0[j] * bsl[j];
-                    d1 += w1[j] * bsl[j];
+                    double b = bsl[j];
+                    d0 += w0[j] * b;
+                    d1 += w1[j] * b;
+                    d2 += w2[j] * b;
+                    d3 += w3[j] * b;
+                    d4 += w4[j] * b;
+                    d5 += w5[j] * b;
+                    d6 += w6[j] * b;
+                    d7 += w7[j] * b;
                 }
             } else {   /* slots 0..col-1 only (head = 0); the others may hold stale values */
                 for (j = 0; j < col; j++) {
-                    d0 += w0[j] * bsl[j] + w0[ms + j] * bsl[ms + j];
-                    d1 += w1[j] * bsl[j] + w1[ms + j] * bsl[ms + j];
+                    double b = bsl[j], c2 = bsl[ms + j];
+                    d0 += w0[j] * b + w0[ms + j] * c2;
+                    d1 += w1[j] * b + w1[ms + j] * c2;
+                    d2 += w2[j] * b + w2[ms + j] * c2;
+                    d3 += w3[j] * b + w3[ms + j] * c2;
+                    d4 += w4[j] * b + w4[ms + j] * c2;
+                    d5 += w5[j] * b + w5[ms + j] * c2;
+                    d6 += w6[j] * b + w6[ms + j] * c2;
+                    d7 += w7[j] * b + w7[ms + j] * c2;
                 }
             }
             dk[0] = d0 / th;
             dk[1] = d1 / th;
+            dk[2] = d2 / th;
+            dk[3] = d3 / th;
+            dk[4] = d4 / th;
+            dk[5] = d5 / th;
+            dk[6] = d6 / th;
+            dk[7] = d7 / th;
         }
-        for (q = 0; q < 1 + two; q++) {
+        for (q = 0; q < cnt; q++) {
             int i = iv[q], nb = lb->nbd[i];
             double zi = z[i], zk;
             if (!isfinite(dk[q])) return -3;
