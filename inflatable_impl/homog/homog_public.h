@@ -16,6 +16,11 @@ typedef struct infl_cell_mesh {
     uint8_t *fused;           /* per vertex: 1 = top and bottom welded here (may be NULL: none) */
     double rect[4];           /* the cell: xmin, ymin, xmax, ymax (mm); its sides are the period */
 } infl_cell_mesh;
+/* The mesh covers the rectangle (boundary vertices of opposite sides matching) or any other
+   fundamental domain of the lattice spanned by the rectangle's sides that reaches past it by
+   less than a period (e.g. zigzag sides along the edges of a triangular grid, as an exactly
+   three-fold symmetric mesh needs); then its boundary vertices are matched by the lattice
+   translations. */
 void infl_cell_mesh_free(infl_ctx *ctx, infl_cell_mesh *mesh);
 
 typedef struct infl_homog_opts {
