@@ -4,7 +4,9 @@
    b = ones and prints one JSON line: n, nnz_a, nnz_l, supernodes, order_s,
    symbolic_s, factor_s (best of 3 numeric factorizations), solve_s (best of 3),
    residual = ||Ax - b|| / ||b||, plus nnz_l_stored, flops, the ordering used and
-   the process CPU times of factor and solve (best of 3; stable on a shared machine).
+   the process CPU times of analysis, factor and solve (best of 3; stable on a shared
+   machine), the kernels the library was built with, the peak RSS after reading,
+   analysis and factorization, and the size of the update stacks.
    Exit status 1 on a reported error (message on stderr), 2 on bad usage. */
 #include "../inflatable.h"
 #include <math.h>
@@ -13,6 +15,13 @@
 #include <string.h>
 #include <time.h>
 #include <sys/resource.h>
+
+/* the library's dense kernels: make BLAS=openblas compiles everything with INFL_USE_BLAS */
+#if defined(INFL_USE_BLAS) && INFL_USE_BLAS
+#define INFL__BENCH_KERNELS "openblas"
+#else
+#define INFL__BENCH_KERNELS "bundled"
+#endif
 
 static double bench_now(void) {
     struct timespec t;
@@ -43,7 +52,7 @@ int main(int argc, char **argv) {
     infl_cholesky_stats st;
     infl_status s;
     double best_factor = INFINITY, best_solve = INFINITY, best_factor_cpu = INFINITY, best_solve_cpu = INFINITY, c0, t0, res = 0.0, nb = 0.0;
-    double *b, *x, *ax, rss_read = 0.0, rss_analyze = 0.0, rss_factor = 0.0;
+    double *b, *x, *ax, rss_read = 0.0, rss_analyze = 0.0, rss_factor = 0.0, analyze_cpu = 0.0;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--threads") && i + 1 < argc) threads = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--order") && i + 1 < argc) order_name = argv[++i];
@@ -79,7 +88,9 @@ int main(int argc, char **argv) {
         return 2;
     }
     opts.num_threads = threads;
+    c0 = bench_now_cpu();
     s = infl_cholesky_analyze(ctx, &a, &opts, &chol);
+    analyze_cpu = bench_now_cpu() - c0;
     if (s != INFL_OK) {
         fprintf(stderr, "%s\n", infl_ctx_message(ctx));
         return 1;
@@ -123,16 +134,16 @@ int main(int argc, char **argv) {
         nb += b[i] * b[i];
     }
     infl_cholesky_get_stats(chol, &st);
-    printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"inflatable\",\"threads\":%d,\"n\":%d,\"nnz_a\":%lld,"
+    printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"inflatable\",\"kernels\":\"%s\",\"threads\":%d,\"n\":%d,\"nnz_a\":%lld,"
            "\"nnz_l\":%lld,\"nnz_l_stored\":%lld,\"supernodes\":%d,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f,"
-           "\"rss_read_mb\":%.1f,\"rss_analyze_mb\":%.1f,\"rss_factor_mb\":%.1f}\n",
-           case_name, threads, (int)st.n, (long long)st.nnz_a, (long long)st.nnz_l, (long long)st.nnz_l_stored,
+           "\"order_s\":%.6f,\"symbolic_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"analyze_cpu_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f,"
+           "\"rss_read_mb\":%.1f,\"rss_analyze_mb\":%.1f,\"rss_factor_mb\":%.1f,\"update_stack_mb\":%.1f}\n",
+           case_name, INFL__BENCH_KERNELS, threads, (int)st.n, (long long)st.nnz_a, (long long)st.nnz_l, (long long)st.nnz_l_stored,
            (int)st.supernodes, st.flops,
            st.ordering_used == INFL_ORDER_AMD ? "amd" : st.ordering_used == INFL_ORDER_NESTED_DISSECTION ? "nd"
            : st.ordering_used == INFL_ORDER_NATURAL ? "natural" : "given",
-           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, best_factor_cpu, best_solve_cpu, sqrt(res / nb), bench_rss_mb(),
-           rss_read, rss_analyze, rss_factor);
+           st.order_seconds, st.symbolic_seconds, best_factor, best_solve, analyze_cpu, best_factor_cpu, best_solve_cpu, sqrt(res / nb), bench_rss_mb(),
+           rss_read, rss_analyze, rss_factor, (double)st.update_stack_entries * 8.0 / 1048576.0);
     free(b);
     free(x);
     free(ax);

@@ -36,7 +36,7 @@ int main(int argc, char **argv) {
     FILE *f;
     const char *path = NULL, *case_name = NULL, *ordname, *order = "default";
     double t0, t_analyze, best_factor = INFINITY, best_solve = INFINITY, best_factor_cpu = INFINITY, best_solve_cpu = INFINITY, c0, one[2] = {1, 0}, mone[2] = {-1, 0};
-    double res, nb;
+    double res, nb, analyze_cpu, rss_read, rss_analyze, rss_factor;
     int i, rep;
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--case") && i + 1 < argc) case_name = argv[++i];
@@ -62,10 +62,14 @@ int main(int argc, char **argv) {
         cholmod_free_sparse(&A, &cm);
         A = T;
     }
+    rss_read = peer_rss_mb();
     t0 = peer_now();
+    c0 = peer_now_cpu();
     L = cholmod_analyze(A, &cm);
     t_analyze = peer_now() - t0;
+    analyze_cpu = peer_now_cpu() - c0;
     if (!L) { fprintf(stderr, "cholmod_analyze failed\n"); return 1; }
+    rss_analyze = peer_rss_mb();
     for (rep = 0; rep < 3; rep++) {
         t0 = peer_now();
         c0 = peer_now_cpu();
@@ -76,6 +80,7 @@ int main(int argc, char **argv) {
         if (cm.status != CHOLMOD_OK) { fprintf(stderr, "cholmod_factorize status %d\n", cm.status); return 1; }
         if (t0 < best_factor) best_factor = t0;
     }
+    rss_factor = peer_rss_mb();
     b = cholmod_ones(A->nrow, 1, A->xtype, &cm);
     for (rep = 0; rep < 3; rep++) {
         if (x) cholmod_free_dense(&x, &cm);
@@ -100,9 +105,11 @@ int main(int argc, char **argv) {
     }
     printf("{\"bench\":\"cholesky\",\"case\":\"%s\",\"solver\":\"cholmod\",\"threads\":1,\"n\":%d,\"nnz_a\":%ld,"
            "\"nnz_l\":%.0f,\"nnz_l_stored\":%ld,\"supernodes\":%ld,\"flops\":%.6e,\"ordering\":\"%s\","
-           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f}\n",
+           "\"analyze_s\":%.6f,\"factor_s\":%.6f,\"solve_s\":%.6f,\"analyze_cpu_s\":%.6f,\"factor_cpu_s\":%.6f,\"solve_cpu_s\":%.6f,\"residual\":%.3e,\"max_rss_mb\":%.1f,"
+           "\"rss_read_mb\":%.1f,\"rss_analyze_mb\":%.1f,\"rss_factor_mb\":%.1f}\n",
            case_name, (int)A->nrow, (long)cholmod_nnz(A, &cm), cm.lnz, (long)L->xsize, (long)L->nsuper, cm.fl, ordname,
-           t_analyze, best_factor, best_solve, best_factor_cpu, best_solve_cpu, res / nb, peer_rss_mb());
+           t_analyze, best_factor, best_solve, analyze_cpu, best_factor_cpu, best_solve_cpu, res / nb, peer_rss_mb(),
+           rss_read, rss_analyze, rss_factor);
     cholmod_free_dense(&r, &cm);
     cholmod_free_dense(&x, &cm);
     cholmod_free_dense(&b, &cm);

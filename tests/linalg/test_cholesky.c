@@ -1,6 +1,7 @@
 /* tests of the sparse Cholesky: dense comparisons on random SPD matrices,
    symbolic analysis against brute force, failures at the right column,
-   refactorization, many right-hand sides, partial solves, Schur complement. */
+   refactorization, many right-hand sides, partial solves, Schur complement,
+   the update-stack plan. */
 #include "../harness.h"
 #include "linalg/linalg.h"
 #include "linalg/sparse.h"
@@ -499,6 +500,157 @@ static void test_threads_match_serial(void) {
     infl_ctx_destroy(c2);
 }
 
+/* packed update entries of supernode s */
+static int64_t plan_entries(const infl_cholesky *c, int32_t s) {
+    int64_t nu = (c->super_rowptr[s + 1] - c->super_rowptr[s]) - (c->super_first[s + 1] - c->super_first[s]);
+    return nu * (nu + 1) / 2;
+}
+static int plan_disjoint(const infl_cholesky *c, const char *live, int32_t t, int64_t at, int64_t len, int32_t except) {
+    int32_t e;
+    for (e = 0; e < c->nsuper; e++) {
+        int32_t te = c->task_of[e] < 0 ? c->ntasks : c->task_of[e];
+        if (!live[e] || te != t || e == except || plan_entries(c, e) == 0 || len == 0) continue;
+        if (at < c->uoffset[e] + plan_entries(c, e) && c->uoffset[e] < at + len) return 0;
+    }
+    return 1;
+}
+/* Replays the plan of the update stacks: every update, while it is needed,
+   owns its region alone and stays inside its stack; eager supernodes have all
+   children on their stack. Returns the lazy-only peak (Liu's child order) of
+   the one-task case for comparison. */
+static int64_t check_stack_plan(const infl_cholesky *c) {
+    int32_t ns = c->nsuper, q, s, k, bad = 0;
+    char *live = calloc((size_t)ns + 1, 1);
+    int64_t *peak = calloc((size_t)ns + 1, sizeof(int64_t)), lazy_peak = 0;
+    for (q = 0; q < ns && !bad; q++) {
+        int32_t t, p;
+        s = c->order[q];
+        t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
+        p = c->super_parent[s];
+        for (k = c->begin_ptr[s]; k < c->begin_ptr[s + 1]; k++) {
+            int32_t e = c->begin_list[k];
+            if (!c->eager[e] || !plan_disjoint(c, live, t, c->uoffset[e], plan_entries(c, e), -1)) bad = 1;
+            live[e] = 1;
+        }
+        if (c->eager[s]) {
+            if (!live[s] && plan_entries(c, s) > 0) bad = 2;
+            for (k = c->child_ptr[s]; k < c->child_ptr[s + 1]; k++)
+                if (live[c->child_list[k]] || c->task_of[c->child_list[k]] != c->task_of[s]) bad = 3;
+        } else {
+            /* computed above everything that lives, children included */
+            if (!plan_disjoint(c, live, t, c->utemp[s], plan_entries(c, s), -1)) bad = 4;
+            if (c->utemp[s] + plan_entries(c, s) > c->stack_size[t]) bad = 5;
+            for (k = c->child_ptr[s]; k < c->child_ptr[s + 1]; k++) {
+                int32_t ch = c->child_list[k];
+                if (!live[ch] && plan_entries(c, ch) > 0) bad = 6;
+                live[ch] = 0;
+            }
+            if (p >= 0 && c->eager[p]) {
+                if (c->uoffset[s] != c->utemp[s]) bad = 7;
+            } else {
+                if (!plan_disjoint(c, live, t, c->uoffset[s], plan_entries(c, s), -1)) bad = 8;
+                live[s] = 1;
+            }
+        }
+        if (c->uoffset[s] + plan_entries(c, s) > c->stack_size[t]) bad = 9;
+        if (p >= 0 && c->eager[p]) {
+            if (!live[p] && plan_entries(c, p) > 0) bad = 10;
+            live[s] = 0;
+        }
+    }
+    CHECK_MSG(bad == 0, "update stack plan: rule %d broken at supernode %d", (int)bad, (int)s);
+    /* the lazy-only peak with Liu's order (children sorted by peak - entries) */
+    for (s = 0; s < ns; s++) {
+        int32_t nk = c->child_ptr[s + 1] - c->child_ptr[s], a, b;
+        int32_t *ch = malloc(sizeof(int32_t) * ((size_t)nk + 1));
+        int64_t acc = 0, pk = 0;
+        for (a = 0; a < nk; a++) ch[a] = c->child_list[c->child_ptr[s] + a];
+        for (a = 1; a < nk; a++) /* insertion sort by decreasing peak - entries */
+            for (b = a; b > 0 && peak[ch[b - 1]] - plan_entries(c, ch[b - 1]) < peak[ch[b]] - plan_entries(c, ch[b]); b--) {
+                int32_t tmp = ch[b];
+                ch[b] = ch[b - 1];
+                ch[b - 1] = tmp;
+            }
+        for (a = 0; a < nk; a++) {
+            if (acc + peak[ch[a]] > pk) pk = acc + peak[ch[a]];
+            acc += plan_entries(c, ch[a]);
+        }
+        if (acc + plan_entries(c, s) > pk) pk = acc + plan_entries(c, s);
+        peak[s] = pk;
+        if (c->super_parent[s] == -1 && pk > lazy_peak) lazy_peak = pk;
+        free(ch);
+    }
+    free(live);
+    free(peak);
+    return lazy_peak;
+}
+
+/* The update stacks: the plan is valid (1 and 3 threads), eager assembly makes
+   the stack smaller than the best lazy-only order on a nested-dissection grid,
+   and the 32- and 64-bit assembly maps give the same factor. */
+static void test_update_stack_plan(void) {
+    infl_ctx *c1 = NULL, *c3 = NULL;
+    infl_ctx_config cfg;
+    infl_sparse a;
+    infl_cholesky *f = NULL, *f3 = NULL;
+    infl_cholesky_opts o;
+    infl_cholesky_stats st;
+    int64_t lazy, nv;
+    int32_t s, neager = 0, n, i;
+    double *v1, *b, *x, *ax, res = 0.0;
+    infl_ctx_config_defaults(&cfg);
+    cfg.num_threads = 1;
+    REQUIRE(infl_ctx_create(&c1, &cfg) == INFL_OK);
+    cfg.num_threads = 3;
+    REQUIRE(infl_ctx_create(&c3, &cfg) == INFL_OK);
+    grid_matrix(c1, 120, 5, -1, &a);
+    REQUIRE(a.col_ptr);
+    n = a.num_rows;
+    infl_cholesky_defaults(&o);
+    o.ordering = INFL_ORDER_NESTED_DISSECTION;
+    CHECK_OK(infl_cholesky_analyze(c1, &a, &o, &f));
+    REQUIRE(f);
+    CHECK(f->ntasks == 0);
+    for (s = 0; s < f->nsuper; s++) neager += f->eager[s];
+    lazy = check_stack_plan(f);
+    infl_cholesky_get_stats(f, &st);
+    CHECK(st.update_stack_entries == f->stack_size[0]);
+    CHECK_MSG(neager > 0 && f->stack_size[0] < lazy, "%d eager supernodes, stack %lld, lazy-only %lld", (int)neager,
+              (long long)f->stack_size[0], (long long)lazy);
+    CHECK_MSG(f->stack_size[0] <= (lazy * 9) / 10, "stack %lld, lazy-only %lld", (long long)f->stack_size[0], (long long)lazy);
+    CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.0));
+    nv = f->super_valptr[f->nsuper];
+    v1 = malloc(sizeof(double) * (size_t)nv);
+    memcpy(v1, f->values, sizeof(double) * (size_t)nv);
+    b = malloc(sizeof(double) * (size_t)n);
+    x = malloc(sizeof(double) * (size_t)n);
+    ax = malloc(sizeof(double) * (size_t)n);
+    for (i = 0; i < n; i++) b[i] = 1.0 + 0.01 * (i % 7);
+    CHECK_OK(infl_cholesky_solve(c1, f, 1, b, x));
+    infl_sparse_matvec(&a, x, ax);
+    for (i = 0; i < n; i++) res = fmax(res, fabs(ax[i] - b[i]));
+    CHECK_MSG(res < 1e-12, "residual %g", res);
+    /* 64-bit map: same factor */
+    CHECK(f->amap32 != NULL && f->amap == NULL);
+    CHECK_OK(infl__chol_build_amap(c1, f, &a, 1));
+    CHECK(f->amap != NULL && f->amap32 == NULL);
+    CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.0));
+    CHECK(memcmp(v1, f->values, sizeof(double) * (size_t)nv) == 0);
+    /* threads: a valid plan, eager only inside one task, same factor */
+    CHECK_OK(infl_cholesky_analyze(c3, &a, &o, &f3));
+    REQUIRE(f3);
+    CHECK(f3->ntasks >= 2);
+    (void)check_stack_plan(f3);
+    CHECK_OK(infl_cholesky_factor(c3, f3, &a, 0.0));
+    CHECK(memcmp(v1, f3->values, sizeof(double) * (size_t)nv) == 0);
+    infl_cholesky_free(c1, f);
+    infl_cholesky_free(c3, f3);
+    infl_sparse_free(c1, &a);
+    free(v1); free(b); free(x); free(ax);
+    infl_ctx_destroy(c1);
+    infl_ctx_destroy(c3);
+}
+
 /* a general (both triangles stored) matrix factors like its symmetric form;
    a given permutation is used as given (after the etree postorder) and a bad
    one is refused with its index */
@@ -644,6 +796,7 @@ static const infl_test TESTS[] = {
     TEST(test_dense_kernels),
     TEST(test_general_storage_and_given_permutation),
     TEST(test_threads_match_serial),
+    TEST(test_update_stack_plan),
     TEST(test_dense_comparison_natural),
     TEST(test_dense_comparison_amd),
     TEST(test_dense_comparison_nd),
