@@ -102,6 +102,12 @@ static int infl__lb_sort_nodes(infl__lb_node *h, int size, double *st, int32_t *
     return 0;
 }
 #define INFL__LB_SORT_MIN 16384   /* windows with at least this many breakpoints are sorted */
+#define INFL__LB_AHEAD 16         /* prefetch distance in a sorted window */
+#if defined(__GNUC__)
+#define INFL__LB_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define INFL__LB_PREFETCH(p) ((void)0)
+#endif
 
 /* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
 static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *out) {
@@ -181,9 +187,10 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
         if (lb->setup_valid) {
             cs = lb->cs;   /* the first pass ran with the pair update */
         } else {
+            infl__lb_cview cv = infl__lb_view(lb);
             infl__lb_cset_init(&cs);
             for (i = 0; i < n; i++) {
-                double di = infl__lb_cauchy_var(lb, &cs, i, x[i], g[i], bt, bi);
+                double di = infl__lb_cauchy_var(&cv, &cs, i, x[i], g[i]);
                 if (need_w && di != 0.0) {
                     const double *wi = lb->w + (size_t)i * (size_t)m2;
                     for (j = 0; j < m2; j++) ps[j] += wi[j] * di;
@@ -261,6 +268,19 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                 if (sorted) {
                     tj = heap[spos].t;
                     ibp = heap[spos].var;
+                    if (spos + INFL__LB_AHEAD < spos + hsize) {
+                        /* the variables of later breakpoints are known: fetch their data */
+                        int32_t va = heap[spos + INFL__LB_AHEAD].var;
+                        INFL__LB_PREFETCH(dc + va);
+                        INFL__LB_PREFETCH(x + va);
+                        INFL__LB_PREFETCH(lo + va);
+                        INFL__LB_PREFETCH(hi + va);
+                        if (col > 0) {
+                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2);
+                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 8);
+                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 2 * ms - 1);
+                        }
+                    }
                     spos++;
                 } else {
                     infl__lb_heap_pop(heap, hsize, &tj, &ibp);
@@ -273,8 +293,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             tsum += dt;
             nleft--;
             iter++;
-            dibp = dc[ibp];
-            dc[ibp] = 0.0;
+            dibp = dc[ibp];   /* (dc[ibp] is not reset: z of a variable on a bound comes from iwhere) */
             if (dibp > 0.0) { zibp = hi[ibp] - x[ibp]; lb->iwhere[ibp] = 2; }
             else { zibp = lo[ibp] - x[ibp]; lb->iwhere[ibp] = 1; }
             if (nleft == 0 && nbreak == n) {

@@ -142,49 +142,62 @@ static void infl__lb_shift(double *a, int m, int col) {
         for (j = 1; j < col; j++) a[(i - 1) * m + (j - 1)] = a[i * m + j];
 }
 
-/* The Cauchy search's rule for variable i at (x_i, g_i): its new iwhere code and its
-   steepest-descent component (-g_i if it may move, else 0). */
-static inline double infl__lb_cauchy_dir(const infl__lb *lb, int i, double xi, double gi, int *wh_out) {
-    int nb = lb->nbd[i], wh = lb->iwhere[i];
-    double neggi = -gi;
-    if (wh != 3 && wh != -1) {
-        /* at lower and pushed down -> 1; else at upper and pushed up -> 2; else g = 0 -> -3;
-           else 0 (selects, no data-dependent branches) */
-        int xlower = 0, xupper = 0;
-        if (nb == 2) { xlower = xi - lb->lower[i] <= 0.0; xupper = lb->upper[i] - xi <= 0.0; }
-        else if (nb == 1) xlower = xi - lb->lower[i] <= 0.0;
-        else xupper = lb->upper[i] - xi <= 0.0;
-        wh = (xlower & (neggi <= 0.0)) + 2 * ((xlower == 0) & xupper & (neggi >= 0.0)) -
-             3 * ((xlower == 0) & (xupper == 0) & (neggi == 0.0));
-    }
-    *wh_out = wh;
-    return (wh != 0 && wh != -1) ? 0.0 : neggi;
+/* What the Cauchy search's first pass reads and writes, copied into a local so that the
+   compiler keeps the pointers and sums in registers (stores through the int8_t iwhere
+   could otherwise alias them). */
+typedef struct infl__lb_cview {
+    const int8_t *nbd;
+    int8_t *iwhere;
+    const double *lower, *upper;
+    double *d, *bt;
+    int32_t *bi;
+} infl__lb_cview;
+static infl__lb_cview infl__lb_view(const infl__lb *lb) {
+    infl__lb_cview v;
+    v.nbd = lb->nbd;
+    v.iwhere = lb->iwhere;
+    v.lower = lb->lower;
+    v.upper = lb->upper;
+    v.d = lb->d;
+    v.bt = lb->rz + 8;
+    v.bi = lb->brk;
+    return v;
 }
 
-/* The Cauchy search's first pass for variable i: its side (iwhere), its steepest-descent
-   component d_c (returned, also stored in lb->d), -d_c^2 added to cs->f1, and its
+/* The Cauchy search's first pass for variable i at (x_i, g_i): its new side
+   (iwhere: 1 at lower and pushed down, 2 at upper and pushed up, -3 free with g = 0,
+   0 free; -1 unbounded and 3 fixed stay), its steepest-descent component d_c (returned,
+   also stored in d: -g_i if it may move, else 0), -d_c^2 added to cs->f1, and its
    breakpoint appended to (bt, bi) if it moves towards a bound: towards the lower bound
    (d_c < 0) at (x - l) / -d_c, towards the upper one at (u - x) / d_c. Written without
    data-dependent branches (the sign of g and the side are selects; only the bound type
    branches). */
-static inline double infl__lb_cauchy_var(infl__lb *lb, struct infl__lb_cset *cs, int i, double xi, double gi,
-                                         double *bt, int32_t *bi) {
-    int nb = lb->nbd[i], wh, moves, brk = 0, fd;
-    double neggi = infl__lb_cauchy_dir(lb, i, xi, gi, &wh), di;
+static inline double infl__lb_cauchy_var(const infl__lb_cview *v, struct infl__lb_cset *cs, int i, double xi,
+                                         double gi) {
+    int nb = v->nbd[i], wh = v->iwhere[i], moves, brk = 0, fd;
+    double neggi = -gi, di;
+    if (wh != 3 && wh != -1) {
+        int xlower = 0, xupper = 0;
+        if (nb == 2) { xlower = xi - v->lower[i] <= 0.0; xupper = v->upper[i] - xi <= 0.0; }
+        else if (nb == 1) xlower = xi - v->lower[i] <= 0.0;
+        else xupper = v->upper[i] - xi <= 0.0;
+        wh = (xlower & (neggi <= 0.0)) + 2 * ((xlower == 0) & xupper & (neggi >= 0.0)) -
+             3 * ((xlower == 0) & (xupper == 0) & (neggi == 0.0));
+    }
     moves = wh == 0 || wh == -1;
     di = moves ? neggi : 0.0;
-    lb->iwhere[i] = (int8_t)wh;
-    lb->d[i] = di;
+    v->iwhere[i] = (int8_t)wh;
+    v->d[i] = di;
     cs->f1 -= di * di;   /* (a fixed variable subtracts +0) */
     if (nb != 0) {
         int down = di < 0.0, better, k = cs->nbreak;
         double num, t;
-        if (nb == 2) { num = down ? xi - lb->lower[i] : lb->upper[i] - xi; brk = di != 0.0; }
-        else if (nb == 1) { num = xi - lb->lower[i]; brk = down; }
-        else { num = lb->upper[i] - xi; brk = di > 0.0; }
+        if (nb == 2) { num = down ? xi - v->lower[i] : v->upper[i] - xi; brk = di != 0.0; }
+        else if (nb == 1) { num = xi - v->lower[i]; brk = down; }
+        else { num = v->upper[i] - xi; brk = di > 0.0; }
         t = num / (down ? -di : di);
-        bt[k] = t;
-        bi[k] = i;
+        v->bt[k] = t;
+        v->bi[k] = i;
         better = brk & ((k == 0) | (t < cs->bkmin));
         cs->bkmin = better ? t : cs->bkmin;
         cs->ibkmin = better ? k : cs->ibkmin;
@@ -203,9 +216,10 @@ static void infl__lb_cset_init(struct infl__lb_cset *cs) {
     cs->bnded = 1;
 }
 
-/* Double the slots per row (up to m), moving the rows in place from the last one. */
+/* Double the slots per row (straight to m when that is less than twice more), moving the
+   rows in place from the last one. */
 static void infl__lb_grow_stride(infl__lb *lb) {
-    int ms = lb->ms, nms = 2 * lb->ms < lb->m ? 2 * lb->ms : lb->m, i;
+    int ms = lb->ms, nms = 4 * lb->ms < lb->m ? 2 * lb->ms : lb->m, i;
     for (i = lb->n - 1; i >= 0; i--) {
         double *from = lb->w + (size_t)i * (size_t)(2 * ms), *to = lb->w + (size_t)i * (size_t)(2 * nms);
         memmove(to + nms, from + ms, sizeof(double) * (size_t)ms);
@@ -229,7 +243,9 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
     double *ass = acc + 4 * m, *asyr = acc + 5 * m, *asyc = acc + 6 * m;
     double *pn = lb->pnext;
     double uy[INFL__LB_CHUNK], us[INFL__LB_CHUNK], ud[INFL__LB_CHUNK];
-    int zl[INFL__LB_CHUNK], al[INFL__LB_CHUNK], dl[INFL__LB_CHUNK];
+    int zl[INFL__LB_CHUNK], al[INFL__LB_CHUNK], dl[INFL__LB_CHUNK], constrained = lb->constrained;
+    infl__lb_cview cv = infl__lb_view(lb);
+    struct infl__lb_cset cs;
     if (lb->col == lb->ms && lb->ms < m) infl__lb_grow_stride(lb);
     ms = lb->ms;
     ms2 = 2 * ms;
@@ -246,7 +262,7 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
     infl__lb_update_slots(lb);
     memset(acc, 0, sizeof(double) * (size_t)(7 * m));
     memset(pn, 0, sizeof(double) * (size_t)ms2);
-    infl__lb_cset_init(&lb->cs);
+    infl__lb_cset_init(&cs);
     for (i0 = 0; i0 < n; i0 += INFL__LB_CHUNK) {
         int cn = n - i0 < INFL__LB_CHUNK ? n - i0 : INFL__LB_CHUNK, nz = 0, na = 0, nd = 0, r;
         double *w0 = lb->w + (size_t)i0 * (size_t)ms2;
@@ -255,8 +271,7 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
             double *wi = w0 + (size_t)r * (size_t)ms2;
             double s = lb->d[i] * stp, y = lb->g[i] - lb->gold[i];
             /* (overwrites lb->d[i], already read) */
-            double dci = lb->constrained ? infl__lb_cauchy_var(lb, &lb->cs, i, x[i], lb->g[i], lb->rz + 8, lb->brk)
-                                         : -lb->g[i];
+            double dci = constrained ? infl__lb_cauchy_var(&cv, &cs, i, x[i], lb->g[i]) : -lb->g[i];
             wi[slot] = y;
             wi[ms + slot] = s;
             uy[r] = y;
@@ -401,7 +416,8 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
     lb->ss[kn * m + kn] = sts;
     lb->kvalid = 0;
     lb->pnext_valid = 1;
-    lb->setup_valid = lb->constrained;
+    lb->setup_valid = constrained;
+    lb->cs = cs;
 }
 
 /* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution
