@@ -15,13 +15,22 @@ static void run(const char *family, const double *params, double resolution, int
     infl_homog_opts o;
     infl_homog_result r;
     const infl_pattern_family *f = infl_pattern_family_find(family);
-    double best = 1e300, best_cpu = 1e300;
+    double best = 1e300, best_cpu = 1e300, mesh_cpu = -1.0;
     int k;
     infl_ctx_config_defaults(&cfg);
     cfg.num_threads = 1;
     if (!f || infl_ctx_create(&ctx, &cfg) != INFL_OK) return;
     infl_homog_opts_defaults(&o);
     o.resolution = resolution;
+    {
+        /* the meshing phase alone (patterns: curves, periodic CDT, mirroring) */
+        infl_cell_mesh mesh;
+        clock_t c0 = clock();
+        if (infl_pattern_cell_mesh(ctx, f, params, o.cell_size_mm, resolution, &mesh) == INFL_OK) {
+            mesh_cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+            infl_cell_mesh_free(ctx, &mesh);
+        }
+    }
     for (k = 0; k < repeat; k++) {
         clock_t c0 = clock();
         infl_status st = infl_homogenize_cell(ctx, f, params, &o, &r);
@@ -35,11 +44,11 @@ static void run(const char *family, const double *params, double resolution, int
         if (r.seconds < best) best = r.seconds;
     }
     printf("{\"bench\":\"homog\",\"case\":\"%s\",\"params\":[%.6g,%.6g,%.6g],\"n\":%d,\"resolution\":%.6g,"
-           "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
+           "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"mesh_cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
            "\"Cs\":[%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g],\"q\":[%.6g,%.6g,%.6g,%.6g,%.6g],"
            "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d}\n",
            family, params[0], f->num_params > 1 ? params[1] : 0.0, f->num_params > 2 ? params[2] : 0.0,
-           (int)r.num_vertices, resolution, best, best_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
+           (int)r.num_vertices, resolution, best, best_cpu, mesh_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
            r.Cs[2], r.Cs[3], r.Cs[4], r.Cs[5], r.Cs[6], r.Cs[7], r.Cs[8], r.q[0], r.q[1], r.q[2], r.q[3], r.q[4],
            r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted);
     fflush(stdout);
