@@ -69,6 +69,61 @@ static void test_cauchy_point_by_hand(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* Many breakpoints (the radix-sorted windows of the Cauchy search): with B = I the
+   model's derivative along P[x - t g] is (t - 1) sum g_i^2 over the moving variables, so
+   the first Cauchy point is P[x0 - g0] and its search passes every breakpoint t_i < 1
+   (case 1: all of them).
+   f = 1/2 |x|^2 + c^T x has Hessian I, so the first iterate is that point. Wrong order
+   of the breakpoints (a negative segment) would give another point. */
+static void test_cauchy_many_breakpoints(void) {
+    infl_ctx *ctx = new_ctx();
+    int n = 60000, i, below = 0, k;
+    double *a = (double *)malloc(sizeof(double) * 5 * (size_t)n), *c = a + n, *x = c + n, *lo = x + n, *hi = lo + n;
+    infl_lbfgsb_opts o;
+    infl_lbfgsb_result r;
+    REQUIRE(a != NULL);
+    for (k = 0; k < 2; k++) {
+        diagqp q = {n, a, c, lo, hi, 0, 0};
+        for (i = 0; i < n; i++) {
+            /* k = 1: breakpoints in a few clusters of equal and nearly equal values */
+            double g0 = k == 0 ? 4.0 * lbp_hash01((uint64_t)i + 31) - 2.0 : (i % 3 ? 1.0 : -1.0) * (1.0 + (i % 7) * 1e-13);
+            a[i] = 1.0;
+            lo[i] = 0.0;
+            hi[i] = 1.0;
+            x[i] = k == 0 ? 0.05 + 0.9 * lbp_hash01((uint64_t)i + 77) : 0.5 + 0.25 * (double)(i % 5 == 0);
+            c[i] = g0 - x[i];
+        }
+        for (i = 0; i < n; i++) {
+            double g0 = x[i] + c[i], t = g0 > 0.0 ? (x[i] - lo[i]) / g0 : (hi[i] - x[i]) / -g0;
+            below += t < 1.0;
+        }
+        infl_lbfgsb_defaults(&o);
+        o.max_iter = 1;
+        CHECK_OK(infl_lbfgsb(ctx, n, x, lo, hi, diagqp_fn, &q, &o, &r));
+        REQUIRE(r.iterations == 1);
+        CHECK(r.evaluations == 2);
+        CHECK_MSG(below > 20000, "case %d: only %d breakpoints below 1", k, below);
+        /* one segment per breakpoint passed, plus the last one unless every variable ended on a bound */
+        CHECK_MSG(r.cauchy_segments == below + (below < n), "case %d: %d segments, %d breakpoints below t = 1", k,
+                  r.cauchy_segments, below);
+        {
+            int wrong = 0;
+            for (i = 0; i < n; i++) {
+                /* x0 was overwritten: recompute it from c (g0 = x0 + c) */
+                double x0 = k == 0 ? 0.05 + 0.9 * lbp_hash01((uint64_t)i + 77) : 0.5 + 0.25 * (double)(i % 5 == 0);
+                double p = x0 - (x0 + c[i]);
+                p = p < 0.0 ? 0.0 : (p > 1.0 ? 1.0 : p);
+                wrong += fabs(x[i] - p) > 1e-9;   /* (tsum and dtm are summed over ~1e4 segments) */
+            }
+            CHECK_MSG(wrong == 0, "case %d: %d components differ from P[x0 - g0]", k, wrong);
+        }
+        CHECK(q.outside == 0);
+        below = 0;
+    }
+    free(a);
+    infl_ctx_destroy(ctx);
+}
+
 /* every evaluation lies in the box; solution and active set of the known QP */
 typedef struct boxcheck {
     lbp_problem *p;
@@ -412,6 +467,7 @@ static void test_gradient_checker(void) {
 }
 
 static const infl_test TESTS[] = {
+    TEST(test_cauchy_many_breakpoints),
     TEST(test_cauchy_point_by_hand), TEST(test_known_qp_and_box), TEST(test_scipy_reference),
     TEST(test_driver1_fortran_output), TEST(test_invalid_inputs), TEST(test_bounds_edge_cases),
     TEST(test_nan_objective), TEST(test_cancellation), TEST(test_limits_and_allocation),
