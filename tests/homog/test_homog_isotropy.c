@@ -2,7 +2,9 @@
    stiffness. On an exactly three-fold symmetric periodic mesh (homog_test_star_mesh: the
    triangular grid, a fundamental domain with zigzag sides) the discrete problem itself is
    symmetric, so k_s(beta) and k_b(alpha) must be constant to solver tolerance -- this separates
-   the method (bending probe, Schur complements, normalization) from the mesh. */
+   the method (bending probe, Schur complements, normalization) from the mesh.
+   STAR_N and STAR_L in the environment override the grid (n steps per honeycomb edge) and
+   the arm length (steps) of the first test; doc/homogenization.md has the table. */
 #include "../harness.h"
 #include "homog/homog.h"
 #include "homog_test_mesh.h"
