@@ -112,4 +112,28 @@ typedef struct infl__design_eigen_result {
 infl_status infl__design_smallest_eigen(infl_ctx *ctx, const infl_sparse *a, const double *b, int max_iter,
                                         double tol, uint64_t seed, double *x, infl__design_eigen_result *res);
 
+
+/* ---- full-scale shape optimization (shape_opt.c) */
+typedef struct infl__sopt infl__sopt;
+typedef struct infl__sopt_params {
+    double young_mpa, thickness_mm, pressure_kpa;
+    double fit_weight;        /* target springs of the equilibrium, N/mm^3 */
+    double design_scale;      /* mm per unit design variable */
+    double mu_collapse, mu_smooth; /* weights of the collapse barrier and the smoothness, mm^2 */
+    int newton_max_iter;
+    double newton_tolerance;
+} infl__sopt_params;
+/* rest: the sheet mesh (fused marks); start_top/bottom: an equilibrium of it (3 per
+   vertex); targets: per vertex the target point of each fused vertex (3 per vertex). */
+infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__sopt_params *p, const double *start_top,
+                              const double *start_bottom, const double *targets, infl__sopt **out);
+void infl__sopt_free(infl__sopt *o);
+int32_t infl__sopt_num_variables(const infl__sopt *o);
+void infl__sopt_initial(const infl__sopt *o, double *z);
+/* objective at scaled design variables z; grad may be NULL; INFINITY when the design
+   collapses or its equilibrium fails */
+double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad);
+infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, double *top, double *bottom);
+void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures);
+
 #endif

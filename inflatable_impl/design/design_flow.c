@@ -13,6 +13,7 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->thickness_mm = 0.075;
     opts->mesh_edge_fraction = 1.0 / 6.0;
     opts->start_offset_fraction = 0.15;
+    opts->fit_weight_rel = 1e-5;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);
@@ -113,7 +114,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     infl_dehom_opts dopts;
     infl_sheet_mesh_opts mopts;
     infl_sim_opts sopts;
-    double *start_top = NULL, *start_bottom = NULL, *fused_sim = NULL, *fused_target = NULL;
+    double *start_top = NULL, *start_bottom = NULL, *fused_sim = NULL, *fused_target = NULL, *anchors = NULL;
     double lo[3], hi[3], t0;
     int32_t v, nfused = 0;
     const double *fused;
@@ -177,7 +178,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     t0 = infl__seconds();
     infl_sheet_mesh_defaults(&mopts);
     mopts.max_edge_length = out->cell_size_mm * opts->mesh_edge_fraction;
-    mopts.merge_tol = 1e-3 * out->cell_size_mm;
+    mopts.merge_tol = 0.03 * out->cell_size_mm; /* sub-millimetre gaps would give tiny, stiff pockets */
     st = infl_sheet_mesh(ctx, &out->curves, &mopts, &out->sheet);
     out->seconds.mesh = infl__seconds() - t0;
     if (st != INFL_OK) goto done;
@@ -192,7 +193,8 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     start_bottom = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     fused_sim = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     fused_target = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
-    if (!start_top || !start_bottom || !fused_sim || !fused_target) {
+    anchors = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    if (!start_top || !start_bottom || !fused_sim || !fused_target || !anchors) {
         st = infl__no_memory(ctx, "design");
         goto done;
     }
@@ -217,6 +219,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
         n[2] = e1[0] * e2[1] - e1[1] * e2[0];
         len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
         if (fused && fused[v] != 0) off = 0;
+        memcpy(anchors + 3 * (size_t)v, x, sizeof x);
         for (a = 0; a < 3; a++) {
             double nn = len > 0 ? n[a] / len : (a == 2);
             start_top[3 * (size_t)v + a] = x[a] + off * nn;
@@ -233,6 +236,11 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     sopts.thickness_mm = opts->thickness_mm;
     sopts.start_top = start_top;
     sopts.start_bottom = start_bottom;
+    if (opts->fit_weight_rel > 0) {
+        /* target springs relative to the membrane stiffness per area at the cell scale */
+        sopts.fit_weight = opts->fit_weight_rel * opts->young_mpa * opts->thickness_mm / (out->cell_size_mm * out->cell_size_mm);
+        sopts.fit_targets = anchors;
+    }
     st = infl_sheet_simulate(ctx, &out->sheet, &sopts, &out->sim);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
     if (st != INFL_OK) goto done;
@@ -282,5 +290,6 @@ done:
     infl__free(ctx, start_bottom);
     infl__free(ctx, fused_sim);
     infl__free(ctx, fused_target);
+    infl__free(ctx, anchors);
     return st;
 }

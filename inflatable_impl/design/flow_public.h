@@ -15,6 +15,9 @@ typedef struct infl_design_opts {
     infl_coarsened_opts coarsened;
     infl_dehom_opts dehom;           /* its cell_size_mm is set from cell_size_mm */
     infl_sim_opts sim;               /* its pressure is set as above */
+    double fit_weight_rel;           /* target-attracted inflation: springs of fit_weight = fit_weight_rel * E t / h^2
+                                        (N/mm^3) pull the fused vertices toward their target points; default 1e-5
+                                        (a regularizer of the rigid and near-null modes); 0: rigid-motion pins */
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);
 

@@ -309,6 +309,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double gtol = opts->tolerance * force_scale;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
+    double last_alpha = 0;
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
     for (int it = 0;; it++) {
@@ -317,7 +318,8 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         stats->energy = energy;
         stats->iterations = it;
         if (opts->verbose)
-            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e\n", it, energy, gnorm / force_scale, tau, lm);
+            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g\n", it, energy,
+                    gnorm / force_scale, tau, lm, last_alpha);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
@@ -357,6 +359,45 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         if (st != INFL_OK) goto done;
         for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? rhs[e->free_index[i]] : 0;
         stats->solve_seconds += infl__seconds() - t0;
+        if (opts->negative_curvature && tau > 0 && tau > lm) {
+            /* the Hessian was indefinite: a few inverse iterations with the shifted factor
+               find the most negative curvature direction v (its eigenvalue dominates
+               (H + tau D)^-1); when v^T H v < 0 the step also moves along v, oriented
+               downhill, with the Newton step's length (reference §1.5, negative-curvature
+               step). The shifted Newton step alone stalls along such modes. */
+            double *v = xt, *hv = gext;
+            double vn = 0;
+            for (int32_t j = 0; j < nf; j++) vn += rhs[j] * rhs[j];
+            vn = sqrt(vn);
+            if (vn > 0) {
+                double *w = INFL__NEW(ctx, double, (size_t)nf);
+                if (!w) { st = infl__no_memory(ctx, "Newton"); goto done; }
+                for (int32_t j = 0; j < nf; j++) w[j] = rhs[j] / vn;
+                for (int rep = 0; rep < 4 && st == INFL_OK; rep++) {
+                    st = infl_cholesky_solve(ctx, chol, 1, w, w);
+                    double n2 = 0;
+                    for (int32_t j = 0; j < nf; j++) n2 += w[j] * w[j];
+                    n2 = sqrt(n2);
+                    if (!(n2 > 0)) break;
+                    for (int32_t j = 0; j < nf; j++) w[j] /= n2;
+                }
+                if (st != INFL_OK) { infl__free(ctx, w); goto done; }
+                infl_sparse_matvec(&e->hessian, w, hv);
+                double curv = 0, gv = 0;
+                for (int32_t j = 0; j < nf; j++) curv += w[j] * hv[j];
+                for (int64_t i = 0; i < nvar; i++) {
+                    v[i] = e->free_index[i] >= 0 ? w[e->free_index[i]] : 0;
+                    gv += g[i] * v[i];
+                }
+                if (opts->verbose) fprintf(stderr, "   curvature v^T H v / D = %.3e\n", curv / dscale);
+                if (curv < 0) {
+                    double len = sqrt(infl__sim_free_dot(e, step, step, nvar)), sign = gv > 0 ? -1.0 : 1.0;
+                    for (int64_t i = 0; i < nvar; i++) step[i] += sign * len * v[i];
+                    stats->curvature_steps++;
+                }
+                infl__free(ctx, w);
+            }
+        }
         double slope = infl__sim_free_dot(e, g, step, nvar);
         if (!(slope < 0)) {
             /* not a descent direction: steepest descent scaled like the Newton step */
@@ -391,6 +432,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         } else {
             gd_fallbacks = 0;
         }
+        last_alpha = alpha;
         if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
         else lm = fmax(4 * lm, 1e-8);
         memcpy(x, xt, sizeof(double) * (size_t)nvar);

@@ -65,13 +65,11 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
         }
         if (job->want_hess) {
             double *h = e->elem_hess + 45 * el;
+            if (air)
+                for (int p = 0; p < 81; p++) hess[p] -= par->pressure * sign * vhess[p];
             int n = 0;
             for (int p = 0; p < 9; p++)
-                for (int q = 0; q <= p; q++) {
-                    double v = hess[9 * p + q];
-                    if (air) v -= par->pressure * sign * vhess[9 * p + q];
-                    h[n++] = v;
-                }
+                for (int q = 0; q <= p; q++) h[n++] = hess[9 * p + q];
         }
     }
 }
@@ -245,6 +243,21 @@ double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad)
         infl__sim_gather_job g = { e->grad_ptr, e->grad_src, e->elem_grad, grad };
         infl__parallel_for(e->ctx, 3 * (int64_t)e->sheet->num_reduced, 1024, infl__sim_gather_range, &g);
     }
+    e->fit_energy = 0;
+    if (e->fit_coef) {
+        infl__sd_ksum fit = { 0, 0 };
+        for (int32_t r = 0; r < e->sheet->num_reduced; r++) {
+            double c = e->fit_coef[r];
+            if (c == 0) continue;
+            const double *xr = x + 3 * (int64_t)r, *pr = e->fit_target + 3 * (int64_t)r;
+            double d[3] = { xr[0] - pr[0], xr[1] - pr[1], xr[2] - pr[2] };
+            infl__sd_ksum_add(&fit, 0.5 * c * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+            if (grad)
+                for (int k = 0; k < 3; k++) grad[3 * (int64_t)r + k] += c * d[k];
+        }
+        e->fit_energy = infl__sd_ksum_value(&fit);
+        infl__sd_ksum_add(&total, e->fit_energy);
+    }
     double value = infl__sd_ksum_value(&total);
     return isfinite(value) ? value : INFINITY;
 }
@@ -257,6 +270,11 @@ infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
     infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
     infl__sim_gather_job g = { e->hess_ptr, e->hess_src, e->elem_hess, e->hessian.values };
     infl__parallel_for(e->ctx, e->hessian.col_ptr[e->num_free], 4096, infl__sim_gather_range, &g);
+    if (e->fit_coef) /* the springs' Hessian: c_i I on the diagonal (stored first in each column) */
+        for (int64_t i = 0; i < 3 * (int64_t)e->sheet->num_reduced; i++) {
+            int32_t j = e->free_index[i];
+            if (j >= 0) e->hessian.values[e->hessian.col_ptr[j]] += e->fit_coef[i / 3];
+        }
     return INFL_OK;
 }
 

@@ -87,8 +87,12 @@ typedef struct infl__sim_energy {
     int64_t *hess_ptr;         /* per stored nonzero, list of element*45+local */
     int64_t *hess_src;
     int have_pattern;
+    /* optional target attraction (inverse-design-reference §4.2), not owned: per reduced
+       vertex a spring coefficient c_i (N/mm, 0 = none) and an anchor P_i (3 values);
+       adds  sum_i c_i |x_i - P_i|^2 / 2  to the potential */
+    const double *fit_coef, *fit_target;
     /* last evaluation */
-    double elastic_energy, volume, gravity_work;
+    double elastic_energy, volume, gravity_work, fit_energy;
 } infl__sim_energy;
 
 infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl__sim_sheet *sheet,
@@ -106,9 +110,10 @@ typedef struct infl__sim_newton_opts {
     int max_iter;
     double tolerance;          /* ||g_free|| <= tol * ||pressure + gravity force|| */
     int verbose;
+    int negative_curvature;    /* 1: add the negative-curvature direction after a shifted factorization */
 } infl__sim_newton_opts;
 typedef struct infl__sim_newton_stats {
-    int iterations, converged, failed_factorizations;
+    int iterations, converged, failed_factorizations, curvature_steps;
     double gradient_rel, energy;
     double assembly_seconds, factor_seconds, solve_seconds;
     int64_t nnz_l;
@@ -119,6 +124,10 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
    (scale 1: the circular cross-section); contract = 1 also moves the sheet in-plane as the
    tubes would (least-squares fit of the tube model's in-plane contraction). */
 infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x);
+/* Target springs of the public fit_weight / fit_targets options (sim_api.c):
+   coef (num_reduced) and anchor (3 * num_reduced). */
+void infl__sim_fit_springs(const infl__sim_sheet *s, double fit_weight, const double *targets, double *coef,
+                           double *anchor);
 /* Rigid-motion pins (6 variables) into fixed (per variable). */
 void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fixed);
 

@@ -18,6 +18,7 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->start_bump = 1.0;
     o->start_contract = 1;
     o->wall_tension_field = 1;
+    o->negative_curvature = 1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -48,9 +49,32 @@ static infl_status infl__sim_check_opts(infl_ctx *ctx, const infl_sim_opts *o) {
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: max_iter %d / tolerance %g invalid", o->max_iter, o->tolerance);
     if (!(o->relaxed_stiffness_eps >= 0) || !isfinite(o->start_bump))
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: relaxed_stiffness_eps / start_bump invalid");
+    if (!(o->fit_weight >= 0) || !isfinite(o->fit_weight) || (o->fit_weight > 0 && !o->fit_targets))
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: fit_weight %g must be finite and >= 0, with fit_targets",
+                           o->fit_weight);
     if (o->start_top && !o->start_bottom)
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start_top given without start_bottom");
     return INFL_OK;
+}
+
+/* Spring coefficients fit_weight * A_i (barycentric rest area) and anchors for the fused
+   vertices with finite targets; the others get 0. */
+void infl__sim_fit_springs(const infl__sim_sheet *s, double fit_weight, const double *targets, double *coef,
+                           double *anchor) {
+    memset(coef, 0, sizeof(double) * (size_t)s->num_reduced);
+    memset(anchor, 0, 3 * sizeof(double) * (size_t)s->num_reduced);
+    for (int32_t t = 0; t < s->num_triangles; t++)
+        for (int a = 0; a < 3; a++) {
+            int32_t v = s->triangles[3 * t + a];
+            if (s->fused[v]) coef[s->reduced[0][v]] += fit_weight * s->area[t] / 3;
+        }
+    for (int32_t v = 0; v < s->num_vertices; v++) {
+        int32_t r = s->reduced[0][v];
+        if (!s->fused[v]) continue;
+        const double *p = targets + 3 * (int64_t)v;
+        if (!(isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))) { coef[r] = 0; continue; }
+        memcpy(anchor + 3 * (int64_t)r, p, 3 * sizeof(double));
+    }
 }
 
 static infl_status infl__sim_sheet_from_mesh(infl_ctx *ctx, const infl_mesh *rest, infl__sim_sheet *sheet) {
@@ -81,6 +105,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     int64_t nvar = 3 * (int64_t)sheet.num_reduced;
     double *x = INFL__NEW(ctx, double, (size_t)nvar);
     uint8_t *fixed = INFL__NEW(ctx, uint8_t, (size_t)nvar);
+    double *fit_coef = NULL, *fit_target = NULL;
     infl__sim_energy energy;
     memset(&energy, 0, sizeof energy);
     infl_sim_result r;
@@ -126,7 +151,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
                 if (pins[i] && i % 3 != 2) fixed[i] = 1;
             infl__free(ctx, pins);
         }
-    } else if (!any_fixed) {
+    } else if (!any_fixed && !(opts.fit_weight > 0)) {
         infl__sim_rigid_pins(&sheet, x, fixed);
     }
     infl__sim_params par;
@@ -144,7 +169,15 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     }
     st = infl__sim_energy_init(ctx, &energy, &sheet, &par, fixed);
     if (st != INFL_OK) goto done;
-    infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0 };
+    if (opts.fit_weight > 0) {
+        fit_coef = INFL__NEW(ctx, double, (size_t)sheet.num_reduced);
+        fit_target = INFL__NEW(ctx, double, 3 * (size_t)sheet.num_reduced);
+        if (!fit_coef || !fit_target) { st = infl__no_memory(ctx, "simulate"); goto done; }
+        infl__sim_fit_springs(&sheet, opts.fit_weight, opts.fit_targets, fit_coef, fit_target);
+        energy.fit_coef = fit_coef;
+        energy.fit_target = fit_target;
+    }
+    infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif
@@ -181,12 +214,14 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         infl__sim_energy el = energy;
         el.params.pressure = 0;
         el.params.gravity[0] = el.params.gravity[1] = el.params.gravity[2] = 0;
+        el.fit_coef = NULL;
         infl__sd_ksum_add(&elastic, infl__sim_energy_eval(&el, x, NULL));
         r.elastic_energy = infl__sd_ksum_value(&elastic);
         (void)infl__sim_energy_eval(&energy, x, NULL);
     }
     r.energy = stats.energy;
     r.volume = energy.volume;
+    r.fit_energy = energy.fit_energy;
     r.iterations = stats.iterations;
     r.converged = stats.converged;
     r.gradient_rel = stats.gradient_rel;
@@ -202,6 +237,8 @@ done:
     infl__sim_energy_free(&energy);
     infl__free(ctx, x);
     infl__free(ctx, fixed);
+    infl__free(ctx, fit_coef);
+    infl__free(ctx, fit_target);
     infl__sim_sheet_free(ctx, &sheet);
     if (st == INFL_OK || (st == INFL_ERR_NOT_CONVERGED && r.top)) *result = r;
     else infl_sim_result_free(ctx, &r);

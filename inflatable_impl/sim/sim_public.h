@@ -41,12 +41,25 @@ typedef struct infl_sim_opts {
                                    carry no load and may shrink freely) */
     int start_contract;         /* automatic start: 1 (default) also contracts the sheet in-plane
                                    as circular tubes would (one Laplacian solve); 0: flat in-plane */
+    /* target-attracted inflation (inverse-design-reference §4.2): springs pull each fused
+       vertex i toward fit_targets[3i..3i+2] with stiffness fit_weight * A_i (A_i its
+       barycentric rest area), adding  fit_weight/2 sum_i A_i |x_i - P_i|^2  to the potential.
+       A tiny weight (the design flow uses about 1e-5 of the membrane stiffness scale) removes
+       the rigid motions and the near-null modes without biasing the shape measurably; the
+       rigid-motion pins are then not used. Default 0 (off); non-fused vertices and NaN
+       targets are ignored. */
+    double fit_weight;          /* N/mm^3 */
+    int negative_curvature;     /* 1 (default): when the Hessian is indefinite, the Newton step also
+                                   follows the most negative curvature direction (a few inverse
+                                   iterations with the shifted factor); 0: shifted Newton only */
+    const double *fit_targets;  /* 3 per rest vertex */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
     int32_t num_vertices, num_triangles;
     double *top, *bottom;       /* deformed positions, 3 per rest vertex, rest vertex order */
-    double energy;              /* total potential at equilibrium (N mm): elastic - p V - weight work */
+    double energy;              /* total potential at equilibrium (N mm): elastic - p V - weight work
+                                   (+ the target springs' energy when fit_weight > 0) */
     double elastic_energy;      /* N mm */
     double volume;              /* enclosed volume, mm^3 */
     int iterations;             /* Newton iterations */
@@ -58,6 +71,7 @@ typedef struct infl_sim_result {
     double *strain_top, *strain_bottom;   /* per triangle, sqrt(lambda1) - 1 */
     int8_t *tension_top, *tension_bottom; /* per triangle: 0 slack, 1 wrinkled, 2 taut */
     int32_t num_variables;      /* 3 * (vertices + non-fused vertices) */
+    double fit_energy;          /* the target springs' part of energy (0 without fit_weight) */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);
