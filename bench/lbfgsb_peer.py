@@ -8,7 +8,9 @@ time is the CPU time (the machine is shared) inside setulb (scipy's own driver l
 objective wrapper is not counted). For each case it runs build/bench_lbfgsb --case NAME
 --n N (our solver) and prints one JSON line with both results and the ratios.
 
-  bench/lbfgsb_peer.py [--bench build/bench_lbfgsb] [--quick] [--case NAME] [--n N]
+  bench/lbfgsb_peer.py [--bench build/bench_lbfgsb] [--quick] [--case NAME] [--n N] [--repeat R]
+      --repeat R: run both solvers R times, alternating, and keep each one's smallest
+      overhead (the machine is shared: the minimum is the least disturbed run)
   bench/lbfgsb_peer.py --write-reference   # regenerate bench/lbfgsb_reference.h (tests)
   bench/lbfgsb_peer.py --noise NAME N K [--bench B]
       rounding sensitivity: both solvers from x0 (1 + k 2^-52), k = 0 .. K-1; prints the
@@ -225,10 +227,17 @@ def main():
         suite = [(args[args.index("--case") + 1], int(args[args.index("--n") + 1]))]
     else:
         suite = SUITE_QUICK + ([] if "--quick" in args else SUITE_BIG)
+    repeat = int(args[args.index("--repeat") + 1]) if "--repeat" in args else 1
     ratios = []
     for name, n in suite:
-        s = run_scipy(lib, name, n, m=m)
-        o = ours(bench, name, n, m)
+        s = o = None
+        for _ in range(repeat):
+            s1 = run_scipy(lib, name, n, m=m)
+            o1 = ours(bench, name, n, m)
+            if s is None or s1["solver_seconds"] < s["solver_seconds"]:
+                s = s1
+            if o is None or o1["overhead_per_iter_s"] < o["overhead_per_iter_s"]:
+                o = o1
         so = s["solver_seconds"] / max(s["iterations"], 1)
         oo = o["overhead_per_iter_s"]
         # relative to max(|f|, 1), like the factr test: f ~ 1e-9 counts as 0
@@ -242,7 +251,8 @@ def main():
                "scipy_message": s["message"],
                "f_rel_diff": abs(o["f"] - s["f"]) / max(abs(s["f"]), 1e-300), "same_optimum": same,
                "evaluations_ratio": o["evaluations"] / max(s["evaluations"], 1),
-               "overhead_ratio": oo / so if so > 0 else None}
+               "overhead_ratio": oo / so if so > 0 else None, "repeat": repeat,
+               "load_average": os.getloadavg()[0]}
         ratios.append(row["evaluations_ratio"])
         print(json.dumps(row), flush=True)
     import math

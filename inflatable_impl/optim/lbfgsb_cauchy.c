@@ -132,16 +132,16 @@ static void infl__lb_cauchy_finish(infl__lb *lb, const double *x, double tsum, i
         double xi = x[i], zi = xi;
         if (moved) {   /* selects on the side, branches on the bound type only */
             zi += tsum * dc[i];
-            if (nb == 2) { double l = lo[i], u = hi[i]; zi = w == 1 ? l : (w == 2 ? u : zi); }
-            else if (nb == 1) { double l = lo[i]; zi = w == 1 ? l : zi; }
-            else if (nb == 3) { double u = hi[i]; zi = w == 2 ? u : zi; }
+            if (nb == 2) zi = infl__lb_sel(w == 1, lo[i], infl__lb_sel(w == 2, hi[i], zi));
+            else if (nb == 1) zi = infl__lb_sel(w == 1, lo[i], zi);
+            else if (nb == 3) zi = infl__lb_sel(w == 2, hi[i], zi);
         }
         z[i] = zi;
         lb->ind[nfree] = i;
         nfree += is_free;
         {
             double t = (zi - xi) * g[i];
-            ddp += is_free ? 0.0 : t;
+            ddp += infl__lb_sel(is_free, 0.0, t);
         }
         if (is_free != lb->zflag[i]) {
             if (lb->col > 0) infl__lb_move_variable(lb, i, is_free);

@@ -142,6 +142,17 @@ static void infl__lb_shift(double *a, int m, int col) {
         for (j = 1; j < col; j++) a[(i - 1) * m + (j - 1)] = a[i * m + j];
 }
 
+/* c ? a : b without a branch (the compiler turns some ternaries into jumps, which
+   mispredict when the sides of the variables are random): a bitwise select, exact. */
+static inline double infl__lb_sel(int c, double a, double b) {
+    uint64_t ua, ub, mask = (uint64_t)0 - (uint64_t)(c != 0);
+    memcpy(&ua, &a, sizeof ua);
+    memcpy(&ub, &b, sizeof ub);
+    ua = (ua & mask) | (ub & ~mask);
+    memcpy(&a, &ua, sizeof a);
+    return a;
+}
+
 /* What the Cauchy search's first pass reads and writes, copied into a local so that the
    compiler keeps the pointers and sums in registers (stores through the int8_t iwhere
    could otherwise alias them). */
@@ -172,7 +183,12 @@ static infl__lb_cview infl__lb_view(const infl__lb *lb) {
    (d_c < 0) at (x - l) / -d_c, towards the upper one at (u - x) / d_c. Written without
    data-dependent branches (the sign of g and the side are selects; only the bound type
    branches). */
-static inline double infl__lb_cauchy_var(const infl__lb_cview *v, struct infl__lb_cset *cs, int i, double xi,
+#if defined(__GNUC__)
+#define INFL__LB_INLINE inline __attribute__((always_inline))
+#else
+#define INFL__LB_INLINE inline
+#endif
+static INFL__LB_INLINE double infl__lb_cauchy_var(const infl__lb_cview *v, struct infl__lb_cset *cs, int i, double xi,
                                          double gi) {
     int nb = v->nbd[i], wh = v->iwhere[i], moves, brk = 0, fd;
     double neggi = -gi, di;
@@ -185,21 +201,21 @@ static inline double infl__lb_cauchy_var(const infl__lb_cview *v, struct infl__l
              3 * ((xlower == 0) & (xupper == 0) & (neggi == 0.0));
     }
     moves = wh == 0 || wh == -1;
-    di = moves ? neggi : 0.0;
+    di = infl__lb_sel(moves, neggi, 0.0);
     v->iwhere[i] = (int8_t)wh;
     v->d[i] = di;
     cs->f1 -= di * di;   /* (a fixed variable subtracts +0) */
     if (nb != 0) {
         int down = di < 0.0, better, k = cs->nbreak;
         double num, t;
-        if (nb == 2) { num = down ? xi - v->lower[i] : v->upper[i] - xi; brk = di != 0.0; }
+        if (nb == 2) { num = infl__lb_sel(down, xi - v->lower[i], v->upper[i] - xi); brk = di != 0.0; }
         else if (nb == 1) { num = xi - v->lower[i]; brk = down; }
         else { num = v->upper[i] - xi; brk = di > 0.0; }
-        t = num / (down ? -di : di);
+        t = num / infl__lb_sel(down, -di, di);
         v->bt[k] = t;
         v->bi[k] = i;
         better = brk & ((k == 0) | (t < cs->bkmin));
-        cs->bkmin = better ? t : cs->bkmin;
+        cs->bkmin = infl__lb_sel(better, t, cs->bkmin);
         cs->ibkmin = better ? k : cs->ibkmin;
         cs->nbreak = k + brk;
     }
@@ -277,57 +293,19 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
             uy[r] = y;
             us[r] = s;
             ud[r] = dci;
-            if (lb->zflag[i]) zl[nz++] = r;
-            else al[na++] = r;
-            if (dci != 0.0) dl[nd++] = r;
+            {   /* branch-free list building (the sides are random in general) */
+                int zf = lb->zflag[i] != 0;
+                zl[nz] = r;
+                al[na] = r;
+                dl[nd] = r;
+                nz += zf;
+                na += 1 - zf;
+                nd += dci != 0.0;
+            }
         }
-        /* four, then two slots at a time (the compiler pairs them into 2-wide vector
-           operations; more independent sums hide the adder latency); every sum still
-           runs over the rows in order */
-        for (j = 0; j + 3 < ms; j += 4) {
-            const double *wy = w0 + j, *ws = w0 + ms + j;
-            double a[16];
-            int q, t;
-            for (t = 0; t < 4; t++) {
-                a[t] = zyy[j + t]; a[4 + t] = zss[j + t]; a[8 + t] = zsyr[j + t]; a[12 + t] = zsyc[j + t];
-            }
-            for (q = 0; q < nz; q++) {
-                int rr = zl[q];
-                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
-                double u = uy[rr], v = us[rr];
-                double vy0 = py[0], vy1 = py[1], vy2 = py[2], vy3 = py[3];
-                double vs0 = psv[0], vs1 = psv[1], vs2 = psv[2], vs3 = psv[3];
-                a[0] += u * vy0; a[1] += u * vy1; a[2] += u * vy2; a[3] += u * vy3;
-                a[4] += v * vs0; a[5] += v * vs1; a[6] += v * vs2; a[7] += v * vs3;
-                a[8] += v * vy0; a[9] += v * vy1; a[10] += v * vy2; a[11] += v * vy3;
-                a[12] += u * vs0; a[13] += u * vs1; a[14] += u * vs2; a[15] += u * vs3;
-            }
-            for (t = 0; t < 4; t++) {
-                zyy[j + t] = a[t]; zss[j + t] = a[4 + t]; zsyr[j + t] = a[8 + t]; zsyc[j + t] = a[12 + t];
-            }
-            for (t = 0; t < 4; t++) { a[t] = ass[j + t]; a[4 + t] = asyr[j + t]; a[8 + t] = asyc[j + t]; }
-            for (q = 0; q < na; q++) {
-                int rr = al[q];
-                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
-                double u = uy[rr], v = us[rr];
-                double vy0 = py[0], vy1 = py[1], vy2 = py[2], vy3 = py[3];
-                double vs0 = psv[0], vs1 = psv[1], vs2 = psv[2], vs3 = psv[3];
-                a[0] += v * vs0; a[1] += v * vs1; a[2] += v * vs2; a[3] += v * vs3;
-                a[4] += v * vy0; a[5] += v * vy1; a[6] += v * vy2; a[7] += v * vy3;
-                a[8] += u * vs0; a[9] += u * vs1; a[10] += u * vs2; a[11] += u * vs3;
-            }
-            for (t = 0; t < 4; t++) { ass[j + t] = a[t]; asyr[j + t] = a[4 + t]; asyc[j + t] = a[8 + t]; }
-            for (t = 0; t < 4; t++) { a[t] = pn[j + t]; a[4 + t] = pn[ms + j + t]; }
-            for (q = 0; q < nd; q++) {
-                int rr = dl[q];
-                const double *py = wy + (size_t)rr * (size_t)ms2, *psv = ws + (size_t)rr * (size_t)ms2;
-                double u = ud[rr];
-                a[0] += py[0] * u; a[1] += py[1] * u; a[2] += py[2] * u; a[3] += py[3] * u;
-                a[4] += psv[0] * u; a[5] += psv[1] * u; a[6] += psv[2] * u; a[7] += psv[3] * u;
-            }
-            for (t = 0; t < 4; t++) { pn[j + t] = a[t]; pn[ms + j + t] = a[4 + t]; }
-        }
-        for (; j + 1 < ms; j += 2) {
+        /* two slots at a time (the compiler pairs them into 2-wide vector operations);
+           every sum still runs over the rows in order */
+        for (j = 0; j + 1 < ms; j += 2) {
             const double *wy = w0 + j, *ws = w0 + ms + j;
             double a0, b0, a1, b1, a2, b2, a3, b3;
             int q;
