@@ -4,8 +4,9 @@
      build/bench_lbfgsb                       the suite (n = 10 ... 1e6)
      build/bench_lbfgsb --quick               n <= 1e4 only
      build/bench_lbfgsb --case NAME --n N [--m M] [--perturb K] [--trace]
-   --perturb K multiplies the start point by 1 + K 2^-52 (bench/lbfgsb_peer.py --noise
-   does the same to SciPy's start); --trace prints f of every evaluation to stderr.
+   --perturb K multiplies the start point by 1 - K 2^-52 (inwards for the grid problems;
+   bench/lbfgsb_peer.py --noise does the same to SciPy's start); --trace prints f of
+   every evaluation to stderr.
    One JSON line per case: f, evaluations, iterations, seconds, fn_seconds and the
    solver's own time per iteration (overhead_per_iter_s = (seconds - fn_seconds) /
    iterations, in CPU seconds of the calling thread). bench/lbfgsb_peer.py runs SciPy's Fortran L-BFGS-B on the same cases
@@ -45,7 +46,7 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     x = (double *)malloc(sizeof(double) * (size_t)p.n);
     memcpy(x, p.x0, sizeof(double) * (size_t)p.n);
     if (g_perturb)
-        for (i = 0; i < p.n; i++) x[i] *= 1.0 + g_perturb * 2.220446049250313e-16;
+        for (i = 0; i < p.n; i++) x[i] *= 1.0 - g_perturb * 2.220446049250313e-16;
     infl_lbfgsb_defaults(&o);
     o.m = m;
     {

@@ -13,7 +13,7 @@ objective wrapper is not counted). For each case it runs build/bench_lbfgsb --ca
       overhead (the machine is shared: the minimum is the least disturbed run)
   bench/lbfgsb_peer.py --write-reference   # regenerate bench/lbfgsb_reference.h (tests)
   bench/lbfgsb_peer.py --noise NAME N K [--bench B]
-      rounding sensitivity: both solvers from x0 (1 + k 2^-52), k = 0 .. K-1; prints the
+      rounding sensitivity: both solvers from x0 (1 - k 2^-52), k = 0 .. K-1; prints the
       evaluation counts and, for k = 0, the first evaluation where the f sequences differ
 
 Installs python3-scipy with apt-get when missing (Debian packages only).
@@ -85,7 +85,7 @@ def run_scipy(lib, name, n_req, m=10, factr=1e7, pgtol=1e-5, maxiter=15000, maxf
     nbd[hl & ~hu] = 1; nbd[hl & hu] = 2; nbd[~hl & hu] = 3
     low = np.where(hl, lo, 0.0); up = np.where(hu, hi, 0.0)
     if perturb:
-        x = x * (1.0 + perturb * 2.220446049250313e-16)
+        x = x * (1.0 - perturb * 2.220446049250313e-16)
     x = np.clip(x, lo, hi).astype(np.float64)
     f = np.array(0.0, np.float64); g = np.zeros(n)
     wa = np.zeros(2 * m * n + 5 * n + 11 * m * m + 8 * m)
