@@ -286,7 +286,7 @@ static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const i
         st = infl__order_amd(ctx, &g, perm);
         *used = INFL_ORDER_AMD;
     } else if (o->ordering == INFL_ORDER_NESTED_DISSECTION) {
-        st = infl__order_nd(ctx, &g, perm);
+        st = infl__order_nd_consume(ctx, &g, perm);
         *used = INFL_ORDER_NESTED_DISSECTION;
     } else { /* AUTO: both, keep the one with fewer predicted flops */
         int32_t *perm2 = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(n > 0 ? n : 1));
@@ -296,7 +296,7 @@ static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const i
         if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm, &fl_amd);
         *used = INFL_ORDER_AMD;
         if (st == INFL_OK && n > INFL__CHOL_ND_MIN) {
-            st = infl__order_nd(ctx, &g, perm2);
+            st = infl__order_nd_consume(ctx, &g, perm2);
             if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm2, &fl_nd);
             if (st == INFL_OK && fl_nd < fl_amd) {
                 memcpy(perm, perm2, sizeof(int32_t) * (size_t)n);

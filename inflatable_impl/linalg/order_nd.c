@@ -53,26 +53,41 @@ typedef struct infl__nd {
     int32_t *gmark;          /* top->n entries, -1 between uses */
 } infl__nd;
 
+/* A graph is one allocation (xadj, adj, ewgt, vwgt in a row): a large one is
+   then given back to the system when freed instead of staying in the heap. */
 static void infl__ndg_free(infl_ctx *ctx, infl__ndg *g) {
     infl__free(ctx, g->xadj);
-    infl__free(ctx, g->adj);
-    infl__free(ctx, g->ewgt);
-    infl__free(ctx, g->vwgt);
     memset(g, 0, sizeof *g);
 }
 
 static int infl__ndg_alloc(infl_ctx *ctx, infl__ndg *g, int32_t n, int64_t nnz) {
+    size_t ne = (size_t)(nnz > 0 ? nnz : 1), nv = (size_t)(n > 0 ? n : 1);
+    char *block;
     memset(g, 0, sizeof *g);
     g->n = n;
-    g->xadj = INFL__NEW(ctx, int64_t, (size_t)n + 1);
-    g->adj = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(nnz > 0 ? nnz : 1));
-    g->ewgt = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(nnz > 0 ? nnz : 1));
-    g->vwgt = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(n > 0 ? n : 1));
-    if (!g->xadj || !g->adj || !g->ewgt || !g->vwgt) {
-        infl__ndg_free(ctx, g);
-        return 0;
-    }
+    block = (char *)infl__alloc(ctx, sizeof(int64_t) * ((size_t)n + 1) + sizeof(int32_t) * (2 * ne + nv));
+    if (!block) return 0;
+    g->xadj = (int64_t *)block;
+    memset(g->xadj, 0, sizeof(int64_t) * ((size_t)n + 1));
+    g->adj = (int32_t *)(block + sizeof(int64_t) * ((size_t)n + 1));
+    g->ewgt = g->adj + ne;
+    g->vwgt = g->ewgt + ne;
     return 1;
+}
+
+/* Give back the unused edge capacity of a graph filled with nnz edges. */
+static void infl__ndg_shrink(infl_ctx *ctx, infl__ndg *g, int64_t cap, int64_t nnz) {
+    size_t ne = (size_t)(nnz > 0 ? nnz : 1), nv = (size_t)(g->n > 0 ? g->n : 1), head = sizeof(int64_t) * ((size_t)g->n + 1);
+    char *block;
+    if (nnz >= cap) return;
+    memmove(g->adj + ne, g->ewgt, sizeof(int32_t) * ne);
+    memmove(g->adj + 2 * ne, g->vwgt, sizeof(int32_t) * nv);
+    block = (char *)infl__realloc(ctx, g->xadj, head + sizeof(int32_t) * (2 * ne + nv));
+    if (!block) block = (char *)g->xadj; /* keeping the larger block is fine */
+    g->xadj = (int64_t *)block;
+    g->adj = (int32_t *)(block + head);
+    g->ewgt = g->adj + ne;
+    g->vwgt = g->ewgt + ne;
 }
 
 /* ---- a max-heap of vertices keyed by gain (FM) */
@@ -332,6 +347,7 @@ static int infl__nd_coarsen(infl__nd *nd, const infl__ndg *g, infl__ndg *cg, int
         }
     }
     cg->xadj[nc] = cnnz;
+    infl__ndg_shrink(ctx, cg, g->xadj[n], cnnz);
     ok = 1;
 done:
     infl__free(ctx, match);
@@ -849,7 +865,7 @@ static int infl__cmp_i32_nd(const void *x, const void *y) {
     return (a > b) - (a < b);
 }
 
-infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
+static infl_status infl__order_nd_impl(infl_ctx *ctx, const infl__graph *g, infl__graph *owned, int32_t *perm) {
     int32_t n = g->n, v, nc = 0, i;
     int64_t p, nnz = g->xadj[n];
     int32_t *sorted = NULL, *group = NULL, *rep = NULL, *cperm = NULL, *label = NULL, *gstart = NULL, *members = NULL;
@@ -944,7 +960,9 @@ infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
             }
         }
         cg.xadj[nc] = cnnz;
+        infl__ndg_shrink(ctx, &cg, nnz, cnnz);
     }
+    if (owned) infl__graph_free(ctx, owned); /* not needed any more: less memory at the peak */
     cperm = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nc);
     label = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nc);
     if (!cperm || !label) goto oom;
@@ -994,5 +1012,15 @@ done:
     infl__free(ctx, label);
     infl__free(ctx, gstart);
     infl__free(ctx, members);
+    return st;
+}
+
+infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
+    return infl__order_nd_impl(ctx, g, NULL, perm);
+}
+
+infl_status infl__order_nd_consume(infl_ctx *ctx, infl__graph *g, int32_t *perm) {
+    infl_status st = infl__order_nd_impl(ctx, g, g, perm);
+    infl__graph_free(ctx, g);
     return st;
 }

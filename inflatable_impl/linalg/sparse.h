@@ -22,6 +22,8 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
 infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_t *weight, const char *halo,
                                int32_t *perm, int32_t *count);
 infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
+/* The same, freeing g (infl__graph_free) as soon as it is not needed. */
+infl_status infl__order_nd_consume(infl_ctx *ctx, infl__graph *g, int32_t *perm);
 
 /* Symbolic kernels on the permuted pattern C = P A P^T, given as the upper
    pattern by columns (column k holds rows i < k; cptr/crow). */
