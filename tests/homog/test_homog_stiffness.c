@@ -1,7 +1,8 @@
 /* tests of the stiffness analysis: C^s against finite differences of the relaxed
    energy E*(S), k_b from q against direct evaluation at other angles and against
    finite differences of E*(kappa), mirrored cells (s3 = 0, odd q vanish), shifted
-   cell windows, strips, tubes anisotropy. Structured meshes (tests/homog). */
+   cell windows, strips, tubes anisotropy; the sheet-exchange blocks against the full u block.
+   Structured meshes (tests/homog). */
 #include "../harness.h"
 #include "homog/homog.h"
 #include "homog_test_mesh.h"
@@ -105,6 +106,63 @@ static void test_stretch_tensor_vs_fd(void) {
     CHECK(fabs(c[2]) > 1e-4 * c[0]); /* no mirror symmetry: shear coupling present */
     free(xp);
     cell_free(&r);
+}
+
+/* The blocks of the sheet exchange (homog_symmetry.c) against the full u block: the planar
+   Newton stage from the same start reaches the same state, and at a symmetric state the
+   stretching tensor and the bending samples agree (for a cell without mirror symmetry, and for
+   pillows, whose hinge mechanisms need a shifted stiffness). */
+static void blocks_vs_full(fused_fn fn, int n) {
+    cellrun r;
+    infl__homog_solve_opts so;
+    infl__homog_solve_info si, si_full;
+    double *xf, cb[9], cf[9], alphas[5], kbb[5], kbf[5], shift_b, shift_f;
+    int i, nu3;
+    CHECK_OK(infl_ctx_create(&r.ctx, NULL));
+    grid_mesh(r.ctx, &r.mesh, n, fn);
+    CHECK_OK(infl__homog_cell_init(r.ctx, &r.cell, &r.mesh, 5.0, 6.0 / 15));
+    REQUIRE(r.cell.has_reduced);
+    nu3 = 3 * r.cell.nu;
+    r.x = calloc((size_t)r.cell.nvars, sizeof(double));
+    xf = calloc((size_t)r.cell.nvars, sizeof(double));
+    CHECK_OK(infl__homog_cell_start_inflated(r.ctx, &r.cell, r.x, 0.5));
+    memcpy(xf, r.x, sizeof(double) * r.cell.nvars);
+    memset(&so, 0, sizeof so);
+    so.fixed_macro[INFL__HOMOG_KAPPA] = so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
+    so.top_bottom_symmetric = 1;
+    so.grad_tol = 1e-11;
+    so.max_iterations = 300;
+    CHECK_OK(infl__homog_solve(r.ctx, &r.cell, r.x, &so, &si));
+    r.cell.has_reduced = 0; /* the full (penalized) system */
+    CHECK_OK(infl__homog_solve(r.ctx, &r.cell, xf, &so, &si_full));
+    r.cell.has_reduced = 1;
+    CHECK(si.converged && si_full.converged);
+    CHECK_NEAR(r.x[nu3], xf[nu3], 1e-9);
+    CHECK_NEAR(r.x[nu3 + 1], xf[nu3 + 1], 1e-9);
+    CHECK_NEAR(r.x[nu3 + 2], xf[nu3 + 2], 1e-9);
+    CHECK(infl__homog_is_symmetric(&r.cell, r.x));
+    for (i = 0; i < 5; i++) alphas[i] = i * M_PI / 5;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kbb));
+    CHECK(r.cell.stiff_blocks);
+    shift_b = r.cell.last_stiffness_shift;
+    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, 1, cb));
+    r.cell.has_reduced = 0;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kbf));
+    CHECK(!r.cell.stiff_blocks);
+    shift_f = r.cell.last_stiffness_shift;
+    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, 1, cf));
+    r.cell.has_reduced = 1;
+    CHECK(shift_b == shift_f);
+    for (i = 0; i < 9; i++) CHECK_NEAR(cb[i], cf[i], 1e-9 * (fabs(cf[0]) + fabs(cf[4])));
+    for (i = 0; i < 5; i++) CHECK_NEAR(kbb[i], kbf[i], 1e-8 * fabs(kbf[0]) + 1e-12);
+    printf("    n %d: s %.9f %.9f (full %.9f %.9f), shift %g, k_b %.8g %.8g (full %.8g %.8g), C11 %.8g (full %.8g)\n", n,
+           r.x[nu3], r.x[nu3 + 1], xf[nu3], xf[nu3 + 1], shift_b, kbb[0], kbb[2], kbf[0], kbf[2], cb[0], cf[0]);
+    free(xf);
+    cell_free(&r);
+}
+static void test_symmetry_blocks_equal_full(void) {
+    blocks_vs_full(diagonal, 16);
+    blocks_vs_full(pillows, 16);
 }
 
 static void test_bending_q_vs_direct_and_fd(void) {
@@ -232,6 +290,7 @@ static void test_tubes_anisotropic(void) {
 
 static const infl_test TESTS[] = {
     TEST(test_stretch_tensor_vs_fd),
+    TEST(test_symmetry_blocks_equal_full),
     TEST(test_bending_q_vs_direct_and_fd),
     TEST(test_mirrored_cell_symmetries),
     TEST(test_shifted_window_changes_nothing),
