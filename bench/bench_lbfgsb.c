@@ -3,7 +3,10 @@
    box least squares; a QP with ~60% active bounds).
      build/bench_lbfgsb                       the suite (n = 10 ... 1e6)
      build/bench_lbfgsb --quick               n <= 1e4 only
-     build/bench_lbfgsb --case NAME --n N [--m M] [--perturb K] [--trace]
+     build/bench_lbfgsb --case NAME --n N [--m M] [--warm] [--perturb K] [--trace]
+   --warm solves the case three times in the process and reports the third solve (glibc
+   then serves its workspace from memory the process touched before: no first-touch
+   page faults; the second solve still grows the heap);
    --perturb K multiplies the start point by 1 - K 2^-52 (inwards for the grid problems;
    bench/lbfgsb_peer.py --noise does the same to SciPy's start); --trace prints f of
    every evaluation to stderr.
@@ -32,14 +35,14 @@ static double timed_eval(void *user, const double *x, double *g) {
     t->evals++;
     return f;
 }
-static int g_trace = 0, g_perturb = 0;
+static int g_trace = 0, g_perturb = 0, g_warm = 0;
 
 static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
     lbp_problem p;
     infl_lbfgsb_opts o;
     infl_lbfgsb_result r;
     double *x, xerr = 0.0, cpu_total = 0.0, cpu_fn = 0.0;
-    int i, active = 0;
+    int i, k, active = 0;
     infl_status st;
     char fbuf[40], pbuf[40];
     if (lbp_setup(&p, name, n)) { fprintf(stderr, "unknown case %s\n", name); return 1; }
@@ -49,6 +52,15 @@ static int run_case(infl_ctx *ctx, const char *name, int n, int m) {
         for (i = 0; i < p.n; i++) x[i] *= 1.0 - g_perturb * 2.220446049250313e-16;
     infl_lbfgsb_defaults(&o);
     o.m = m;
+    for (k = 0; g_warm && k < 2; k++) {   /* solves whose workspace the measured one reuses */
+        timed tm0;
+        memset(&tm0, 0, sizeof tm0);
+        tm0.p = &p;
+        (void)infl_lbfgsb(ctx, p.n, x, p.lower, p.upper, timed_eval, &tm0, &o, &r);
+        memcpy(x, p.x0, sizeof(double) * (size_t)p.n);
+        if (g_perturb)
+            for (i = 0; i < p.n; i++) x[i] *= 1.0 - g_perturb * 2.220446049250313e-16;
+    }
     {
         timed tm;
         double c0;
@@ -97,8 +109,9 @@ int main(int argc, char **argv) {
         else if (!strcmp(argv[i], "--m") && i + 1 < argc) m = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--quick")) quick = 1;
         else if (!strcmp(argv[i], "--trace")) g_trace = 1;
+        else if (!strcmp(argv[i], "--warm")) g_warm = 1;
         else if (!strcmp(argv[i], "--perturb") && i + 1 < argc) g_perturb = atoi(argv[++i]);
-        else { fprintf(stderr, "usage: %s [--quick] [--case NAME --n N] [--m M] [--perturb K] [--trace]\n", argv[0]); return 2; }
+        else { fprintf(stderr, "usage: %s [--quick] [--case NAME --n N] [--m M] [--warm] [--perturb K] [--trace]\n", argv[0]); return 2; }
     }
     if (infl_ctx_create(&ctx, NULL)) return 1;
     if (one) {

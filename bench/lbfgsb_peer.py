@@ -11,6 +11,10 @@ objective wrapper is not counted). For each case it runs build/bench_lbfgsb --ca
   bench/lbfgsb_peer.py [--bench build/bench_lbfgsb] [--quick] [--case NAME] [--n N] [--repeat R]
       --repeat R: run both solvers R times, alternating, and keep each one's smallest
       overhead (the machine is shared: the minimum is the least disturbed run)
+      --memory cold (default): every solve in a fresh process, so both solvers pay the
+      first touch of their workspace (about 12 us per 4 KiB page in this VM);
+      --memory warm: both solve three times in one process and the third solve is timed
+      (glibc then serves the workspace from memory the process touched before)
   bench/lbfgsb_peer.py --write-reference   # regenerate bench/lbfgsb_reference.h (tests)
   bench/lbfgsb_peer.py --noise NAME N K [--bench B]
       rounding sensitivity: both solvers from x0 (1 - k 2^-52), k = 0 .. K-1; prints the
@@ -165,9 +169,21 @@ def scipy_version():
     return scipy.__version__
 
 
-def ours(bench, name, n, m):
-    out = subprocess.run([bench, "--case", name, "--n", str(n), "--m", str(m)], check=True,
-                         capture_output=True, text=True).stdout
+def scipy_fresh(name, n, m, warm):
+    """run_scipy in a new process (cold memory), or its third solve there (warm)."""
+    code = ("import importlib.util, json, sys; sys.argv = ['peer'];"
+            "spec = importlib.util.spec_from_file_location('peer', %r);"
+            "peer = importlib.util.module_from_spec(spec); spec.loader.exec_module(peer);"
+            "lib = peer.build_shim(); r = None\n"
+            "for _ in range(%d): r = peer.run_scipy(lib, %r, %d, m=%d)\n"
+            "print(json.dumps(r))" % (os.path.abspath(__file__), 3 if warm else 1, name, n, m))
+    out = subprocess.run([PY, "-c", code], check=True, capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def ours(bench, name, n, m, warm=False):
+    out = subprocess.run([bench, "--case", name, "--n", str(n), "--m", str(m)] + (["--warm"] if warm else []),
+                         check=True, capture_output=True, text=True).stdout
     for line in out.splitlines():
         if line.startswith("{"):
             return json.loads(line)
@@ -228,12 +244,13 @@ def main():
     else:
         suite = SUITE_QUICK + ([] if "--quick" in args else SUITE_BIG)
     repeat = int(args[args.index("--repeat") + 1]) if "--repeat" in args else 1
+    warm = "--memory" in args and args[args.index("--memory") + 1] == "warm"
     ratios = []
     for name, n in suite:
         s = o = None
         for _ in range(repeat):
-            s1 = run_scipy(lib, name, n, m=m)
-            o1 = ours(bench, name, n, m)
+            s1 = scipy_fresh(name, n, m, warm)
+            o1 = ours(bench, name, n, m, warm)
             if s is None or s1["solver_seconds"] < s["solver_seconds"]:
                 s = s1
             if o is None or o1["overhead_per_iter_s"] < o["overhead_per_iter_s"]:
@@ -252,6 +269,7 @@ def main():
                "f_rel_diff": abs(o["f"] - s["f"]) / max(abs(s["f"]), 1e-300), "same_optimum": same,
                "evaluations_ratio": o["evaluations"] / max(s["evaluations"], 1),
                "overhead_ratio": oo / so if so > 0 else None, "repeat": repeat,
+               "memory": "warm" if warm else "cold",
                "load_average": os.getloadavg()[0]}
         ratios.append(row["evaluations_ratio"])
         print(json.dumps(row), flush=True)

@@ -27,7 +27,7 @@ static double infl__lb_prof_now(void) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
-#define INFL__LB_PROF_START() (infl__lb_prof_t0 = infl__lb_prof_now())
+#define INFL__LB_PROF_START() (memset(infl__lb_prof_acc, 0, sizeof infl__lb_prof_acc), infl__lb_prof_t0 = infl__lb_prof_now())
 #define INFL__LB_PROF_LAP(k) do { double t1_ = infl__lb_prof_now(); infl__lb_prof_acc[k] += t1_ - infl__lb_prof_t0; infl__lb_prof_t0 = t1_; } while (0)
 static void infl__lb_prof_print(int iter) {
     static const char *const names[16] = {"setup", "cauchy", "", "subspace", "direction", "ls-x", "ls-gdot", "ls-rest",

@@ -199,10 +199,15 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
         }
         f1 = cs.f1;
         nbreak = cs.nbreak;
-        ibkmin = cs.ibkmin;
-        bkmin = cs.bkmin;
         nfree_dir = cs.nfree_dir;
         bnded = cs.bnded;
+        /* the smallest breakpoint, the first one among equal values */
+        if (nbreak > 0) {
+            bkmin = bt[0];
+            ibkmin = 0;
+            for (i = 1; i < nbreak; i++)
+                if (bt[i] < bkmin) { bkmin = bt[i]; ibkmin = i; }
+        }
     }
     infl__lb_gather(lb, ps, p);
     if (nbreak == 0 && nfree_dir == 0) { infl__lb_cauchy_finish(lb, x, 0.0, 0); return 0; } /* the path is the point x */
@@ -321,7 +326,10 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                 f1 += dibp * wmc;
                 f2 += 2.0 * dibp * wmp - dibp2 * wmw;
             }
-            f2 = fmax(INFL__LB_EPS * f2_org, f2);
+            {   /* f2 = max(eps f2_org, f2), as a comparison (fmax is a library call at -O2) */
+                double f2min = INFL__LB_EPS * f2_org;
+                f2 = f2 > f2min ? f2 : f2min;
+            }
             if (nleft > 0) {
                 dtm = -f1 / f2;
                 continue;

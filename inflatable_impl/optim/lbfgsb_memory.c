@@ -42,8 +42,8 @@ typedef struct infl__lb {
     double ddp_fixed;    /* (z - x)^T g over the variables fixed at the Cauchy point */
     uint32_t *hist;      /* 4 x 2048 radix-sort counters (Cauchy breakpoints) */
     struct infl__lb_cset {
-        double f1, bkmin;   /* -d_c^T d_c; the smallest breakpoint */
-        int nbreak, ibkmin, nfree_dir, bnded;
+        double f1;          /* -d_c^T d_c */
+        int nbreak, nfree_dir, bnded;
     } cs;                /* the Cauchy search's first pass (see infl__lb_cauchy_var) */
 } infl__lb;
 
@@ -206,7 +206,7 @@ static INFL__LB_INLINE double infl__lb_cauchy_var(const infl__lb_cview *v, struc
     v->d[i] = di;
     cs->f1 -= di * di;   /* (a fixed variable subtracts +0) */
     if (nb != 0) {
-        int down = di < 0.0, better, k = cs->nbreak;
+        int down = di < 0.0, k = cs->nbreak;
         double num, t;
         if (nb == 2) { num = infl__lb_sel(down, xi - v->lower[i], v->upper[i] - xi); brk = di != 0.0; }
         else if (nb == 1) { num = xi - v->lower[i]; brk = down; }
@@ -214,10 +214,8 @@ static INFL__LB_INLINE double infl__lb_cauchy_var(const infl__lb_cview *v, struc
         t = num / infl__lb_sel(down, -di, di);
         v->bt[k] = t;
         v->bi[k] = i;
-        better = brk & ((k == 0) | (t < cs->bkmin));
-        cs->bkmin = infl__lb_sel(better, t, cs->bkmin);
-        cs->ibkmin = better ? k : cs->ibkmin;
-        cs->nbreak = k + brk;
+        cs->nbreak = k + brk;   /* (the smallest breakpoint is found afterwards: a running
+                                   minimum here would chain every iteration to the last) */
     }
     fd = moves & (brk == 0);   /* moves without meeting a bound */
     cs->nfree_dir += fd;
@@ -227,8 +225,7 @@ static INFL__LB_INLINE double infl__lb_cauchy_var(const infl__lb_cview *v, struc
 
 static void infl__lb_cset_init(struct infl__lb_cset *cs) {
     cs->f1 = 0.0;
-    cs->bkmin = 0.0;
-    cs->nbreak = cs->ibkmin = cs->nfree_dir = 0;
+    cs->nbreak = cs->nfree_dir = 0;
     cs->bnded = 1;
 }
 
