@@ -229,10 +229,11 @@ static void infl__lb_cset_init(struct infl__lb_cset *cs) {
     cs->bnded = 1;
 }
 
-/* Double the slots per row (straight to m when that is less than twice more), moving the
-   rows in place from the last one. */
+/* Double the slots per row (up to m), moving the rows in place from the last one. (The
+   stride decides how the subspace step associates its dot products, so it is part of
+   the trajectory's rounding.) */
 static void infl__lb_grow_stride(infl__lb *lb) {
-    int ms = lb->ms, nms = 4 * lb->ms < lb->m ? 2 * lb->ms : lb->m, i;
+    int ms = lb->ms, nms = 2 * lb->ms < lb->m ? 2 * lb->ms : lb->m, i;
     for (i = lb->n - 1; i >= 0; i--) {
         double *from = lb->w + (size_t)i * (size_t)(2 * ms), *to = lb->w + (size_t)i * (size_t)(2 * nms);
         memmove(to + nms, from + ms, sizeof(double) * (size_t)ms);
