@@ -13,7 +13,9 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->thickness_mm = 0.075;
     opts->mesh_edge_fraction = 1.0 / 6.0;
     opts->start_offset_fraction = 0.15;
-    opts->fit_weight_rel = 1e-5;
+    opts->fit_weight_rel = 1e-2;
+    opts->shape_opt_iterations = 20;
+    opts->shape_opt_rounds = 2;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);
@@ -103,6 +105,34 @@ static void infl__flow_apply(const double r[9], const double t[3], int32_t n, co
         for (a = 0; a < 3; a++) y[a] = r[3 * a] * x[0] + r[3 * a + 1] * x[1] + r[3 * a + 2] * x[2] + t[a];
         memcpy(out + 3 * (size_t)i, y, sizeof y);
     }
+}
+
+/* The inflated sheet in the target's frame (identity with target springs, which hold the
+   frame; otherwise the rigid fit of the fused points to their target points) and the
+   shape error: the fused vertices' distance to the target over the bbox diagonal. */
+static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const double *fused, int32_t nfused,
+                                      const double *fused_target, int held_frame, double *fused_sim,
+                                      infl_design_result *out) {
+    double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, t[3] = {0, 0, 0}, sum = 0, mx = 0;
+    int32_t i = 0, v, nv = out->sheet.num_vertices;
+    for (v = 0; v < nv; v++)
+        if (fused && fused[v] != 0) memcpy(fused_sim + 3 * (size_t)i++, out->sim.top + 3 * (size_t)v, 3 * sizeof(double));
+    if (!out->inflated_top) out->inflated_top = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    if (!out->inflated_bottom) out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    if (!out->inflated_top || !out->inflated_bottom) return infl__no_memory(ctx, "design");
+    if (!held_frame && nfused >= 3) infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
+    infl__flow_apply(r, t, nv, out->sim.top, out->inflated_top);
+    infl__flow_apply(r, t, nv, out->sim.bottom, out->inflated_bottom);
+    for (v = 0; v < nv; v++) {
+        infl_closest_point cp;
+        if (!(fused && fused[v] != 0)) continue;
+        infl_mesh_bvh_closest(target_bvh, out->inflated_top + 3 * (size_t)v, &cp);
+        sum += cp.distance;
+        mx = fmax(mx, cp.distance);
+    }
+    out->shape_error_mean_rel = nfused ? sum / nfused / out->bbox_diagonal_mm : 0;
+    out->shape_error_max_rel = mx / out->bbox_diagonal_mm;
+    return INFL_OK;
 }
 
 infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_design_opts *opts, infl_design_result *out) {
@@ -246,41 +276,24 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     if (st != INFL_OK) goto done;
     out->seconds.simulate = infl__seconds() - t0;
 
-    /* rigid alignment of the inflated fused points to their target points, then the error */
-    {
-        double r[9], t[3], sum = 0, mx = 0;
-        int32_t i = 0;
-        for (v = 0; v < out->sheet.num_vertices; v++)
-            if (fused && fused[v] != 0) memcpy(fused_sim + 3 * (size_t)i++, out->sim.top + 3 * (size_t)v, 3 * sizeof(double));
-        out->inflated_top = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
-        out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
-        if (!out->inflated_top || !out->inflated_bottom) {
-            st = infl__no_memory(ctx, "design");
-            goto done;
-        }
-        if (nfused >= 3) infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
-        else {
-            memset(r, 0, sizeof r);
-            r[0] = r[4] = r[8] = 1;
-            t[0] = t[1] = t[2] = 0;
-        }
-        infl__flow_apply(r, t, out->sheet.num_vertices, out->sim.top, out->inflated_top);
-        infl__flow_apply(r, t, out->sheet.num_vertices, out->sim.bottom, out->inflated_bottom);
-        st = infl_mesh_bvh_build(ctx, target, &target_bvh);
-        if (st != INFL_OK) goto done;
-        for (v = 0; v < out->sheet.num_vertices; v++) {
-            infl_closest_point cp;
-            if (!(fused && fused[v] != 0)) continue;
-            infl_mesh_bvh_closest(target_bvh, out->inflated_top + 3 * (size_t)v, &cp);
-            sum += cp.distance;
-            mx = fmax(mx, cp.distance);
-        }
-        out->shape_error_mean_rel = nfused ? sum / nfused / out->bbox_diagonal_mm : 0;
-        out->shape_error_max_rel = mx / out->bbox_diagonal_mm;
-        out->shape_error_mean_rel_before = out->shape_error_mean_rel;
-        out->shape_error_max_rel_before = out->shape_error_max_rel;
-    }
+    st = infl_mesh_bvh_build(ctx, target, &target_bvh);
+    if (st != INFL_OK) goto done;
+    st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, sopts.fit_weight > 0, fused_sim, out);
+    if (st != INFL_OK) goto done;
+    out->shape_error_mean_rel_before = out->shape_error_mean_rel;
+    out->shape_error_max_rel_before = out->shape_error_max_rel;
     st = infl__progress(ctx, "simulate", 1.0);
+    if (st != INFL_OK) goto done;
+
+    /* (iv) full-scale shape optimization (needs the target springs: they hold the frame) */
+    if (opts->shape_opt_iterations > 0 && sopts.fit_weight > 0) {
+        t0 = infl__seconds();
+        st = infl__flow_shape_optimize(ctx, target_bvh, opts, sopts.fit_weight, fused, out);
+        if (st != INFL_OK) goto done;
+        out->seconds.shape_opt = infl__seconds() - t0;
+        st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 1, fused_sim, out);
+        if (st != INFL_OK) goto done;
+    }
 done:
     if (st != INFL_OK) infl_design_result_free(ctx, out);
     infl_material_model_free(ctx, model);

@@ -15,6 +15,7 @@
 #include "coarsened_design.c"         /* coarsened design: driver (lead) */
 #include "dehom_extract.c"             /* dehomogenization: curves from stripes and cells (lead) */
 #include "shape_opt.c"                 /* full-scale shape optimization (lead) */
+#include "flow_shape_opt.c"            /* design flow stage (iv): shape optimization (lead) */
 #include "design_flow.c"               /* the design flow (lead) */
 #include "demo_target.c"               /* the built-in demo target (lead) */
 #include "design_preview.c"            /* preview.png of a design (lead) */

@@ -16,8 +16,13 @@ typedef struct infl_design_opts {
     infl_dehom_opts dehom;           /* its cell_size_mm is set from cell_size_mm */
     infl_sim_opts sim;               /* its pressure is set as above */
     double fit_weight_rel;           /* target-attracted inflation: springs of fit_weight = fit_weight_rel * E t / h^2
-                                        (N/mm^3) pull the fused vertices toward their target points; default 1e-5
-                                        (a regularizer of the rigid and near-null modes); 0: rigid-motion pins */
+                                        (N/mm^3) pull the fused vertices toward their target points, default 1e-2.
+                                        They remove the rigid motions and the near-mechanisms of the sheet (tubes
+                                        hinge about their fusing lines), so the equilibrium converges; their force is
+                                        fit_weight * distance, i.e. vanishes as the fit improves. 0: rigid-motion pins
+                                        (no shape optimization then) */
+    int shape_opt_iterations;        /* L-BFGS-B iterations of the full-scale shape optimization, default 20; 0: off */
+    int shape_opt_rounds;            /* rounds (closest target points refreshed between rounds), default 2 */
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);
 

@@ -1,0 +1,130 @@
+/* design — stage (iv) of the design flow: full-scale shape optimization of the sheet
+   (shape_opt.c) from the target-attracted inflation, in rounds; each round holds the
+   closest target points of the current fused vertices fixed (reference §4.2
+   holdClosestPointsFixed) and runs L-BFGS-B on the fused rest positions. The optimized
+   rest mesh replaces the sheet, the fusing curves follow the rest deformation
+   (piecewise linear on the initial sheet mesh), the equilibrium replaces the inflation. */
+#include "design.h"
+#include <math.h>
+#include <string.h>
+
+typedef struct infl__flow_so_user { infl__sopt *so; } infl__flow_so_user;
+
+static double infl__flow_so_fn(void *user, const double *z, double *grad) {
+    return infl__sopt_evaluate(((infl__flow_so_user *)user)->so, z, grad);
+}
+
+/* curve points moved by the rest deformation old -> new (same triangles) */
+static infl_status infl__flow_move_curves(infl_ctx *ctx, const infl_mesh *old_sheet, const double *new_xy,
+                                         infl_curve_set *curves) {
+    infl_mesh_bvh *bvh = NULL;
+    infl_status st = infl_mesh_bvh_build(ctx, old_sheet, &bvh);
+    if (st != INFL_OK) return st;
+    for (int32_t c = 0; c < curves->num_curves; c++) {
+        infl_curve *cv = &curves->curves[c];
+        for (int32_t i = 0; i < cv->num_points; i++) {
+            double q[3] = { cv->points[2 * (size_t)i], cv->points[2 * (size_t)i + 1], 0 };
+            infl_closest_point cp;
+            infl_mesh_bvh_closest(bvh, q, &cp);
+            if (cp.face < 0) continue;
+            const int32_t *tri = old_sheet->triangles + 3 * (size_t)cp.face;
+            double p[2] = { 0, 0 };
+            for (int a = 0; a < 3; a++)
+                for (int k = 0; k < 2; k++) p[k] += cp.bary[a] * new_xy[2 * (size_t)tri[a] + k];
+            cv->points[2 * (size_t)i] = p[0];
+            cv->points[2 * (size_t)i + 1] = p[1];
+        }
+    }
+    infl_mesh_bvh_free(ctx, bvh);
+    return INFL_OK;
+}
+
+infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
+                                      double fit_weight, const double *fused, infl_design_result *out) {
+    infl_mesh *sheet = &out->sheet;
+    int32_t nv = sheet->num_vertices;
+    double h = out->cell_size_mm;
+    double *targets = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    double *rest_xy = INFL__NEW(ctx, double, 2 * (size_t)nv);
+    double *z = NULL;
+    infl_mesh old;
+    memset(&old, 0, sizeof old);
+    infl__sopt *so = NULL;
+    infl_status st = INFL_OK;
+    int rounds = opts->shape_opt_rounds > 0 ? opts->shape_opt_rounds : 1;
+    if (!targets || !rest_xy) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
+    st = infl_mesh_copy(ctx, sheet, &old);
+    if (st != INFL_OK) goto done;
+    for (int round = 0; round < rounds; round++) {
+        for (int32_t v = 0; v < nv; v++) {
+            infl_closest_point cp;
+            double *tp = targets + 3 * (size_t)v;
+            if (!(fused && fused[v] != 0)) { tp[0] = tp[1] = tp[2] = NAN; continue; }
+            infl_mesh_bvh_closest(target_bvh, out->sim.top + 3 * (size_t)v, &cp);
+            memcpy(tp, cp.point, 3 * sizeof(double));
+        }
+        infl__sopt_params p;
+        memset(&p, 0, sizeof p);
+        p.young_mpa = opts->young_mpa;
+        p.thickness_mm = opts->thickness_mm;
+        p.pressure_kpa = out->pressure_kpa;
+        p.fit_weight = fit_weight;
+        p.design_scale = 0.05 * h;   /* a unit step moves a fusing curve by h/20 */
+        p.mu_collapse = h * h;
+        p.mu_smooth = 0.01 * h * h;
+        p.newton_max_iter = 40;
+        p.newton_tolerance = opts->sim.tolerance;
+        st = infl__sopt_create(ctx, sheet, &p, out->sim.top, out->sim.bottom, targets, &so);
+        if (st != INFL_OK) goto done;
+        int32_t n = infl__sopt_num_variables(so);
+        infl__free(ctx, z);
+        z = INFL__NEW(ctx, double, (size_t)n);
+        if (!z) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
+        infl__sopt_initial(so, z);
+        infl_lbfgsb_opts lo;
+        infl_lbfgsb_defaults(&lo);
+        lo.max_iter = (opts->shape_opt_iterations + rounds - 1) / rounds;
+        lo.pgtol = 0;
+        lo.factr = 1e5;
+        infl_lbfgsb_result lr;
+        infl__flow_so_user user = { so };
+        st = infl_lbfgsb(ctx, n, z, NULL, NULL, infl__flow_so_fn, &user, &lo, &lr);
+        if (st != INFL_OK) goto done;
+        out->shape_opt_iterations += lr.iterations;
+        /* the best design: rest mesh, its equilibrium */
+        st = infl__sopt_best(so, z, rest_xy, out->sim.top, out->sim.bottom);
+        if (st != INFL_OK) goto done;
+        for (int32_t v = 0; v < nv; v++) {
+            sheet->vertices[3 * (size_t)v] = rest_xy[2 * (size_t)v];
+            sheet->vertices[3 * (size_t)v + 1] = rest_xy[2 * (size_t)v + 1];
+        }
+        infl__sopt_free(so);
+        so = NULL;
+    }
+    /* equilibrium of the final design: warm start, no evaluation cap */
+    {
+        infl_sim_opts sopts = opts->sim;
+        infl_sim_result r;
+        sopts.pressure_kpa = out->pressure_kpa;
+        sopts.young_mpa = opts->young_mpa;
+        sopts.thickness_mm = opts->thickness_mm;
+        sopts.start_top = out->sim.top;
+        sopts.start_bottom = out->sim.bottom;
+        sopts.fit_weight = fit_weight;
+        sopts.fit_targets = targets;
+        st = infl_sheet_simulate(ctx, sheet, &sopts, &r);
+        if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK;
+        if (st != INFL_OK) goto done;
+        r.iterations += out->sim.iterations;
+        infl_sim_result_free(ctx, &out->sim);
+        out->sim = r;
+    }
+    st = infl__flow_move_curves(ctx, &old, rest_xy, &out->curves);
+done:
+    if (so) infl__sopt_free(so);
+    infl_mesh_free(ctx, &old);
+    infl__free(ctx, targets);
+    infl__free(ctx, rest_xy);
+    infl__free(ctx, z);
+    return st;
+}
