@@ -2,10 +2,10 @@
    Reads a symmetric positive definite Matrix Market matrix (symmetric lower or
    general), analyses and factors it (one thread unless --threads), solves with
    b = ones and prints one JSON line: n, nnz_a, nnz_l, supernodes, order_s,
-   symbolic_s, factor_s (best of 3 numeric factorizations), solve_s (best of 3),
+   symbolic_s, factor_s (best of 3 numeric factorizations), solve_s (best of 10),
    residual = ||Ax - b|| / ||b||, plus nnz_l_stored, flops, the ordering used and
-   the process CPU times of analysis, factor and solve (best of 3; stable on a shared
-   machine), the kernels the library was built with, the peak RSS after reading,
+   the process CPU times of analysis, factor and solve (best of 3 / 10; stable on a
+   shared machine), the kernels the library was built with, the peak RSS after reading,
    analysis and factorization, and the size of the update stacks.
    Exit status 1 on a reported error (message on stderr), 2 on bad usage. */
 #include "../inflatable.h"
@@ -115,7 +115,7 @@ int main(int argc, char **argv) {
     ax = (double *)malloc(sizeof(double) * (size_t)a.num_rows);
     if (!b || !x || !ax) return 1;
     for (i = 0; i < a.num_rows; i++) b[i] = 1.0;
-    for (rep = 0; rep < 3; rep++) {
+    for (rep = 0; rep < 10; rep++) {
         t0 = bench_now();
         c0 = bench_now_cpu();
         s = infl_cholesky_solve(ctx, chol, 1, b, x);

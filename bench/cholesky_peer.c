@@ -1,7 +1,7 @@
 /* cholesky_peer FILE.mtx [--case NAME] [--order default|amd|metis|nesdis] — the CHOLMOD peer of bench_cholesky
    (SuiteSparse from Debian, compiled by bench/cholesky_peer.sh; never part of
    the library). Supernodal LL^T, CHOLMOD's default ordering strategy; prints
-   the same JSON fields: factor_s and solve_s are the best of 3 (the first
+   the same JSON fields: factor_s is the best of 3, solve_s of 10 (the first
    numeric factorization includes first-touch allocation on both sides). */
 #include <suitesparse/cholmod.h>
 #include <math.h>
@@ -82,7 +82,7 @@ int main(int argc, char **argv) {
     }
     rss_factor = peer_rss_mb();
     b = cholmod_ones(A->nrow, 1, A->xtype, &cm);
-    for (rep = 0; rep < 3; rep++) {
+    for (rep = 0; rep < 10; rep++) {
         if (x) cholmod_free_dense(&x, &cm);
         t0 = peer_now();
         c0 = peer_now_cpu();
