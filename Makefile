@@ -87,7 +87,7 @@ test: all
 # Regenerates the built-in material databases compiled into the library (DESIGN §1,
 # issue 8): each family sampled on its grid, then written as C arrays. The cell
 # solves are single-threaded and deterministic, so the files come out byte-identical.
-BUILTIN_FAMILIES ?= cosine dash
+BUILTIN_FAMILIES ?= cosine dash elliptic_holes
 builtin-db: $(BUILD)/inflatable
 	@mkdir -p $(BUILD)/builtin
 	for f in $(BUILTIN_FAMILIES); do \

@@ -2,5 +2,7 @@
    `make builtin-db` (inflatable database --family F --grid G, then c-source). */
 #include "db_builtin_cosine.c"
 #include "db_builtin_dash.c"
+#include "db_builtin_elliptic_holes.c"
 
-static const infl_database *const infl__db_builtins[] = {&infl__db_builtin_cosine, &infl__db_builtin_dash};
+static const infl_database *const infl__db_builtins[] = {&infl__db_builtin_cosine, &infl__db_builtin_dash,
+                                                         &infl__db_builtin_elliptic_holes};

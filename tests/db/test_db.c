@@ -359,8 +359,8 @@ static void test_scaling(void) {
     infl_ctx_destroy(ctx);
 }
 
-/* The built-in cosine data equals a fresh run of the same samples (a few of the grid,
-   to stay fast; make builtin-db regenerates them all). */
+/* The built-in cosine, dash and elliptic-hole data equal a fresh run of the same
+   samples (a few of each grid, to stay fast; make builtin-db regenerates them all). */
 static void test_builtin_equals_fresh_run(void) {
     const infl_database *db = infl_database_builtin("cosine");
     const infl_pattern_family *fam = infl_pattern_family_find("cosine");
@@ -406,6 +406,43 @@ static void test_builtin_equals_fresh_run(void) {
         CHECK(r.planar == !!(dd->samples[5 + 10 * 4].flags & INFL_DB_PLANAR));
         CHECK_REL(r.s[0], dd->samples[5 + 10 * 4].s[0], 1e-9);
         CHECK_REL(r.s[1], dd->samples[5 + 10 * 4].s[1], 1e-9);
+    }
+    /* elliptic holes (3 parameters, the paper's 14 x 9 x 6 grid): two of the fastest
+       planar samples, all nine coefficients */
+    {
+        const infl_database *de = infl_database_builtin("elliptic_holes");
+        const infl_pattern_family *ef = infl_pattern_family_find("elliptic_holes");
+        static const int32_t epicks[] = {253, 504};
+        REQUIRE(de != NULL && ef != NULL);
+        CHECK(de->num_params == 3 && de->counts[0] == 14 && de->counts[1] == 9 && de->counts[2] == 6);
+        CHECK(de->num_samples == 756);
+        for (k = 0; k < sizeof epicks / sizeof epicks[0]; k++) {
+            const infl_db_sample *s = &de->samples[epicks[k]];
+            infl_homog_opts o;
+            infl_homog_result r;
+            double p[3];
+            int32_t j, rest = epicks[k];
+            for (j = 0; j < 3; j++) {
+                p[j] = infl_database_param_value(de, j, rest % de->counts[j]);
+                rest /= de->counts[j];
+            }
+            infl_homog_opts_defaults(&o);
+            o.cell_size_mm = de->cell_size_mm;
+            o.pressure_kpa = de->pressure_kpa;
+            o.young_mpa = de->young_mpa;
+            o.thickness_mm = de->thickness_mm;
+            CHECK_OK(infl_homogenize_cell(ctx, ef, p, &o, &r));
+            CHECK(s->flags == INFL_DB_PLANAR && r.planar);
+            CHECK_REL(r.s[0], s->s[0], 1e-9);
+            CHECK_REL(r.s[1], s->s[1], 1e-9);
+            CHECK_REL(r.Cs[0], s->cs[0], 1e-9);
+            CHECK_REL(r.Cs[4], s->cs[1], 1e-9);
+            CHECK_REL(r.Cs[1], s->cs[2], 1e-7);
+            CHECK_REL(r.Cs[8], s->cs[3], 1e-9);
+            CHECK_REL(r.q[0], s->q[0], 1e-7);
+            CHECK_REL(r.q[2], s->q[1], 1e-9);
+            CHECK_REL(r.q[4], s->q[2], 1e-9);
+        }
     }
     infl_ctx_destroy(ctx);
 }
