@@ -1,6 +1,6 @@
 /* Embedding example: a target surface (OBJ, PLY, STL or OFF, mm) to a laser
    welding program, with the built-in cosine database.
-     design_to_gcode TARGET.obj OUT.gcode [CELL_MM] */
+     design_to_gcode TARGET.obj OUT.gcode [CELL_MM [SHAPE_OPT_ITERATIONS]] */
 #include "../inflatable.h"
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,12 +13,13 @@ int main(int argc, char **argv) {
     infl_toolpath_opts tp_opts;
     infl_toolpath toolpath;
     infl_status st;
-    if (argc < 3) { fprintf(stderr, "usage: %s TARGET.obj OUT.gcode [CELL_MM]\n", argv[0]); return 2; }
+    if (argc < 3) { fprintf(stderr, "usage: %s TARGET.obj OUT.gcode [CELL_MM [SHAPE_OPT_ITERATIONS]]\n", argv[0]); return 2; }
     if (infl_ctx_create(&ctx, NULL) != INFL_OK) return 1;
     st = infl_mesh_read(ctx, argv[1], &target);
     if (st == INFL_OK) {
         infl_design_defaults(&opts);                 /* cosine family, built-in database */
         if (argc > 3) opts.cell_size_mm = atof(argv[3]);
+        if (argc > 4) opts.shape_opt_iterations = atoi(argv[4]); /* default 20 */
         st = infl_design(ctx, &target, &opts, &design);
         if (st == INFL_OK) {
             infl_toolpath_defaults(&tp_opts);         /* 1560 x 2487 mm bed, 18 W, 2000 mm/min */

@@ -9,13 +9,15 @@
 
 static const char *infl_cli_design_usage =
     "usage: inflatable design TARGET [--family F] [--db FILE] [--cell-size MM] [--pressure KPA]\n"
-    "                         [--young MPA] [--thickness MM] [--mesh-edge FRACTION] [-j T]\n"
+    "                         [--young MPA] [--thickness MM] [--mesh-edge FRACTION]\n"
+    "                         [--shape-opt-iterations N] [-j T]\n"
     "                         [--quiet] [--json] [--force] [-o DIR]\n"
     "       inflatable demo [-o DIR] [--force] [--quiet] [--json]\n"
     "\n"
     "TARGET is a triangle mesh (OBJ, PLY, STL, OFF; mm): a manifold, oriented surface with\n"
     "boundary. The flow: flattening and pattern fields (coarsened design), fusing curves\n"
-    "(dehomogenization), sheet mesh, inflation; then the welding program. Defaults: family\n"
+    "(dehomogenization), sheet mesh, inflation, full-scale shape optimization (N L-BFGS-B\n"
+    "iterations, default 20; 0 skips it); then the welding program. Defaults: family\n"
     "cosine with its built-in database, cell size = bounding-box diagonal / 24, pressure from\n"
     "the database's dimensionless pressure at that cell size. DIR (default inflatable-design/,\n"
     "for demo inflatable-demo/) must not exist unless --force.\n"
@@ -24,7 +26,7 @@ static const char *infl_cli_design_usage =
 
 typedef struct infl_cli_design_args {
     const char *target, *family, *db_path, *out_dir;
-    int force, quiet, json, threads, demo;
+    int force, quiet, json, threads, demo, shape_opt_iterations;
     double cell, pressure, young, thickness, mesh_edge;
 } infl_cli_design_args;
 
@@ -35,6 +37,7 @@ static int infl_cli_design_parse(int argc, char **argv, int demo, infl_cli_desig
     a->demo = demo;
     a->family = "cosine";
     a->out_dir = demo ? "inflatable-demo" : "inflatable-design";
+    a->shape_opt_iterations = -1;
     for (i = 1; i < argc; i++) {
         double *target_value = NULL;
         if (infl_cli_is_help(argv[i])) { fputs(infl_cli_design_usage, stdout); return -1; }
@@ -46,6 +49,11 @@ static int infl_cli_design_parse(int argc, char **argv, int demo, infl_cli_desig
         if (!demo && infl_cli_opt(argc, argv, &i, "--db", &a->db_path)) continue;
         if (infl_cli_opt(argc, argv, &i, "-j", &v)) {
             if (!infl_cli_parse_int(v, &a->threads) || a->threads < 1) return infl_cli_usage_error(cmd, "bad -j '%s'", v);
+            continue;
+        }
+        if (!demo && infl_cli_opt(argc, argv, &i, "--shape-opt-iterations", &v)) {
+            if (!infl_cli_parse_int(v, &a->shape_opt_iterations) || a->shape_opt_iterations < 0)
+                return infl_cli_usage_error(cmd, "bad --shape-opt-iterations '%s'", v);
             continue;
         }
         if (!demo && infl_cli_opt(argc, argv, &i, "--cell-size", &v)) target_value = &a->cell;
@@ -114,6 +122,9 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_number(&j, "shape_error_mean_rel_before_shape_opt", r->shape_error_mean_rel_before);
     infl_cli_json_number(&j, "shape_error_max_rel_before_shape_opt", r->shape_error_max_rel_before);
     infl_cli_json_int(&j, "shape_opt_iterations", r->shape_opt_iterations);
+    infl_cli_json_int(&j, "shape_opt_evaluations", r->shape_opt_evaluations);
+    infl_cli_json_int(&j, "shape_opt_newton_iterations", r->shape_opt_newton_iterations);
+    infl_cli_json_int(&j, "shape_opt_unconverged_equilibria", r->shape_opt_unconverged);
     infl_cli_json_number(&j, "bbox_diagonal_mm", r->bbox_diagonal_mm);
     infl_cli_json_number(&j, "cell_size_mm", r->cell_size_mm);
     infl_cli_json_number(&j, "pressure_kpa", r->pressure_kpa);
@@ -215,7 +226,11 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     if (demo) {
         /* the demo favours a short run: a coarser sheet mesh (edges h/3.3) */
         opts.mesh_edge_fraction = 0.3;
+        /* and 10 shape-optimization iterations in one round (max error about 0.5%) */
+        opts.shape_opt_iterations = 10;
+        opts.shape_opt_rounds = 1;
     }
+    if (a.shape_opt_iterations >= 0) opts.shape_opt_iterations = a.shape_opt_iterations;
     if (a.mesh_edge > 0) opts.mesh_edge_fraction = a.mesh_edge;
     st = infl_design(ctx, &target, &opts, &r);
     if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; }
@@ -280,11 +295,15 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         printf("  sheet %.0f x %.0f mm, %d mesh vertices, %d fusing curves, weld %.0f mm (about %.0f min on the bed)\n",
                size[0], size[1], r.sheet.num_vertices, r.dehom.fuse_curves, tp.weld_length_mm,
                tp.estimated_seconds / 60.0);
-        printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%%\n",
-               100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel);
-        printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s (%d Newton steps, %s)\n",
+        printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%% (before shape optimization "
+               "%.3f%%, %.3f%%)\n",
+               100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel, 100 * r.shape_error_mean_rel_before,
+               100 * r.shape_error_max_rel_before);
+        printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s, shape optimization %.1f s "
+               "(%d iterations); equilibrium %s after %d Newton steps\n",
                r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract, r.seconds.mesh,
-               r.seconds.simulate, r.sim.iterations, r.sim.converged ? "converged" : "not converged");
+               r.seconds.simulate, r.seconds.shape_opt, r.shape_opt_iterations, r.sim.converged ? "converged" : "not converged",
+               r.sim.iterations);
     }
 done:
     infl_toolpath_free(ctx, &tp);

@@ -134,7 +134,7 @@ void infl__sopt_initial(const infl__sopt *o, double *z);
    collapses or its equilibrium fails */
 double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad);
 infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, double *top, double *bottom);
-void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures);
+void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations);
 /* stage (iv) of infl_design (flow_shape_opt.c) */
 infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
                                       double fit_weight, const double *fused, infl_design_result *out);

@@ -44,6 +44,9 @@ typedef struct infl_design_result {
     double shape_error_mean_rel, shape_error_max_rel;  /* fused vertices' distance to the target / bbox diagonal */
     double shape_error_mean_rel_before, shape_error_max_rel_before; /* before the shape optimization */
     int shape_opt_iterations;        /* 0: not run */
+    int shape_opt_evaluations;       /* objective evaluations (each an equilibrium solve) */
+    int shape_opt_newton_iterations; /* Newton iterations of those equilibria, summed */
+    int shape_opt_unconverged;       /* evaluations whose equilibrium stopped at its iteration cap */
     infl_design_seconds seconds;
 } infl_design_result;
 void infl_design_result_free(infl_ctx *ctx, infl_design_result *r);

@@ -72,8 +72,11 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         p.design_scale = 0.05 * h;   /* a unit step moves a fusing curve by h/20 */
         p.mu_collapse = h * h;
         p.mu_smooth = 0.01 * h * h;
-        p.newton_max_iter = 40;
-        p.newton_tolerance = opts->sim.tolerance;
+        /* the equilibria of the line search stop early: near equilibrium the tension-field
+           states chatter and Newton creeps (relative gradients 1e-4..1e-3 for tens of steps);
+           the final design's equilibrium below is solved to the full tolerance */
+        p.newton_max_iter = 15;
+        p.newton_tolerance = fmax(opts->sim.tolerance, 1e-4);
         st = infl__sopt_create(ctx, sheet, &p, out->sim.top, out->sim.bottom, targets, &so);
         if (st != INFL_OK) goto done;
         int32_t n = infl__sopt_num_variables(so);
@@ -91,6 +94,13 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         st = infl_lbfgsb(ctx, n, z, NULL, NULL, infl__flow_so_fn, &user, &lo, &lr);
         if (st != INFL_OK) goto done;
         out->shape_opt_iterations += lr.iterations;
+        {
+            int ev, fails, newton;
+            infl__sopt_stats(so, &ev, &fails, &newton);
+            out->shape_opt_evaluations += ev;
+            out->shape_opt_newton_iterations += newton;
+            out->shape_opt_unconverged += fails;
+        }
         /* the best design: rest mesh, its equilibrium */
         st = infl__sopt_best(so, z, rest_xy, out->sim.top, out->sim.bottom);
         if (st != INFL_OK) goto done;

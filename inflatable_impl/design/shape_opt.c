@@ -46,7 +46,7 @@ struct infl__sopt {
     infl_cholesky *hess_chol;
     int newton_max_iter;
     double newton_tol;
-    int evaluations, equilibrium_failures;
+    int evaluations, equilibrium_failures, newton_iterations;
     double *work_rest;           /* 2 per vertex */
 };
 
@@ -256,9 +256,13 @@ double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad) {
     /* equilibrium of this design, from the best one's */
     memcpy(o->x, o->x_best, sizeof(double) * (size_t)nvar);
     infl__sim_newton_opts nopts = { o->newton_max_iter, o->newton_tol, 0, 1 };
+#ifdef INFL__SIM_TRACE
+    nopts.verbose = 1;
+#endif
     infl__sim_newton_stats stats;
     if (infl__sim_newton(&o->energy, o->x, &nopts, &stats) != INFL_OK) goto done;
     if (!stats.converged) o->equilibrium_failures++;
+    o->newton_iterations += stats.iterations;
     j = rest_terms + infl__sopt_fit(o, o->x, gx);
     if (o->have_best && !(j < o->j_best) && !grad) goto done;
     if (grad) {
@@ -476,7 +480,8 @@ infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, dou
     return st;
 }
 
-void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures) {
+void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations) {
     *evaluations = o->evaluations;
     *equilibrium_failures = o->equilibrium_failures;
+    *newton_iterations = o->newton_iterations;
 }

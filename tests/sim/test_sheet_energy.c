@@ -172,7 +172,19 @@ static void test_assembled_gradient_hessian_fd(void) {
     double *g = calloc((size_t)n, sizeof(double)), *gp = calloc((size_t)n, sizeof(double));
     double *gm = calloc((size_t)n, sizeof(double)), *xp = calloc((size_t)n, sizeof(double));
     double *dir = calloc((size_t)n, sizeof(double)), *hv = calloc((size_t)n, sizeof(double));
+    /* target springs (fit_weight) on the fused vertices, anchors off the current positions */
+    double *coef = calloc((size_t)p.s.num_reduced, sizeof(double)), *anchor = calloc((size_t)n, sizeof(double));
+    double *targets = calloc(3 * (size_t)p.g.nv, sizeof(double));
+    for (int v = 0; v < p.g.nv; v++)
+        for (int c = 0; c < 3; c++) targets[3 * v + c] = p.g.xyz[3 * v + c] + 0.3 * sin(1.3 * v + c);
+    infl__sim_fit_springs(&p.s, 2.0, targets, coef, anchor);
+    int springs = 0;
+    for (int32_t r = 0; r < p.s.num_reduced; r++) springs += coef[r] > 0;
+    CHECK(springs > 0);
+    p.e.fit_coef = coef;
+    p.e.fit_target = anchor;
     infl__sim_energy_eval(&p.e, p.x, g);
+    CHECK(p.e.fit_energy > 0);
     int states[3] = { 0, 0, 0 };
     for (int64_t el = 0; el < p.e.num_elements; el++) states[p.e.elem_state[el]]++;
     CHECK_MSG(states[0] > 0 && states[1] > 0 && states[2] > 0, "states %d %d %d", states[0], states[1], states[2]);
@@ -202,6 +214,7 @@ static void test_assembled_gradient_hessian_fd(void) {
         for (int64_t i = 0; i < n; i++) CHECK_NEAR((gp[i] - gm[i]) / (2 * h), hv[i], 1e-6 * (1 + hmax));
     }
     free(g); free(gp); free(gm); free(xp); free(dir); free(hv);
+    free(coef); free(anchor); free(targets);
     test_se_teardown(&p);
 }
 
