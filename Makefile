@@ -9,6 +9,10 @@
 
 CC      ?= cc
 CXX     ?= c++
+# objects built without BLAS are not rebuilt when only BLAS changes: its own directory
+ifeq ($(BLAS),openblas)
+  BUILD ?= build-openblas
+endif
 BUILD   ?= build
 PREFIX  ?= /usr/local
 OPT     ?= -O2

@@ -37,17 +37,18 @@ static void test_mirrored_cosine_and_ellipse(void) {
 }
 
 /* three-fold symmetry: k_b(alpha) and k_s(beta) isotropic. MEASURED: the 2x2 cell is meshed
-   directly (arms on the mirror lines), so the mesh is not symmetric: k_s within 2%, k_b within
-   ~7% at h/8 (4% at h/25); see doc/homogenization.md */
+   directly (arms on the mirror lines), so the mesh is not symmetric: the anisotropy is a
+   discretization error, 6% in k_b at h/8, below 2% from h/25 on (1.3% there); see
+   doc/homogenization.md (on an exactly symmetric mesh: 7 digits, tests/homog) */
 static void test_three_star_isotropic(void) {
     double p[3] = {0.3, 0, 0};
     infl_homog_result r;
-    homog("three_star", p, 1.0 / 8, &r);
+    homog("three_star", p, 1.0 / 25, &r);
     CHECK(r.planar);
-    CHECK_NEAR(r.s[0], r.s[1], 2e-3);
+    CHECK_NEAR(r.s[0], r.s[1], 1e-3);
     CHECK_MSG((r.ks_max - r.ks_min) < 0.02 * r.ks_max, "k_s in [%g, %g]", r.ks_min, r.ks_max);
-    CHECK_MSG((r.kb_max - r.kb_min) < 0.07 * r.kb_max, "k_b in [%g, %g]", r.kb_min, r.kb_max);
-    printf("    three_star h/8: k_s in [%.4f, %.4f], k_b in [%.4f, %.4f]\n", r.ks_min, r.ks_max, r.kb_min, r.kb_max);
+    CHECK_MSG((r.kb_max - r.kb_min) < 0.02 * r.kb_max, "k_b in [%g, %g]", r.kb_min, r.kb_max);
+    printf("    three_star h/25: k_s in [%.4f, %.4f], k_b in [%.4f, %.4f]\n", r.ks_min, r.ks_max, r.kb_min, r.kb_max);
 }
 
 static void test_tubes_anisotropic(void) {
