@@ -4,6 +4,7 @@
    4k vertices (mm). One JSON line per case.
    Usage: bench_coarsened [threads] [bend_weight orientation_weight smoothness_weight] */
 #include "../inflatable.h"
+#include "bench_grid.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,32 +15,6 @@ static double bench_now(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* n x n grid on [-150, 150]^2 mm: kind 0 dome (elliptic paraboloid, 60 mm high at the
-   centre, 0 at the corners), 1 saddle z = (x^2 - y^2) / 600 */
-static void bench_target(infl_ctx *ctx, int n, int kind, infl_mesh *m) {
-    int i, j, t = 0;
-    double a = 150;
-    memset(m, 0, sizeof *m);
-    m->num_vertices = (n + 1) * (n + 1);
-    m->num_triangles = 2 * n * n;
-    m->vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m->num_vertices);
-    m->triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)m->num_triangles);
-    for (j = 0; j <= n; j++)
-        for (i = 0; i <= n; i++) {
-            double x = -a + 2 * a * i / n, y = -a + 2 * a * j / n, *p = m->vertices + 3 * (j * (n + 1) + i);
-            p[0] = x;
-            p[1] = y;
-            p[2] = kind == 0 ? 60 * (1 - 0.5 * (x * x + y * y) / (a * a)) : (x * x - y * y) / 600.0;
-        }
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            int32_t v0 = j * (n + 1) + i, v1 = v0 + 1, v2 = v0 + n + 1, v3 = v2 + 1, *q = m->triangles + 3 * t;
-            if ((i + j) % 2 == 0) { q[0] = v0; q[1] = v1; q[2] = v3; q[3] = v0; q[4] = v3; q[5] = v2; }
-            else { q[0] = v0; q[1] = v1; q[2] = v2; q[3] = v1; q[4] = v3; q[5] = v2; }
-            t += 2;
-        }
 }
 
 int main(int argc, char **argv) {
@@ -70,7 +45,7 @@ int main(int argc, char **argv) {
             infl_coarsened_result r;
             infl_status st;
             double t0;
-            bench_target(ctx, sizes[s], k, &target);
+            if (!bench_dome_saddle(ctx, sizes[s], k, &target)) return 1;
             t0 = bench_now();
             st = infl_coarsened_design(ctx, &target, model, &opts, &r);
             if (st != INFL_OK) {

@@ -4,6 +4,7 @@
    the shape errors before and after the shape optimization and the stage times.
    Usage: bench_design [cell_mm] [shape_opt_iterations] [threads] */
 #include "../inflatable.h"
+#include "bench_grid.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,34 +12,6 @@
 #include <time.h>
 
 static double bench_design_cpu(void) { return (double)clock() / CLOCKS_PER_SEC; }
-
-/* n x n grid on [-150, 150]^2 mm: kind 0 dome (elliptic paraboloid, 60 mm high at the
-   centre, 0 at the corners), 1 saddle z = (x^2 - y^2) / 600 */
-static int bench_design_target(infl_ctx *ctx, int n, int kind, infl_mesh *m) {
-    int i, j, t = 0;
-    double a = 150;
-    memset(m, 0, sizeof *m);
-    m->num_vertices = (n + 1) * (n + 1);
-    m->num_triangles = 2 * n * n;
-    m->vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m->num_vertices);
-    m->triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)m->num_triangles);
-    if (!m->vertices || !m->triangles) return 0;
-    for (j = 0; j <= n; j++)
-        for (i = 0; i <= n; i++) {
-            double x = -a + 2 * a * i / n, y = -a + 2 * a * j / n, *p = m->vertices + 3 * (j * (n + 1) + i);
-            p[0] = x;
-            p[1] = y;
-            p[2] = kind == 0 ? 60 * (1 - 0.5 * (x * x + y * y) / (a * a)) : (x * x - y * y) / 600.0;
-        }
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            int32_t v0 = j * (n + 1) + i, v1 = v0 + 1, v2 = v0 + n + 1, v3 = v2 + 1, *q = m->triangles + 3 * t;
-            if ((i + j) % 2 == 0) { q[0] = v0; q[1] = v1; q[2] = v3; q[3] = v0; q[4] = v3; q[5] = v2; }
-            else { q[0] = v0; q[1] = v1; q[2] = v2; q[3] = v1; q[4] = v3; q[5] = v2; }
-            t += 2;
-        }
-    return 1;
-}
 
 int main(int argc, char **argv) {
     static const char *kinds[2] = {"dome", "saddle"};
@@ -53,7 +26,7 @@ int main(int argc, char **argv) {
         infl_mesh target;
         infl_design_opts opts;
         infl_design_result r;
-        if (!bench_design_target(ctx, 38, k, &target)) return 1;
+        if (!bench_dome_saddle(ctx, 38, k, &target)) return 1;
         infl_design_defaults(&opts);
         opts.cell_size_mm = cell;
         opts.shape_opt_iterations = iterations;

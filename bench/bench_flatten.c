@@ -2,6 +2,7 @@
    prefactored Poisson steps) on synthetic targets of about 1.5k and 4k vertices:
    a dome (spherical cap), a saddle and a wavy dome, in mm. One JSON line per case. */
 #include "../inflatable.h"
+#include "bench_grid.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,34 +17,19 @@ static double bench_now(void) {
 
 /* n x n grid on [-a, a]^2 (mm), lifted by kind: 0 dome (sphere radius R), 1 saddle, 2 wavy dome */
 static void bench_target(infl_ctx *ctx, int n, int kind, infl_mesh *m) {
-    int i, j, t = 0;
-    double a = 150, radius = 250;
-    memset(m, 0, sizeof *m);
-    m->num_vertices = (n + 1) * (n + 1);
-    m->num_triangles = 2 * n * n;
-    m->vertices = (double *)infl_malloc(ctx, sizeof(double) * 3 * (size_t)m->num_vertices);
-    m->triangles = (int32_t *)infl_malloc(ctx, sizeof(int32_t) * 3 * (size_t)m->num_triangles);
-    for (j = 0; j <= n; j++)
-        for (i = 0; i <= n; i++) {
-            double x = -a + 2 * a * i / n, y = -a + 2 * a * j / n, *p = m->vertices + 3 * (j * (n + 1) + i);
-            p[0] = x;
-            p[1] = y;
-            if (kind == 0) {
-                double q[3] = {x, y, radius}, len = sqrt(x * x + y * y + radius * radius);
-                p[0] = radius * q[0] / len; p[1] = radius * q[1] / len; p[2] = radius * q[2] / len;
-            } else if (kind == 1) {
-                p[2] = (x * x - y * y) / (2 * 300.0);
-            } else {
-                p[2] = 60 * exp(-(x * x + y * y) / (2 * 80.0 * 80.0)) + 8 * sin(x / 25) * cos(y / 30);
-            }
+    double radius = 250;
+    if (!bench_grid(ctx, n, 150, m)) return;
+    for (int32_t v = 0; v < m->num_vertices; v++) {
+        double *p = m->vertices + 3 * v, x = p[0], y = p[1];
+        if (kind == 0) {
+            double len = sqrt(x * x + y * y + radius * radius);
+            p[0] = radius * x / len; p[1] = radius * y / len; p[2] = radius * radius / len;
+        } else if (kind == 1) {
+            p[2] = (x * x - y * y) / (2 * 300.0);
+        } else {
+            p[2] = 60 * exp(-(x * x + y * y) / (2 * 80.0 * 80.0)) + 8 * sin(x / 25) * cos(y / 30);
         }
-    for (j = 0; j < n; j++)
-        for (i = 0; i < n; i++) {
-            int32_t v0 = j * (n + 1) + i, v1 = v0 + 1, v2 = v0 + n + 1, v3 = v2 + 1, *q = m->triangles + 3 * t;
-            if ((i + j) % 2 == 0) { q[0] = v0; q[1] = v1; q[2] = v3; q[3] = v0; q[4] = v3; q[5] = v2; }
-            else { q[0] = v0; q[1] = v1; q[2] = v2; q[3] = v1; q[4] = v3; q[5] = v2; }
-            t += 2;
-        }
+    }
 }
 
 int main(int argc, char **argv) {
