@@ -18,6 +18,10 @@ typedef struct infl__db_point {
 static void infl__db_label_number(char *buf, size_t cap, double v) {
     double a = fabs(v);
     int decimals;
+    if (!isfinite(v)) {
+        snprintf(buf, cap, "%s", v != v ? "nan" : v > 0 ? "inf" : "-inf");
+        return;
+    }
     if (a != 0 && (a < 1e-3 || a >= 1e5)) {
         int e = (int)floor(log10(a));
         char mant[32];
@@ -114,7 +118,9 @@ infl_status infl_database_plot(infl_ctx *ctx, const infl_database *db, const cha
         const infl_db_sample *s = &db->samples[k];
         double q5[5], cs9[9], kbmin = INFINITY, kbmax = -INFINITY, ksmin = INFINITY, ksmax = -INFINITY;
         int a;
-        if (s->flags & (INFL_DB_FAILED | INFL_DB_MISSING)) continue;
+        /* usable samples only: non-planar ones may have no stiffnesses (NaN), and the
+           design uses neither (as the material model) */
+        if ((s->flags & (INFL_DB_FAILED | INFL_DB_MISSING)) || !(s->flags & INFL_DB_PLANAR)) continue;
         q5[0] = s->q[0]; q5[1] = 0; q5[2] = s->q[1]; q5[3] = 0; q5[4] = s->q[2];
         memset(cs9, 0, sizeof cs9);
         cs9[0] = s->cs[0]; cs9[4] = s->cs[1]; cs9[1] = cs9[3] = s->cs[2]; cs9[8] = s->cs[3];
@@ -124,6 +130,9 @@ infl_status infl_database_plot(infl_ctx *ctx, const infl_database *db, const cha
             kbmin = fmin(kbmin, kb); kbmax = fmax(kbmax, kb);
             ksmin = fmin(ksmin, ks); ksmax = fmax(ksmax, ks);
         }
+        if (!(isfinite(kbmin) && isfinite(kbmax) && isfinite(ksmin) && isfinite(ksmax) && s->s[0] > 0 &&
+              s->s[1] > 0))
+            continue;
         pts[n].x[0] = 1.0 / s->s[0]; pts[n].y[0] = 1.0 / s->s[1];
         pts[n].x[1] = kbmin; pts[n].y[1] = kbmax;
         pts[n].x[2] = ksmin; pts[n].y[2] = ksmax;
@@ -134,7 +143,8 @@ infl_status infl_database_plot(infl_ctx *ctx, const infl_database *db, const cha
         n++;
     }
     if (n == 0) {
-        st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "database plot: '%s' has no solved sample", db->family);
+        st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "database plot: '%s' has no solved planar sample",
+                         db->family);
         goto done;
     }
     hull_n = infl_convex_hull_2d(ctx, hull_in, (int32_t)n, hull);
@@ -143,7 +153,12 @@ infl_status infl_database_plot(infl_ctx *ctx, const infl_database *db, const cha
     infl__db_panel(&img, 0, pts, n, hull, hull_n > 0 ? hull_n : 0, "1/s1", "1/s2", shade_max);
     infl__db_panel(&img, 1, pts, n, NULL, 0, "min kb", "max kb", shade_max);
     infl__db_panel(&img, 2, pts, n, NULL, 0, "min ks", "max ks", shade_max);
-    infl__db_draw_text(&img, INFL__DB_MARGIN, 8, db->family, 2.0, 0x101010FFu);
+    {
+        char title[96];
+        snprintf(title, sizeof title, "%s: %lld of %lld samples planar", db->family, (long long)n,
+                 (long long)db->num_samples);
+        infl__db_draw_text(&img, INFL__DB_MARGIN, 8, title, 2.0, 0x101010FFu);
+    }
     st = infl_image_write_png(ctx, png_path, &img);
     infl_image_free(ctx, &img);
 done:

@@ -334,6 +334,23 @@ static void test_plot_png(void) {
     CHECK_OK(infl__read_file(ctx, path, 0, &data, &size));
     CHECK(size > 1000 && memcmp(data, "\x89PNG\r\n\x1a\n", 8) == 0);
     infl__free(ctx, data);
+    /* a non-planar sample without stiffnesses (NaN, as in the built-in data) is left
+       out: the plot of the rest is the same file */
+    {
+        char *with_nan = NULL;
+        size_t with_nan_size = 0;
+        db.samples[3].flags = INFL_DB_RESTARTED;
+        db.samples[3].cs[0] = db.samples[3].q[0] = NAN;
+        db.samples[3].s[0] = 7.0; /* far outside: would change the axes if drawn */
+        CHECK_OK(infl_database_plot(ctx, &db, path));
+        CHECK_OK(infl__read_file(ctx, path, 0, &with_nan, &with_nan_size));
+        db.samples[3].flags = INFL_DB_FAILED;
+        CHECK_OK(infl_database_plot(ctx, &db, path));
+        CHECK_OK(infl__read_file(ctx, path, 0, &data, &size));
+        CHECK(with_nan_size == size && with_nan && data && memcmp(with_nan, data, size) == 0);
+        infl__free(ctx, with_nan);
+        infl__free(ctx, data);
+    }
     /* nothing solved: a clear error, no file */
     {
         int k;
