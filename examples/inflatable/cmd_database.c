@@ -11,7 +11,7 @@ static const char *infl_cli_db_usage =
     "\n"
     "Samples the family's parameter box on a regular grid (N points per parameter),\n"
     "homogenizing each cell (see 'inflatable homogenize'), on T threads (default: all\n"
-    "cores). --shard I/N computes only samples k with k %% N == I, so N jobs of a cluster\n"
+    "cores). --shard I/N computes only samples k with k % N == I, so N jobs of a cluster\n"
     "scheduler can share one grid; 'merge' joins their files. Options of the cell solve:\n"
     "  --cell-size MM (5)  --pressure KPA (300)  --young MPA (300)  --thickness MM (0.075)\n"
     "  --resolution N (edges per cell side, 25)\n";
