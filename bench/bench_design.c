@@ -16,7 +16,7 @@ static double bench_design_cpu(void) { return (double)clock() / CLOCKS_PER_SEC; 
 int main(int argc, char **argv) {
     static const char *kinds[2] = {"dome", "saddle"};
     double cell = argc > 1 ? atof(argv[1]) : 0;
-    int iterations = argc > 2 ? atoi(argv[2]) : 20;
+    int iterations = argc > 2 ? atoi(argv[2]) : 40;
     infl_ctx *ctx = NULL;
     infl_ctx_config cfg;
     infl_ctx_config_defaults(&cfg);

@@ -19,7 +19,7 @@ int main(int argc, char **argv) {
     if (st == INFL_OK) {
         infl_design_defaults(&opts);                 /* cosine family, built-in database */
         if (argc > 3) opts.cell_size_mm = atof(argv[3]);
-        if (argc > 4) opts.shape_opt_iterations = atoi(argv[4]); /* default 20 */
+        if (argc > 4) opts.shape_opt_iterations = atoi(argv[4]); /* default 40 */
         st = infl_design(ctx, &target, &opts, &design);
         if (st == INFL_OK) {
             infl_toolpath_defaults(&tp_opts);         /* 1560 x 2487 mm bed, 18 W, 2000 mm/min */

@@ -17,7 +17,7 @@ static const char *infl_cli_design_usage =
     "TARGET is a triangle mesh (OBJ, PLY, STL, OFF; mm): a manifold, oriented surface with\n"
     "boundary. The flow: flattening and pattern fields (coarsened design), fusing curves\n"
     "(dehomogenization), sheet mesh, inflation, full-scale shape optimization (N L-BFGS-B\n"
-    "iterations, default 20; 0 skips it); then the welding program. Defaults: family\n"
+    "iterations, default 40; 0 skips it); then the welding program. Defaults: family\n"
     "cosine with its built-in database, cell size = bounding-box diagonal / 24, pressure from\n"
     "the database's dimensionless pressure at that cell size. DIR (default inflatable-design/,\n"
     "for demo inflatable-demo/) must not exist unless --force.\n"

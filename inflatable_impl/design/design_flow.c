@@ -14,7 +14,7 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->mesh_edge_fraction = 1.0 / 6.0;
     opts->start_offset_fraction = 0.15;
     opts->fit_weight_rel = 1e-2;
-    opts->shape_opt_iterations = 20;
+    opts->shape_opt_iterations = 40;
     opts->shape_opt_rounds = 2;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);

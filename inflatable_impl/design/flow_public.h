@@ -21,7 +21,7 @@ typedef struct infl_design_opts {
                                         hinge about their fusing lines), so the equilibrium converges; their force is
                                         fit_weight * distance, i.e. vanishes as the fit improves. 0: rigid-motion pins
                                         (no shape optimization then) */
-    int shape_opt_iterations;        /* L-BFGS-B iterations of the full-scale shape optimization, default 20; 0: off */
+    int shape_opt_iterations;        /* L-BFGS-B iterations of the full-scale shape optimization, default 40; 0: off */
     int shape_opt_rounds;            /* rounds (closest target points refreshed between rounds), default 2 */
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);

@@ -147,7 +147,45 @@ static void test_optimization_decreases(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* committed steps decrease J: the result after k L-BFGS-B iterations (fresh start each
+   time, so each run is the prefix of the same deterministic trajectory) never increases */
+static void test_committed_steps_monotone(void) {
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    test_so_sheet s;
+    test_so_make(&s, 12, 8);
+    double prev = INFINITY, first = 0;
+    for (int k = 0; k <= 6; k++) {
+        infl__sopt *so = test_so_setup(ctx, &s, 1e-3, 1e-9);
+        REQUIRE(so != NULL);
+        int n = infl__sopt_num_variables(so);
+        double *z = calloc((size_t)n, sizeof(double));
+        infl__sopt_initial(so, z);
+        double f;
+        if (k == 0) {
+            f = first = infl__sopt_evaluate(so, z, NULL);
+        } else {
+            test_so_run run = { so, 0, 0 };
+            infl_lbfgsb_opts lo;
+            infl_lbfgsb_defaults(&lo);
+            lo.max_iter = k;
+            infl_lbfgsb_result lr;
+            CHECK_OK(infl_lbfgsb(ctx, n, z, NULL, NULL, test_so_fn, &run, &lo, &lr));
+            f = lr.f;
+        }
+        CHECK_MSG(f <= prev, "J after %d iterations %.9e > %.9e after %d", k, f, prev, k - 1);
+        prev = f;
+        free(z);
+        infl__sopt_free(so);
+    }
+    printf("    J: %.6e -> %.6e after 6 committed steps, never increasing\n", first, prev);
+    CHECK(prev < 0.9 * first);
+    test_so_free(&s);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_committed_steps_monotone),
     TEST(test_adjoint_gradient_fd),
     TEST(test_optimization_decreases),
 };
