@@ -36,8 +36,9 @@ struct infl__sopt {
     int32_t *lib_vertex;
     double *lib_value;
     double *fit_coef, *fit_target;  /* per reduced vertex (springs of the equilibrium) */
-    double *obj_area;            /* per vertex: A_b for fused vertices (objective weights) */
-    double obj_area_total, sheet_area;
+    double fit_coef_total;       /* sum of fit_coef: the objective weighs vertex r by fit_coef[r] / total,
+                                    i.e. by its barycentric rest area A_b / A_f */
+    double sheet_area;
     double design_scale;         /* mm per unit design variable */
     double mu_collapse, mu_smooth;
     double *x_best, *x;          /* equilibrium of the best design so far / the current one */
@@ -176,10 +177,9 @@ static double infl__sopt_fit(const infl__sopt *o, const double *x, double *gx) {
     const infl__sim_sheet *s = &o->sheet;
     double total = 0;
     if (gx) memset(gx, 0, 3 * sizeof(double) * (size_t)s->num_reduced);
-    for (int32_t v = 0; v < s->num_vertices; v++) {
-        if (!(o->obj_area[v] > 0)) continue;
-        int32_t r = s->reduced[0][v];
-        double w = o->obj_area[v] / o->obj_area_total;
+    for (int32_t r = 0; r < s->num_reduced; r++) {
+        if (!(o->fit_coef[r] > 0)) continue;
+        double w = o->fit_coef[r] / o->fit_coef_total;
         for (int c = 0; c < 3; c++) {
             double d = x[3 * (int64_t)r + c] - o->fit_target[3 * (int64_t)r + c];
             total += 0.5 * w * d * d;
@@ -323,7 +323,6 @@ void infl__sopt_free(infl__sopt *o) {
     infl__free(ctx, o->lib_value);
     infl__free(ctx, o->fit_coef);
     infl__free(ctx, o->fit_target);
-    infl__free(ctx, o->obj_area);
     infl__free(ctx, o->x_best);
     infl__free(ctx, o->x);
     infl__free(ctx, o->work_rest);
@@ -415,11 +414,10 @@ infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__
     o->interior_index = INFL__NEW(ctx, int32_t, (size_t)nv);
     o->fit_coef = INFL__NEW(ctx, double, (size_t)s->num_reduced);
     o->fit_target = INFL__NEW(ctx, double, 3 * (size_t)s->num_reduced);
-    o->obj_area = INFL__NEW(ctx, double, (size_t)nv);
     o->x = INFL__NEW(ctx, double, (size_t)nvar);
     o->x_best = INFL__NEW(ctx, double, (size_t)nvar);
     if (!o->rest0 || !o->work_rest || !o->grad0 || !o->area0 || !o->design_vertex || !o->interior_index || !o->fit_coef ||
-        !o->fit_target || !o->obj_area || !o->x || !o->x_best) {
+        !o->fit_target || !o->x || !o->x_best) {
         infl__sopt_free(o);
         return infl__no_memory(ctx, "shape optimization");
     }
@@ -435,13 +433,13 @@ infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__
             o->interior_index[v] = o->num_interior++;
         }
     }
-    for (int32_t t = 0; t < nt; t++)
-        for (int a = 0; a < 3; a++) {
-            int32_t v = s->triangles[3 * t + a];
-            if (s->fused[v]) o->obj_area[v] += s->area[t] / 3;
-        }
-    for (int32_t v = 0; v < nv; v++) o->obj_area_total += o->obj_area[v];
     infl__sim_fit_springs(s, p->fit_weight, targets, o->fit_coef, o->fit_target);
+    for (int32_t r = 0; r < s->num_reduced; r++) o->fit_coef_total += o->fit_coef[r];
+    if (!(o->fit_coef_total > 0)) {
+        infl__sopt_free(o);
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
+                           "shape optimization: needs fit_weight > 0 and a finite target point for some fused vertex");
+    }
     o->design_scale = p->design_scale;
     o->mu_collapse = p->mu_collapse;
     o->mu_smooth = p->mu_smooth;
