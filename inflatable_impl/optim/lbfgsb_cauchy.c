@@ -103,11 +103,6 @@ static int infl__lb_sort_nodes(infl__lb_node *h, int size, double *st, int32_t *
 }
 #define INFL__LB_SORT_MIN 16384   /* windows with at least this many breakpoints are sorted */
 #define INFL__LB_AHEAD 16         /* prefetch distance in a sorted window */
-#if defined(__GNUC__)
-#define INFL__LB_PREFETCH(p) __builtin_prefetch(p)
-#else
-#define INFL__LB_PREFETCH(p) ((void)0)
-#endif
 
 /* Chronological 2col vector from slot sums: [Y^T v ; theta S^T v]. */
 static void infl__lb_gather(const infl__lb *lb, const double *slotsum, double *out) {

@@ -49,6 +49,21 @@ typedef struct infl__lb {
 
 #define INFL__LB_EPS 2.220446049250313e-16
 
+/* Software prefetch: in this VM the hardware prefetcher does not keep the streaming passes
+   fed (the subspace pass over W ran at ~9 GB/s without it, about twice as fast with it). */
+#if defined(__GNUC__)
+#define INFL__LB_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define INFL__LB_PREFETCH(p) ((void)0)
+#endif
+/* every cache line of [p, p + bytes) */
+static inline void infl__lb_prefetch_range(const void *p, size_t bytes) {
+    const char *c = (const char *)p;
+    size_t o;
+    for (o = 0; o < bytes; o += 64) INFL__LB_PREFETCH(c + o);
+    if (bytes) INFL__LB_PREFETCH(c + bytes - 1);
+}
+
 /* ---- small dense kernels (row-major, leading dimension ld) */
 
 /* In-place lower Cholesky of the n x n block a; 0 on success. */

@@ -74,6 +74,14 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         int iv[8];
         double dk[8];
         for (q = 0; q < 8; q++) iv[q] = lb->ind[ii + (q < cnt ? q : 0)];
+        if (ii + 40 < nfree) {   /* fetch the rows of a later block */
+            for (q = 0; q < 8; q++) {
+                const char *pw = (const char *)(lb->w + (size_t)lb->ind[ii + 32 + q] * (size_t)m2);
+                INFL__LB_PREFETCH(pw);
+                INFL__LB_PREFETCH(pw + 64);
+                INFL__LB_PREFETCH(pw + 8 * m2 - 8);
+            }
+        }
         {
             const double *w0 = lb->w + (size_t)iv[0] * (size_t)m2, *w1 = lb->w + (size_t)iv[1] * (size_t)m2, *w2 = lb->w + (size_t)iv[2] * (size_t)m2, *w3 = lb->w + (size_t)iv[3] * (size_t)m2, *w4 = lb->w + (size_t)iv[4] * (size_t)m2, *w5 = lb->w + (size_t)iv[5] * (size_t)m2, *w6 = lb->w + (size_t)iv[6] * (size_t)m2, *w7 = lb->w + (size_t)iv[7] * (size_t)m2;
             double d0 = -g[iv[0]] - th * (z[iv[0]] - x[iv[0]]);
