@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 
+static int g_stable = 1; /* --stable 0: keep unstable planar equilibria (opts.stable_equilibrium) */
 static void run(const char *family, const double *params, double resolution, int repeat) {
     infl_ctx_config cfg;
     infl_ctx *ctx = NULL;
@@ -22,6 +23,7 @@ static void run(const char *family, const double *params, double resolution, int
     if (!f || infl_ctx_create(&ctx, &cfg) != INFL_OK) return;
     infl_homog_opts_defaults(&o);
     o.resolution = resolution;
+    o.stable_equilibrium = g_stable;
     {
         /* the meshing phase alone (patterns: curves, periodic CDT, mirroring) */
         infl_cell_mesh mesh;
@@ -46,11 +48,13 @@ static void run(const char *family, const double *params, double resolution, int
     printf("{\"bench\":\"homog\",\"case\":\"%s\",\"params\":[%.6g,%.6g,%.6g],\"n\":%d,\"resolution\":%.6g,"
            "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"mesh_cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
            "\"Cs\":[%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g],\"q\":[%.6g,%.6g,%.6g,%.6g,%.6g],"
-           "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d}\n",
+           "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d,"
+           "\"shifted\":%d,\"escaped\":%d,\"min_eigenvalue\":%.3g}\n",
            family, params[0], f->num_params > 1 ? params[1] : 0.0, f->num_params > 2 ? params[2] : 0.0,
            (int)r.num_vertices, resolution, best, best_cpu, mesh_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
            r.Cs[2], r.Cs[3], r.Cs[4], r.Cs[5], r.Cs[6], r.Cs[7], r.Cs[8], r.q[0], r.q[1], r.q[2], r.q[3], r.q[4],
-           r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted);
+           r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted, (int)r.shifted, (int)r.escaped,
+           r.min_eigenvalue);
     fflush(stdout);
     infl_ctx_destroy(ctx);
 }
@@ -72,6 +76,7 @@ int main(int argc, char **argv) {
             }
         } else if (strcmp(argv[i], "--resolution") == 0 && i + 1 < argc) resolution = 1.0 / atof(argv[++i]);
         else if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = atoi(argv[++i]);
+        else if (strcmp(argv[i], "--stable") == 0 && i + 1 < argc) g_stable = atoi(argv[++i]);
     }
     if (family) {
         run(family, params, resolution, repeat);

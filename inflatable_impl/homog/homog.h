@@ -163,6 +163,11 @@ void infl__homog_apply_pin(infl__homog_cell *cell, infl__homog_hess *hess);
 infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *cell, double shift);
 /* Solve with that factorization (n x nrhs column-major; x may equal b). */
 infl_status infl__homog_chol_solve(infl_ctx *ctx, infl__homog_cell *cell, int nrhs, const double *b, double *x);
+/* Stability of the state x (kappa = 0): the most negative eigenvalue of the pinned u block
+   relative to its mean |diagonal| (*lambda = 0 when positive definite) and its eigenvector
+   (mode, 3 nu, max |.| = 1; zero when positive definite). homog_stability.c */
+infl_status infl__homog_unstable_mode(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double *lambda,
+                                      double *mode);
 /* q from k_b at alpha_i = i pi / 5 + shift (exact 5x5 solve, eq. 8). */
 int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]);
 

@@ -6,4 +6,5 @@
 #include "homog_symmetry.c"
 #include "homog_solve.c"
 #include "homog_stiffness.c"
+#include "homog_stability.c"
 #include "homog_api.c"

@@ -36,6 +36,9 @@ typedef struct infl_homog_opts {
     int32_t allow_bending;         /* 1 (default): a negative k_b restarts along that direction (§6.3) */
     int32_t wall_tension_field;    /* 1 (default, as the reference code): the tension-field relaxation also
                                       applies in fused regions; 0: fused regions (strips) resist compression */
+    int32_t stable_equilibrium;    /* 1 (default): a planar equilibrium whose u block has a negative eigenvalue
+                                      (a saddle; below -1e-7 mean|diag|) is left along that mode to a stable
+                                      planar equilibrium before the stiffness analysis; 0: kept (shifted stiffness) */
 } infl_homog_opts;
 void infl_homog_opts_defaults(infl_homog_opts *opts);
 
@@ -67,6 +70,9 @@ typedef struct infl_homog_result {
     double cell_rect[4];      /* the homogenized cell, mm */
     int32_t shifted;          /* 1: the u block at the equilibrium was not positive definite (a
                                  (near-)mechanism); the stiffness used the smallest positive shift */
+    int32_t escaped;          /* number of escapes from unstable planar equilibria (stable_equilibrium) */
+    double min_eigenvalue;    /* the lowest eigenvalue of the u block at the first planar equilibrium, relative
+                                 to its mean |diagonal| (0 when positive definite; computed when compute_stiffness) */
 } infl_homog_result;
 
 /* Homogenize one periodic cell mesh. opts NULL: defaults. Reentrant (one context

@@ -86,7 +86,14 @@ int infl__homog_is_symmetric(const infl__homog_cell *c, const double *x) {
 infl_status infl__homog_factor(infl_ctx *ctx, infl__homog_cell *c, double shift) {
     infl_status st;
     if (!c->chol) {
+        double ta = infl__homog_cpu_seconds();
         st = infl_cholesky_analyze(ctx, &c->huu, NULL, &c->chol);
+        if (getenv("INFL_HOMOG_DEBUG") && st == INFL_OK) {
+            infl_cholesky_stats cs;
+            infl_cholesky_get_stats(c->chol, &cs);
+            fprintf(stderr, "homog: analysis of the u block %.3f s (order %.3f, symbolic %.3f; n %d, nnz L %lld, flops %.3g, ordering %d)\n",
+                    infl__homog_cpu_seconds() - ta, cs.order_seconds, cs.symbolic_seconds, (int)cs.n, (long long)cs.nnz_l, cs.flops, cs.ordering_used);
+        }
         if (st) return st;
     }
     {

@@ -1,8 +1,10 @@
 /* tests of the stiffness analysis: C^s against finite differences of the relaxed
    energy E*(S), k_b from q against direct evaluation at other angles and against
    finite differences of E*(kappa), mirrored cells (s3 = 0, odd q vanish), shifted
-   cell windows, strips, tubes anisotropy; the sheet-exchange blocks against the full u block.
-   Structured meshes (tests/homog). */
+   cell windows, strips, tubes anisotropy; the sheet-exchange blocks against the full u block;
+   the stability analysis (eigenpair and FD curvature of the unstable mode) and the escape from
+   the unstable planar state of the benchmark cosine cell (mirror oracle).
+   Structured meshes (tests/homog), and the cosine family cell at h/25. */
 #include "../harness.h"
 #include "homog/homog.h"
 #include "homog_test_mesh.h"
@@ -288,6 +290,109 @@ static void test_tubes_anisotropic(void) {
     CHECK(r.Cs[4] > 5 * r.Cs[0]);
 }
 
+/* The stability analysis (homog_stability.c): at the symmetric planar equilibrium of the pillow
+   grid (hinge mechanisms: the u block is indefinite) the returned mode is an eigenvector of the
+   pinned u block with the returned eigenvalue, and the energy's second difference along it equals
+   that eigenvalue (FD oracle of the curvature, independent of the Hessian; a step of 1e-5 h: the
+   tension-field energy is only C1 where elements change state, 1e-3 h is 25% off); at the diagonal cell
+   (positive definite) no mode is returned. */
+static void test_unstable_mode(void) {
+    cellrun r;
+    infl__homog_solve_opts so;
+    infl__homog_solve_info si;
+    double lambda, *mode, *hv, scale = 0.0, vv = 0.0, vhv = 0.0, res = 0.0, e0, ep, em, eps = 1e-5;
+    int32_t nu3, i;
+    CHECK_OK(infl_ctx_create(&r.ctx, NULL));
+    g_sx = g_sy = 0;
+    grid_mesh(r.ctx, &r.mesh, 16, pillows);
+    CHECK_OK(infl__homog_cell_init(r.ctx, &r.cell, &r.mesh, 5.0, 6.0 / 15));
+    nu3 = 3 * r.cell.nu;
+    r.x = calloc((size_t)r.cell.nvars, sizeof(double));
+    mode = calloc((size_t)r.cell.nvars, sizeof(double));
+    hv = calloc((size_t)nu3, sizeof(double));
+    CHECK_OK(infl__homog_cell_start_inflated(r.ctx, &r.cell, r.x, 0.5));
+    memset(&so, 0, sizeof so);
+    so.fixed_macro[INFL__HOMOG_KAPPA] = so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
+    so.top_bottom_symmetric = 1;
+    so.grad_tol = 1e-11;
+    so.max_iterations = 300;
+    CHECK_OK(infl__homog_solve(r.ctx, &r.cell, r.x, &so, &si));
+    CHECK(si.converged);
+    CHECK_OK(infl__homog_unstable_mode(r.ctx, &r.cell, r.x, &lambda, mode));
+    CHECK(lambda < -1e-7);
+    /* the u block (pinned) is left assembled at x */
+    for (i = 0; i < nu3; i++) scale += fabs(r.cell.huu.values[r.cell.huu.col_ptr[i]]);
+    scale /= nu3;
+    infl_sparse_matvec(&r.cell.huu, mode, hv);
+    for (i = 0; i < nu3; i++) { vv += mode[i] * mode[i]; vhv += mode[i] * hv[i]; }
+    for (i = 0; i < nu3; i++) res += (hv[i] - lambda * scale * mode[i]) * (hv[i] - lambda * scale * mode[i]);
+    CHECK_MSG(sqrt(res / vv) < 1e-3 * fabs(lambda) * scale, "eigen residual %g, lambda %g", sqrt(res / vv), lambda * scale);
+    CHECK_REL(vhv / vv, lambda * scale, 1e-6);
+    e0 = infl__homog_cell_energy(&r.cell, r.x, NULL, NULL);
+    for (i = 0; i < nu3; i++) r.x[i] += eps * mode[i];
+    ep = infl__homog_cell_energy(&r.cell, r.x, NULL, NULL);
+    for (i = 0; i < nu3; i++) r.x[i] -= 2 * eps * mode[i];
+    em = infl__homog_cell_energy(&r.cell, r.x, NULL, NULL);
+    for (i = 0; i < nu3; i++) r.x[i] += eps * mode[i];
+    printf("    pillows: lowest eigenvalue %.6g mean|diag|, second difference of E along it %.6g (v^T H v %.6g)\n", lambda,
+           (ep + em - 2 * e0) / (eps * eps), vhv);
+    CHECK_MSG(fabs((ep + em - 2 * e0) / (eps * eps) - vhv) < 1e-3 * fabs(vhv), "FD %g, v^T H v %g", (ep + em - 2 * e0) / (eps * eps), vhv);
+    free(mode);
+    free(hv);
+    cell_free(&r);
+    /* positive definite: no mode */
+    cell_solve(&r, 16, diagonal, 1.0 / 15);
+    mode = calloc((size_t)r.cell.nvars, sizeof(double));
+    CHECK_OK(infl__homog_unstable_mode(r.ctx, &r.cell, r.x, &lambda, mode));
+    CHECK(lambda == 0.0);
+    for (i = 0; i < 3 * r.cell.nu; i++) CHECK(mode[i] == 0.0);
+    free(mode);
+    cell_free(&r);
+}
+
+/* The benchmark cosine cell (A = 0.1837, h/25, the reference's demo sample): its planar equilibrium
+   restricted to states symmetric under the exchange of the sheets is a saddle (a u block eigenvalue
+   of -2.3e-5 mean|diag|); kept (stable_equilibrium = 0) its stiffness needs a shift and breaks the
+   mirror oracle (odd q -0.06 and -0.36 N mm against q0 = 2.89). Left along the mode to the stable
+   planar equilibrium nearby (lower energy, positive definite u block, no shift), the mirror oracle
+   holds: s3 = 0, q1 = q3 = 0, C13 = C23 = 0 (doc/homogenization.md). */
+static void test_mirrored_cosine_benchmark_cell(void) {
+    const infl_pattern_family *f = infl_pattern_family_find("cosine");
+    double a = 0.18367346938775508;
+    infl_ctx *ctx = NULL;
+    infl_homog_opts o;
+    infl_homog_result r, r0;
+    REQUIRE(f != NULL);
+    CHECK_OK(infl_ctx_create(&ctx, NULL));
+    infl_homog_opts_defaults(&o);
+    CHECK(o.stable_equilibrium == 1);
+    CHECK_OK(infl_homogenize_cell(ctx, f, &a, &o, &r));
+    o.stable_equilibrium = 0;
+    CHECK_OK(infl_homogenize_cell(ctx, f, &a, &o, &r0));
+    printf("    cosine A = %.4f h/25: kept saddle: shifted %d, q = %.4f %.4f %.4f %.4f %.4f; stable (escaped %d, lowest eigenvalue "
+           "%.3g): shifted %d, q = %.4f %.3g %.4f %.3g %.4f, energy %.10g -> %.10g N/mm\n",
+           a, (int)r0.shifted, r0.q[0], r0.q[1], r0.q[2], r0.q[3], r0.q[4], (int)r.escaped, r.min_eigenvalue, (int)r.shifted,
+           r.q[0], r.q[1], r.q[2], r.q[3], r.q[4], r0.energy, r.energy);
+    CHECK(r.planar && r0.planar);
+    /* the failure mode is there without the escape (a test that can fail) */
+    CHECK(r0.shifted && r0.escaped == 0);
+    CHECK(fabs(r0.q[3]) > 1e-2 * r0.kb_max);
+    /* the escape: a lower, stable state; the mirror oracle */
+    CHECK(r.escaped >= 1 && !r.shifted);
+    CHECK(r.min_eigenvalue < -1e-6);
+    CHECK(r.energy < r0.energy);
+    CHECK_NEAR(r.s3, 0.0, 1e-9);
+    CHECK_NEAR(r.q[1], 0.0, 1e-7 * r.kb_max);
+    CHECK_NEAR(r.q[3], 0.0, 1e-7 * r.kb_max);
+    CHECK_NEAR(r.Cs[2], 0.0, 1e-7 * r.ks_max);
+    CHECK_NEAR(r.Cs[5], 0.0, 1e-7 * r.ks_max);
+    CHECK(r.s[0] < r.s[1]);
+    /* the stable state is near the saddle (a symmetry-breaking branch) */
+    CHECK_NEAR(r.s[0], r0.s[0], 1e-3);
+    CHECK_NEAR(r.s[1], r0.s[1], 1e-3);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
     TEST(test_stretch_tensor_vs_fd),
     TEST(test_symmetry_blocks_equal_full),
@@ -296,5 +401,7 @@ static const infl_test TESTS[] = {
     TEST(test_shifted_window_changes_nothing),
     TEST(test_strips_limit),
     TEST(test_tubes_anisotropic),
+    TEST(test_unstable_mode),
+    TEST(test_mirrored_cosine_benchmark_cell),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
