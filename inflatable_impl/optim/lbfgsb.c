@@ -246,8 +246,9 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
         st = infl__progress(ctx, "lbfgsb", o.max_iter > 0 ? (double)iter / o.max_iter : 0.0);
         if (st) { res.stop_reason = INFL_LBFGSB_CANCELLED; break; }
         /* ---- Cauchy point and free set (skipped without bounds: z = x) */
+        lb.fused = 0;
         if (!lb.constrained && lb.col > 0) {
-            memcpy(lb.z, x, sizeof(double) * (size_t)n);
+            /* z = x: the subspace step reads x */
         } else {
             if (infl__lb_cauchy(&lb, x, sbgnrm)) {
                 if (lb.col == 0) { res.stop_reason = INFL_LBFGSB_LINE_SEARCH; break; }
@@ -278,7 +279,10 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
            that the line search restores on failure */
         gd = 0.0;
         stpmx = lb.constrained && iter == 0 ? 1.0 : INFL__LB_BIG;
-        {
+        if (lb.fused) {   /* done in the subspace pass */
+            dtd = lb.fused_dtd;
+            gd = lb.fused_gd;
+        } else {
             int find_max = lb.constrained && iter > 0;
             for (i = 0; i < n; i++) {
                 double xi = x[i], gi = lb.g[i], di = lb.z[i] - xi;

@@ -40,6 +40,8 @@ typedef struct infl__lb {
                             search were formed in that pass too */
     double tsum;         /* path parameter of the Cauchy point */
     double ddp_fixed;    /* (z - x)^T g over the variables fixed at the Cauchy point */
+    int fused;           /* the subspace pass did the line search's setup (no bounds): */
+    double fused_dtd, fused_gd;   /* its d^T d and g^T d */
     uint32_t *hist;      /* 4 x 2048 radix-sort counters (Cauchy breakpoints) */
     struct infl__lb_cset {
         double f1;          /* -d_c^T d_c */
@@ -265,6 +267,68 @@ static void infl__lb_grow_stride(infl__lb *lb) {
    with their accumulators in registers. Every sum still adds its terms in row order (the
    same rounding as a plain row-by-row loop); rows of the other side add nothing. */
 #define INFL__LB_CHUNK 64
+#if defined(__SSE2__) && !defined(INFL__LB_NO_SSE2)
+#include <emmintrin.h>
+#define INFL__LB_SSE2 1
+/* The pair update's sums for slots j .. j+3 of one chunk (w points at slot j of the chunk's
+   first row): the same products and the same row order as the scalar loops below, so the
+   same bits. acc holds the blocks zyy zss zsyr zsyc ass asyr asyc (m each). */
+static void infl__lb_gram4(const double *w, int ms, int ms2, double *acc, int j, int m, double *pn,
+                           const double *uy, const double *us, const double *ud, const int *zl, int nz,
+                           const int *al, int na, const int *dl, int nd) {
+    const double *ws = w + ms;
+    __m128d a0, a1, b0, b1, c0, c1, e0, e1;
+    int q;
+    a0 = _mm_loadu_pd(acc + j); a1 = _mm_loadu_pd(acc + j + 2);                  /* zyy */
+    b0 = _mm_loadu_pd(acc + m + j); b1 = _mm_loadu_pd(acc + m + j + 2);          /* zss */
+    c0 = _mm_loadu_pd(acc + 2 * m + j); c1 = _mm_loadu_pd(acc + 2 * m + j + 2);  /* zsyr */
+    e0 = _mm_loadu_pd(acc + 3 * m + j); e1 = _mm_loadu_pd(acc + 3 * m + j + 2);  /* zsyc */
+    for (q = 0; q < nz; q++) {
+        int rr = zl[q];
+        const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+        __m128d y0 = _mm_loadu_pd(py), y1 = _mm_loadu_pd(py + 2), s0 = _mm_loadu_pd(ps), s1 = _mm_loadu_pd(ps + 2);
+        __m128d u = _mm_set1_pd(uy[rr]), v = _mm_set1_pd(us[rr]);
+        a0 = _mm_add_pd(a0, _mm_mul_pd(u, y0)); a1 = _mm_add_pd(a1, _mm_mul_pd(u, y1));
+        b0 = _mm_add_pd(b0, _mm_mul_pd(v, s0)); b1 = _mm_add_pd(b1, _mm_mul_pd(v, s1));
+        c0 = _mm_add_pd(c0, _mm_mul_pd(v, y0)); c1 = _mm_add_pd(c1, _mm_mul_pd(v, y1));
+        e0 = _mm_add_pd(e0, _mm_mul_pd(u, s0)); e1 = _mm_add_pd(e1, _mm_mul_pd(u, s1));
+    }
+    _mm_storeu_pd(acc + j, a0); _mm_storeu_pd(acc + j + 2, a1);
+    _mm_storeu_pd(acc + m + j, b0); _mm_storeu_pd(acc + m + j + 2, b1);
+    _mm_storeu_pd(acc + 2 * m + j, c0); _mm_storeu_pd(acc + 2 * m + j + 2, c1);
+    _mm_storeu_pd(acc + 3 * m + j, e0); _mm_storeu_pd(acc + 3 * m + j + 2, e1);
+    if (na > 0) {
+        a0 = _mm_loadu_pd(acc + 4 * m + j); a1 = _mm_loadu_pd(acc + 4 * m + j + 2);  /* ass */
+        b0 = _mm_loadu_pd(acc + 5 * m + j); b1 = _mm_loadu_pd(acc + 5 * m + j + 2);  /* asyr */
+        c0 = _mm_loadu_pd(acc + 6 * m + j); c1 = _mm_loadu_pd(acc + 6 * m + j + 2);  /* asyc */
+        for (q = 0; q < na; q++) {
+            int rr = al[q];
+            const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+            __m128d y0 = _mm_loadu_pd(py), y1 = _mm_loadu_pd(py + 2), s0 = _mm_loadu_pd(ps), s1 = _mm_loadu_pd(ps + 2);
+            __m128d u = _mm_set1_pd(uy[rr]), v = _mm_set1_pd(us[rr]);
+            a0 = _mm_add_pd(a0, _mm_mul_pd(v, s0)); a1 = _mm_add_pd(a1, _mm_mul_pd(v, s1));
+            b0 = _mm_add_pd(b0, _mm_mul_pd(v, y0)); b1 = _mm_add_pd(b1, _mm_mul_pd(v, y1));
+            c0 = _mm_add_pd(c0, _mm_mul_pd(u, s0)); c1 = _mm_add_pd(c1, _mm_mul_pd(u, s1));
+        }
+        _mm_storeu_pd(acc + 4 * m + j, a0); _mm_storeu_pd(acc + 4 * m + j + 2, a1);
+        _mm_storeu_pd(acc + 5 * m + j, b0); _mm_storeu_pd(acc + 5 * m + j + 2, b1);
+        _mm_storeu_pd(acc + 6 * m + j, c0); _mm_storeu_pd(acc + 6 * m + j + 2, c1);
+    }
+    a0 = _mm_loadu_pd(pn + j); a1 = _mm_loadu_pd(pn + j + 2);
+    b0 = _mm_loadu_pd(pn + ms + j); b1 = _mm_loadu_pd(pn + ms + j + 2);
+    for (q = 0; q < nd; q++) {
+        int rr = dl[q];
+        const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+        __m128d u = _mm_set1_pd(ud[rr]);
+        a0 = _mm_add_pd(a0, _mm_mul_pd(_mm_loadu_pd(py), u)); a1 = _mm_add_pd(a1, _mm_mul_pd(_mm_loadu_pd(py + 2), u));
+        b0 = _mm_add_pd(b0, _mm_mul_pd(_mm_loadu_pd(ps), u)); b1 = _mm_add_pd(b1, _mm_mul_pd(_mm_loadu_pd(ps + 2), u));
+    }
+    _mm_storeu_pd(pn + j, a0); _mm_storeu_pd(pn + j + 2, a1);
+    _mm_storeu_pd(pn + ms + j, b0); _mm_storeu_pd(pn + ms + j + 2, b1);
+}
+#else
+#define INFL__LB_SSE2 0
+#endif
 static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double sty, double sts) {
     int n = lb->n, m = lb->m, ms, ms2, i0, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
@@ -316,9 +380,15 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
                 nd += dci != 0.0;
             }
         }
+        j = 0;
+#if INFL__LB_SSE2
+        /* four slots at a time in 2-wide registers: eight independent sums per row hide
+           the adder latency that two slots at a time were bound by */
+        for (; j + 3 < ms; j += 4) infl__lb_gram4(w0 + j, ms, ms2, acc, j, m, pn, uy, us, ud, zl, nz, al, na, dl, nd);
+#endif
         /* two slots at a time (the compiler pairs them into 2-wide vector operations);
            every sum still runs over the rows in order */
-        for (j = 0; j + 1 < ms; j += 2) {
+        for (; j + 1 < ms; j += 2) {
             const double *wy = w0 + j, *ws = w0 + ms + j;
             double a0, b0, a1, b1, a2, b2, a3, b3;
             int q;

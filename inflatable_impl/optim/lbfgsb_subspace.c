@@ -19,8 +19,12 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
     double th = lb->theta, *z = lb->z, *rz = lb->rz, *sv = lb->slotv, *wv = lb->v;
     const double *g = lb->g;
     double *a = lb->acc, *bsl = lb->acc + 2 * m;   /* slot vectors (2 ms used) */
-    int projected = 0;
-    double ddp = lb->ddp_fixed;   /* (z - x)^T g: the fixed variables' part from the Cauchy pass */
+    int projected = 0, fused = !lb->constrained;
+    double ddp = lb->ddp_fixed, dtd = 0.0, gd = 0.0;
+    /* without bounds z = x (no Cauchy search): the base point is read from x, and the pass
+       also does the line search's setup (d = z - x, d^T d, g^T d, the copies of x and g,
+       in the same order as the driver's own loop) */
+    const double *zb = fused ? x : z;   /* (z - x)^T g: the fixed variables' part from the Cauchy pass */
     /* With q = -g - theta (z - x) on Z, the negated reduced gradient is
        r = q + What a, a = M c (BLNZ eq. 5.4), and the step is
        d = (r + What u / theta) / theta, u = N^{-1} What^T r. What^T r is formed without a
@@ -84,14 +88,14 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         }
         {
             const double *w0 = lb->w + (size_t)iv[0] * (size_t)m2, *w1 = lb->w + (size_t)iv[1] * (size_t)m2, *w2 = lb->w + (size_t)iv[2] * (size_t)m2, *w3 = lb->w + (size_t)iv[3] * (size_t)m2, *w4 = lb->w + (size_t)iv[4] * (size_t)m2, *w5 = lb->w + (size_t)iv[5] * (size_t)m2, *w6 = lb->w + (size_t)iv[6] * (size_t)m2, *w7 = lb->w + (size_t)iv[7] * (size_t)m2;
-            double d0 = -g[iv[0]] - th * (z[iv[0]] - x[iv[0]]);
-            double d1 = -g[iv[1]] - th * (z[iv[1]] - x[iv[1]]);
-            double d2 = -g[iv[2]] - th * (z[iv[2]] - x[iv[2]]);
-            double d3 = -g[iv[3]] - th * (z[iv[3]] - x[iv[3]]);
-            double d4 = -g[iv[4]] - th * (z[iv[4]] - x[iv[4]]);
-            double d5 = -g[iv[5]] - th * (z[iv[5]] - x[iv[5]]);
-            double d6 = -g[iv[6]] - th * (z[iv[6]] - x[iv[6]]);
-            double d7 = -g[iv[7]] - th * (z[iv[7]] - x[iv[7]]);
+            double d0 = -g[iv[0]] - th * (zb[iv[0]] - x[iv[0]]);
+            double d1 = -g[iv[1]] - th * (zb[iv[1]] - x[iv[1]]);
+            double d2 = -g[iv[2]] - th * (zb[iv[2]] - x[iv[2]]);
+            double d3 = -g[iv[3]] - th * (zb[iv[3]] - x[iv[3]]);
+            double d4 = -g[iv[4]] - th * (zb[iv[4]] - x[iv[4]]);
+            double d5 = -g[iv[5]] - th * (zb[iv[5]] - x[iv[5]]);
+            double d6 = -g[iv[6]] - th * (zb[iv[6]] - x[iv[6]]);
+            double d7 = -g[iv[7]] - th * (zb[iv[7]] - x[iv[7]]);
             if (col == ms) {
                 for (j = 0; j < m2; j++) {
                     double b = bsl[j];
@@ -126,6 +130,21 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
             dk[6] = d6 / th;
             dk[7] = d7 / th;
         }
+        if (fused) {
+            for (q = 0; q < cnt; q++) {
+                int i = iv[q];
+                double xi = x[i], gi = g[i], zk = xi + dk[q], di;
+                if (!isfinite(dk[q])) return -3;
+                z[i] = zk;
+                di = zk - xi;
+                lb->d[i] = di;
+                dtd += di * di;
+                gd += gi * di;
+                lb->t[i] = xi;
+                lb->gold[i] = gi;
+            }
+            continue;
+        }
         for (q = 0; q < cnt; q++) {
             int i = iv[q], nb = lb->nbd[i];
             double zi = z[i], zk;
@@ -153,6 +172,9 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
             ddp += (zk - x[i]) * g[i];
         }
     }
+    lb->fused = fused;
+    lb->fused_dtd = dtd;
+    lb->fused_gd = gd;
     if (projected) {
         /* is the projected point still a descent direction from x? */
         if (ddp > 0.0) {
