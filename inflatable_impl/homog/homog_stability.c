@@ -48,6 +48,8 @@ static infl_status infl__hstab_inverse_iteration(infl_ctx *ctx, infl__homog_cell
         rho = 0.0;
         for (i = 0; i < n; i++) rho += v[i] * w[i];
         if (it > 3 && fabs(rho - prev) <= 1e-8 * fabs(rho)) break;
+        /* only negative eigenvalues matter: a block whose lowest one is settling above 0 is stable */
+        if (it > 3 && rho > 0 && fabs(rho - prev) <= 1e-2 * rho) break;
         if (which < 0) st = infl__homog_chol_solve(ctx, c, 1, v, v);
         else st = infl__homog_reduced_solve(ctx, c, which, 1, v, v);
         if (st) return st;
@@ -55,6 +57,7 @@ static infl_status infl__hstab_inverse_iteration(infl_ctx *ctx, infl__homog_cell
             for (i = 3 * c->pin_node; i < 3 * c->pin_node + 3; i++) v[i] = 0.0;
     }
     *rho_out = rho;
+    if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "homog stability: block %d, %d inverse iterations, rho %g\n", which, it, rho);
     return INFL_OK;
 }
 
