@@ -350,7 +350,7 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
                     pgi = tu > pgi ? tu : pgi;
                 }
                 pgi = fabs(pgi);
-                pg = pgi <= pg ? pg : pgi;   /* NaN propagates */
+                pg = pg > pgi ? pg : pgi;   /* maxsd; NaN in pgi propagates */
             }
             if (!isfinite(f) || !isfinite(gd) || sb != 0.0) {
                 infl__ls_reject(&ls, &stp);

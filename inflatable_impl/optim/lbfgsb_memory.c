@@ -329,6 +329,69 @@ static void infl__lb_gram4(const double *w, int ms, int ms2, double *acc, int j,
 #else
 #define INFL__LB_SSE2 0
 #endif
+#if INFL__LB_SSE2 && defined(__GNUC__) && defined(__x86_64__) && !defined(INFL__LB_NO_AVX)
+#include <immintrin.h>
+#define INFL__LB_AVX 1
+/* The same sums for slots j .. j+7 in 4-wide registers (AVX without FMA: each lane rounds
+   as the 2-wide code does), chosen at run time when the processor has AVX. */
+__attribute__((target("avx"))) static void infl__lb_gram8(const double *w, int ms, int ms2, double *acc, int j, int m,
+                                                           double *pn, const double *uy, const double *us,
+                                                           const double *ud, const int *zl, int nz, const int *al,
+                                                           int na, const int *dl, int nd) {
+    const double *ws = w + ms;
+    __m256d a0, a1, b0, b1, c0, c1, e0, e1;
+    int q;
+    a0 = _mm256_loadu_pd(acc + j); a1 = _mm256_loadu_pd(acc + j + 4);
+    b0 = _mm256_loadu_pd(acc + m + j); b1 = _mm256_loadu_pd(acc + m + j + 4);
+    c0 = _mm256_loadu_pd(acc + 2 * m + j); c1 = _mm256_loadu_pd(acc + 2 * m + j + 4);
+    e0 = _mm256_loadu_pd(acc + 3 * m + j); e1 = _mm256_loadu_pd(acc + 3 * m + j + 4);
+    for (q = 0; q < nz; q++) {
+        int rr = zl[q];
+        const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+        __m256d y0 = _mm256_loadu_pd(py), y1 = _mm256_loadu_pd(py + 4), s0 = _mm256_loadu_pd(ps), s1 = _mm256_loadu_pd(ps + 4);
+        __m256d u = _mm256_broadcast_sd(uy + rr), v = _mm256_broadcast_sd(us + rr);
+        a0 = _mm256_add_pd(a0, _mm256_mul_pd(u, y0)); a1 = _mm256_add_pd(a1, _mm256_mul_pd(u, y1));
+        b0 = _mm256_add_pd(b0, _mm256_mul_pd(v, s0)); b1 = _mm256_add_pd(b1, _mm256_mul_pd(v, s1));
+        c0 = _mm256_add_pd(c0, _mm256_mul_pd(v, y0)); c1 = _mm256_add_pd(c1, _mm256_mul_pd(v, y1));
+        e0 = _mm256_add_pd(e0, _mm256_mul_pd(u, s0)); e1 = _mm256_add_pd(e1, _mm256_mul_pd(u, s1));
+    }
+    _mm256_storeu_pd(acc + j, a0); _mm256_storeu_pd(acc + j + 4, a1);
+    _mm256_storeu_pd(acc + m + j, b0); _mm256_storeu_pd(acc + m + j + 4, b1);
+    _mm256_storeu_pd(acc + 2 * m + j, c0); _mm256_storeu_pd(acc + 2 * m + j + 4, c1);
+    _mm256_storeu_pd(acc + 3 * m + j, e0); _mm256_storeu_pd(acc + 3 * m + j + 4, e1);
+    if (na > 0) {
+        a0 = _mm256_loadu_pd(acc + 4 * m + j); a1 = _mm256_loadu_pd(acc + 4 * m + j + 4);
+        b0 = _mm256_loadu_pd(acc + 5 * m + j); b1 = _mm256_loadu_pd(acc + 5 * m + j + 4);
+        c0 = _mm256_loadu_pd(acc + 6 * m + j); c1 = _mm256_loadu_pd(acc + 6 * m + j + 4);
+        for (q = 0; q < na; q++) {
+            int rr = al[q];
+            const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+            __m256d y0 = _mm256_loadu_pd(py), y1 = _mm256_loadu_pd(py + 4), s0 = _mm256_loadu_pd(ps), s1 = _mm256_loadu_pd(ps + 4);
+            __m256d u = _mm256_broadcast_sd(uy + rr), v = _mm256_broadcast_sd(us + rr);
+            a0 = _mm256_add_pd(a0, _mm256_mul_pd(v, s0)); a1 = _mm256_add_pd(a1, _mm256_mul_pd(v, s1));
+            b0 = _mm256_add_pd(b0, _mm256_mul_pd(v, y0)); b1 = _mm256_add_pd(b1, _mm256_mul_pd(v, y1));
+            c0 = _mm256_add_pd(c0, _mm256_mul_pd(u, s0)); c1 = _mm256_add_pd(c1, _mm256_mul_pd(u, s1));
+        }
+        _mm256_storeu_pd(acc + 4 * m + j, a0); _mm256_storeu_pd(acc + 4 * m + j + 4, a1);
+        _mm256_storeu_pd(acc + 5 * m + j, b0); _mm256_storeu_pd(acc + 5 * m + j + 4, b1);
+        _mm256_storeu_pd(acc + 6 * m + j, c0); _mm256_storeu_pd(acc + 6 * m + j + 4, c1);
+    }
+    a0 = _mm256_loadu_pd(pn + j); a1 = _mm256_loadu_pd(pn + j + 4);
+    b0 = _mm256_loadu_pd(pn + ms + j); b1 = _mm256_loadu_pd(pn + ms + j + 4);
+    for (q = 0; q < nd; q++) {
+        int rr = dl[q];
+        const double *py = w + (size_t)rr * (size_t)ms2, *ps = ws + (size_t)rr * (size_t)ms2;
+        __m256d u = _mm256_broadcast_sd(ud + rr);
+        a0 = _mm256_add_pd(a0, _mm256_mul_pd(_mm256_loadu_pd(py), u)); a1 = _mm256_add_pd(a1, _mm256_mul_pd(_mm256_loadu_pd(py + 4), u));
+        b0 = _mm256_add_pd(b0, _mm256_mul_pd(_mm256_loadu_pd(ps), u)); b1 = _mm256_add_pd(b1, _mm256_mul_pd(_mm256_loadu_pd(ps + 4), u));
+    }
+    _mm256_storeu_pd(pn + j, a0); _mm256_storeu_pd(pn + j + 4, a1);
+    _mm256_storeu_pd(pn + ms + j, b0); _mm256_storeu_pd(pn + ms + j + 4, b1);
+}
+static int infl__lb_have_avx(void) { return __builtin_cpu_supports("avx") != 0; }
+#else
+#define INFL__LB_AVX 0
+#endif
 static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double sty, double sts) {
     int n = lb->n, m = lb->m, ms, ms2, i0, j, k, kn, slot;
     double *acc = lb->acc; /* 7 blocks of m: zyy zss zsyr zsyc ass asyr asyc */
@@ -339,6 +402,9 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
     int zl[INFL__LB_CHUNK], al[INFL__LB_CHUNK], dl[INFL__LB_CHUNK], constrained = lb->constrained;
     infl__lb_cview cv = infl__lb_view(lb);
     struct infl__lb_cset cs;
+#if INFL__LB_AVX
+    int use_avx = infl__lb_have_avx();
+#endif
     if (lb->col == lb->ms && lb->ms < m) infl__lb_grow_stride(lb);
     ms = lb->ms;
     ms2 = 2 * ms;
@@ -381,6 +447,10 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
             }
         }
         j = 0;
+#if INFL__LB_AVX
+        if (use_avx)
+            for (; j + 7 < ms; j += 8) infl__lb_gram8(w0 + j, ms, ms2, acc, j, m, pn, uy, us, ud, zl, nz, al, na, dl, nd);
+#endif
 #if INFL__LB_SSE2
         /* four slots at a time in 2-wide registers: eight independent sums per row hide
            the adder latency that two slots at a time were bound by */
