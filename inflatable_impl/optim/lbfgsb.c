@@ -196,6 +196,9 @@ infl_status infl_lbfgsb(infl_ctx *ctx, int n, double *x, const double *lower, co
     lb.theta = 1.0;
     lb.ms = o.m < 2 ? o.m : 2;
     lb.boxed = 1;
+#if INFL__LB_AVX
+    lb.use_avx = infl__lb_have_avx();
+#endif
     /* bound types, projection of x0 (BLNZ: the start is projected onto the box) */
     {
         /* keep infinite bounds readable through lb.lower/upper: point at the caller's

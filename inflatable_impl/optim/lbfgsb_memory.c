@@ -40,6 +40,7 @@ typedef struct infl__lb {
                             search were formed in that pass too */
     double tsum;         /* path parameter of the Cauchy point */
     double ddp_fixed;    /* (z - x)^T g over the variables fixed at the Cauchy point */
+    int use_avx;         /* the processor has AVX (set by the driver) */
     int fused;           /* the subspace pass did the line search's setup (no bounds): */
     double fused_dtd, fused_gd;   /* its d^T d and g^T d */
     uint32_t *hist;      /* 4 x 2048 radix-sort counters (Cauchy breakpoints) */
@@ -403,7 +404,7 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
     infl__lb_cview cv = infl__lb_view(lb);
     struct infl__lb_cset cs;
 #if INFL__LB_AVX
-    int use_avx = infl__lb_have_avx();
+    int use_avx = lb->use_avx;
 #endif
     if (lb->col == lb->ms && lb->ms < m) infl__lb_grow_stride(lb);
     ms = lb->ms;
@@ -553,6 +554,37 @@ static void infl__lb_add_pair(infl__lb *lb, const double *x, double stp, double 
 
 /* Variable i moves between Z and A (to_free = 1: A -> Z): move its contribution
    between the Gram blocks. */
+#if INFL__LB_AVX
+/* The loop below over b in 4-wide registers (element-wise products and sums: the same bits). */
+__attribute__((target("avx"))) static void infl__lb_move_avx(infl__lb *lb, const double *yv, const double *sv,
+                                                              double sign) {
+    int m = lb->m, col = lb->col, a, b;
+    for (a = 0; a < col; a++) {
+        double ya = sign * yv[a], sa = sign * sv[a];
+        double *zyy = lb->zyy + a * m, *ass = lb->ass + a * m, *zsy = lb->zsy + a * m, *asy = lb->asy + a * m;
+        __m256d vya = _mm256_set1_pd(ya), vsa = _mm256_set1_pd(sa);
+        for (b = 0; b + 3 <= a; b += 4) {
+            _mm256_storeu_pd(zyy + b, _mm256_add_pd(_mm256_loadu_pd(zyy + b), _mm256_mul_pd(vya, _mm256_loadu_pd(yv + b))));
+            _mm256_storeu_pd(ass + b, _mm256_sub_pd(_mm256_loadu_pd(ass + b), _mm256_mul_pd(vsa, _mm256_loadu_pd(sv + b))));
+        }
+        for (; b <= a; b++) {
+            zyy[b] += ya * yv[b];
+            ass[b] -= sa * sv[b];
+        }
+        for (b = 0; b + 4 <= col; b += 4) {
+            __m256d t = _mm256_mul_pd(vsa, _mm256_loadu_pd(yv + b));
+            _mm256_storeu_pd(zsy + b, _mm256_add_pd(_mm256_loadu_pd(zsy + b), t));
+            _mm256_storeu_pd(asy + b, _mm256_sub_pd(_mm256_loadu_pd(asy + b), t));
+        }
+        for (; b < col; b++) {
+            double t = sa * yv[b];
+            zsy[b] += t;
+            asy[b] -= t;
+        }
+    }
+}
+#endif
+
 static void infl__lb_move_variable(infl__lb *lb, int i, int to_free) {
     int m = lb->m, ms = lb->ms, col = lb->col, a, b;
     const double *wi = lb->w + (size_t)i * (size_t)(2 * ms);
@@ -561,6 +593,14 @@ static void infl__lb_move_variable(infl__lb *lb, int i, int to_free) {
         yv[a] = wi[lb->slot[a]];
         sv[a] = wi[ms + lb->slot[a]];
     }
+#if INFL__LB_AVX
+    if (lb->use_avx) {
+        infl__lb_move_avx(lb, yv, sv, sign);
+        lb->zflag[i] = (uint8_t)to_free;
+        lb->kvalid = 0;
+        return;
+    }
+#endif
     for (a = 0; a < col; a++) {
         double ya = sign * yv[a], sa = sign * sv[a];
         double *zyy = lb->zyy + a * m, *ass = lb->ass + a * m, *zsy = lb->zsy + a * m, *asy = lb->asy + a * m;
