@@ -84,7 +84,7 @@ extern int madvise(void *addr, size_t length, int advice);
 
 static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, void **block) {
     size_t nn = (size_t)n, mm = (size_t)m;
-    size_t nd = nn * (2 * mm + 6) + 8 + 10 * mm * mm + 7 * 2 * mm + 8 * mm;
+    size_t nd = nn * (2 * mm + 6) + 8 + 10 * mm * mm + 7 * 2 * mm + 8 * mm + 3 * 2 * mm * INFL__LB_LANES;
     size_t bytes, ni = 2 * nn + mm + 4 * 2048, nb = 3 * nn + 64, slack = 0;
     double *dp;
     int32_t *ip;
@@ -127,6 +127,7 @@ static infl_status infl__lb_alloc(infl_ctx *ctx, infl__lb *lb, int n, int m, voi
     lb->tmp = dp; dp += 2 * mm;
     lb->pnext = dp; dp += 2 * mm;
     lb->acc = dp; dp += 8 * mm;
+    lb->lanes = dp; dp += 3 * 2 * mm * INFL__LB_LANES;
     ip = (int32_t *)dp;
     lb->ind = ip; ip += nn;
     lb->brk = ip; ip += nn;

@@ -163,7 +163,9 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
     infl__lb_node *heap = (infl__lb_node *)(void *)lb->t;
     struct infl__lb_cset cs;
     int nbreak = 0, ibkmin = 0, nfree_dir = 0, bnded = 1, nleft, iter, hsize = 0, npool = 0, sorted = 0, spos = 0;
-    double window = 0.0;
+    double window = 0.0, qt[INFL__LB_LANES];
+    int32_t qv[INFL__LB_LANES];
+    int flen = 0, fpos = 0, qlane = -1;
     double bkmin = 0.0, f1 = 0.0, f2, f2_org, dtm, tsum, tj, tj0, dt;
     lb->nseg = 0;
     lb->tsum = 0.0;
@@ -224,6 +226,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             int32_t ibp;
             double dibp, dibp2, zibp;
             tj0 = tj;
+            qlane = -1;
             if (iter == 1) {
                 tj = bkmin;
                 ibp = bi[ibkmin];
@@ -235,6 +238,7 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                     window = tj + fmax(dtm, 0.0);   /* the minimizer of the current segment's model */
                     if (!(window > tj)) window = 2.0 * tj;
                 }
+                if (fpos >= flen) {   /* the queue is empty */
                 if (hsize == 0) {
                     /* take the pooled breakpoints t <= window (all later ones are larger), so
                        that breakpoints beyond the Cauchy point are never ordered */
@@ -265,27 +269,49 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                     if (!sorted) infl__lb_heap_build(heap, hsize);
                     window = 2.0 * window;   /* small heaps stay in cache */
                 }
-                if (sorted) {
-                    tj = heap[spos].t;
-                    ibp = heap[spos].var;
-                    if (spos + INFL__LB_AHEAD < spos + hsize) {
-                        /* the variables of later breakpoints are known: fetch their data */
-                        int32_t va = heap[spos + INFL__LB_AHEAD].var;
-                        INFL__LB_PREFETCH(dc + va);
-                        INFL__LB_PREFETCH(x + va);
-                        INFL__LB_PREFETCH(lo + va);
-                        INFL__LB_PREFETCH(hi + va);
-                        if (col > 0) {
-                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2);
-                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 8);
-                            INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 2 * ms - 1);
+                /* the next (up to) INFL__LB_LANES breakpoints of the window go into a queue
+                   and their M-products are formed together (independent of the segments
+                   before them: M and W stay fixed during the search) */
+                flen = hsize < INFL__LB_LANES ? hsize : INFL__LB_LANES;
+                for (fpos = 0; fpos < flen; fpos++) {
+                    if (sorted) {
+                        qt[fpos] = heap[spos].t;
+                        qv[fpos] = heap[spos].var;
+                        if (spos + INFL__LB_AHEAD < spos + hsize) {
+                            int32_t va = heap[spos + INFL__LB_AHEAD].var;
+                            INFL__LB_PREFETCH(dc + va);
+                            INFL__LB_PREFETCH(x + va);
+                            INFL__LB_PREFETCH(lo + va);
+                            INFL__LB_PREFETCH(hi + va);
+                            if (col > 0) {
+                                INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2);
+                                INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 8);
+                                INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 2 * ms - 1);
+                            }
+                        }
+                        spos++;
+                    } else {
+                        infl__lb_heap_pop(heap, hsize, &qt[fpos], &qv[fpos]);
+                    }
+                    hsize--;
+                }
+                if (col > 0) {
+                    int l;
+                    double *lwb = lb->lanes, *lv = lwb + (size_t)col2 * INFL__LB_LANES;
+                    for (l = 0; l < INFL__LB_LANES; l++) {
+                        const double *wi = lb->w + (size_t)qv[l < flen ? l : 0] * (size_t)m2;
+                        for (j = 0; j < col; j++) {
+                            lwb[j * INFL__LB_LANES + l] = wi[lb->slot[j]];
+                            lwb[(col + j) * INFL__LB_LANES + l] = lb->theta * wi[ms + lb->slot[j]];
                         }
                     }
-                    spos++;
-                } else {
-                    infl__lb_heap_pop(heap, hsize, &tj, &ibp);
+                    infl__lb_bmv_lanes(lb, lwb, lv);
                 }
-                hsize--;
+                fpos = 0;
+                }
+                tj = qt[fpos];
+                ibp = qv[fpos];
+                qlane = fpos++;
             }
             dt = tj - tj0;
             if (dtm < dt) break;  /* the minimizer lies inside this segment */
@@ -308,14 +334,22 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
             f1 = f1 + dt * f2 + dibp2 - lb->theta * dibp * zibp;
             f2 -= lb->theta * dibp2;
             if (col > 0) {
-                const double *wi = lb->w + (size_t)ibp * (size_t)m2;
                 double wmc = 0.0, wmp = 0.0, wmw = 0.0;
                 for (j = 0; j < col2; j++) c[j] += dt * p[j];
-                for (j = 0; j < col; j++) {
-                    wb[j] = wi[lb->slot[j]];
-                    wb[col + j] = lb->theta * wi[ms + lb->slot[j]];
+                if (qlane >= 0) {   /* formed with the queue */
+                    const double *lwb = lb->lanes + qlane, *lv = lwb + (size_t)col2 * INFL__LB_LANES;
+                    for (j = 0; j < col2; j++) {
+                        wb[j] = lwb[j * INFL__LB_LANES];
+                        v[j] = lv[j * INFL__LB_LANES];
+                    }
+                } else {
+                    const double *wi = lb->w + (size_t)ibp * (size_t)m2;
+                    for (j = 0; j < col; j++) {
+                        wb[j] = wi[lb->slot[j]];
+                        wb[col + j] = lb->theta * wi[ms + lb->slot[j]];
+                    }
+                    infl__lb_bmv(lb, wb, v);
                 }
-                infl__lb_bmv(lb, wb, v);
                 for (j = 0; j < col2; j++) { wmc += c[j] * v[j]; wmp += p[j] * v[j]; wmw += wb[j] * v[j]; }
                 for (j = 0; j < col2; j++) p[j] -= dibp * wb[j];
                 f1 += dibp * wmc;

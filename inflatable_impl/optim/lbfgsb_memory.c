@@ -31,6 +31,7 @@ typedef struct infl__lb {
     int kvalid;          /* k1/kf/k2 match the current pairs and free set */
     /* 2m work vectors */
     double *p, *c, *v, *wb, *acc, *slotv, *tmp;
+    double *lanes;       /* 3 x 2m x INFL__LB_LANES: batched M-products of the Cauchy search */
     int *slot;           /* slot of chronological k */
     int nseg;            /* Cauchy segments explored (statistics) */
     double *pnext;       /* 2m slot sums W^T d_c for the next Cauchy search (d_c = -g on
@@ -150,6 +151,58 @@ static void infl__lb_bmv(const infl__lb *lb, const double *v, double *out) {
         double s = -v[i];
         for (k = i + 1; k < col; k++) s += sy[k * m + i] * out[col + k];
         out[i] = s / sy[i * m + i];
+    }
+}
+
+/* infl__lb_bmv for INFL__LB_LANES vectors at once, stored lane-innermost (element j of
+   vector l at v[j * L + l]): every vector gets exactly the operations of infl__lb_bmv in
+   the same order, but the lanes' independent dependency chains overlap (the triangular
+   solves and their divisions are latency-bound one vector at a time). out must not
+   alias v. */
+#define INFL__LB_LANES 4
+static void infl__lb_bmv_lanes(const infl__lb *lb, const double *v, double *out) {
+    enum { L = INFL__LB_LANES };
+    int m = lb->m, col = lb->col, i, k, l;
+    const double *sy = lb->sy, *jt = lb->jt;
+    double *o2 = out + (size_t)col * L;
+    if (col == 0) return;
+    for (i = 0; i < col; i++) {
+        double s[L];
+        for (l = 0; l < L; l++) s[l] = v[(col + i) * L + l];
+        for (k = 0; k < i; k++) {
+            double a = sy[i * m + k], dk = sy[k * m + k];
+            for (l = 0; l < L; l++) s[l] += a * v[k * L + l] / dk;
+        }
+        for (l = 0; l < L; l++) o2[i * L + l] = s[l];
+    }
+    /* infl__lb_lsolve(jt, m, col, out + col), lane by lane */
+    for (i = 0; i < col; i++) {
+        double s[L];
+        for (l = 0; l < L; l++) s[l] = o2[i * L + l];
+        for (k = 0; k < i; k++) {
+            double a = jt[i * m + k];
+            for (l = 0; l < L; l++) s[l] -= a * o2[k * L + l];
+        }
+        for (l = 0; l < L; l++) o2[i * L + l] = s[l] / jt[i * m + i];
+    }
+    /* infl__lb_ltsolve(jt, m, col, out + col) */
+    for (i = col - 1; i >= 0; i--) {
+        double s[L];
+        for (l = 0; l < L; l++) s[l] = o2[i * L + l];
+        for (k = i + 1; k < col; k++) {
+            double a = jt[k * m + i];
+            for (l = 0; l < L; l++) s[l] -= a * o2[k * L + l];
+        }
+        for (l = 0; l < L; l++) o2[i * L + l] = s[l] / jt[i * m + i];
+    }
+    for (i = 0; i < col; i++) {
+        double s[L];
+        for (l = 0; l < L; l++) s[l] = -v[i * L + l];
+        for (k = i + 1; k < col; k++) {
+            double a = sy[k * m + i];
+            for (l = 0; l < L; l++) s[l] += a * o2[k * L + l];
+        }
+        for (l = 0; l < L; l++) out[i * L + l] = s[l] / sy[i * m + i];
     }
 }
 
