@@ -89,6 +89,9 @@ typedef struct infl__homog_cell {
     int has_reduced;         /* the pin is fused: reduced[0] (symmetric) and reduced[1] (antisymmetric) exist */
     infl__homog_reduced reduced[2];
     int stiff_blocks;        /* the stiffness factorization is of the two blocks (symmetric state, kappa = 0) */
+    int stiff_factor_ready;  /* the stiffness factorization (at last_stiffness_shift) is of the u block at the
+                                state the stability check just analysed (infl__homog_unstable_mode); any
+                                Newton solve clears it */
 } infl__homog_cell;
 
 /* Build from a mesh (mm): periodic identification, nodes, caps, pin, Hessian pattern. */

@@ -81,8 +81,9 @@ static void infl__happi_center_height(const infl__homog_cell *c, double *x) {
 #define INFL__HAPI_UNSTABLE_REL 1e-7
 /* the step along the unstable mode (max displacement, h units) */
 #define INFL__HAPI_ESCAPE_STEP 1e-3
-/* the largest change of s1, s2, s3 accepted from an escape (a nearby stable state) */
-#define INFL__HAPI_ESCAPE_DS 1e-3
+/* the largest change of s1, s2, s3 accepted from an escape (a nearby stable state; the dash
+   cell (0.436, 0.9) at h/25 moves by 2.1e-3 to a lower, mirror-symmetric state) */
+#define INFL__HAPI_ESCAPE_DS 1e-2
 /* Newton iterations of one escape (the mirrored cosine cells at h/25: 6 at A = 0.184, 49 at A = 0.331) */
 #define INFL__HAPI_ESCAPE_ITERATIONS 100
 
@@ -138,7 +139,7 @@ static infl_status infl__happi_stabilize(infl_ctx *ctx, infl__homog_cell *c, dou
                     round, lambda, e0, e1, e1 - e0, x[nu3], x[nu3 + 1], x[nu3 + 2], xt[nu3], xt[nu3 + 1], xt[nu3 + 2], si.converged, si.iterations, t_mode, t_solve);
         /* a stable state near the saddle (a symmetry-breaking branch: the mirrored cosine cell moves
            s by 5e-5) is taken; a distant one is not (pillow grids collapse along their hinge mechanism
-           to s1 = 0, the Voronoi cell moves s by 0.05 and buckles): the saddle is kept then */
+           to s1 = 0, the Voronoi seed-1 cell moves s by 0.05 and then buckles): the saddle is kept then */
         if (!si.converged || !(e1 < e0 - 1e-12 * fabs(e0))) break;
         if (fabs(xt[nu3] - x[nu3]) > INFL__HAPI_ESCAPE_DS || fabs(xt[nu3 + 1] - x[nu3 + 1]) > INFL__HAPI_ESCAPE_DS ||
             fabs(xt[nu3 + 2] - x[nu3 + 2]) > INFL__HAPI_ESCAPE_DS)

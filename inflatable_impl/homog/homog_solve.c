@@ -154,6 +154,7 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     infl__homog_hess hs;
     infl_status st = INFL_OK;
     memset(info, 0, sizeof *info);
+    c->stiff_factor_ready = 0; /* the factorizations below replace the stiffness's */
     for (i = 0; i < INFL__HOMOG_NM; i++)
         if (!opts->fixed_macro[i]) fm[nf++] = i;
     hs.hum = c->hum_buf;

@@ -76,7 +76,9 @@ infl_status infl__homog_unstable_mode(infl_ctx *ctx, infl__homog_cell *c, const 
     for (j = 0; j < nu3; j++) scale += fabs(c->huu.values[c->huu.col_ptr[j]]);
     scale /= nu3;
     c->stiff_blocks = c->has_reduced && x[nu3 + INFL__HOMOG_KAPPA] == 0.0 && infl__homog_is_symmetric(c, x);
+    c->stiff_factor_ready = 0;
     if ((st = infl__hstiff_factor(ctx, c, &shift))) return st;
+    c->stiff_factor_ready = 1; /* the bending samples at this state reuse it */
     if (shift == 0.0) return INFL_OK; /* positive definite: stable */
     v = INFL__NEW(ctx, double, nu3);
     w = INFL__NEW(ctx, double, nu3);

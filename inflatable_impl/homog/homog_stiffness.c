@@ -201,6 +201,7 @@ infl_status infl__homog_stretch_tensor(infl_ctx *ctx, infl__homog_cell *c, const
     infl__homog_apply_pin(c, &hs);
     /* the u block at kappa = 0 does not depend on alpha: the bending factorization serves */
     if (!reuse_factor) {
+        c->stiff_factor_ready = 0;
         c->stiff_blocks = c->has_reduced && x[3 * c->nu + INFL__HOMOG_KAPPA] == 0.0 && infl__homog_is_symmetric(c, x);
         if ((st = infl__hstiff_factor(ctx, c, &shift))) return st;
     }
@@ -226,7 +227,10 @@ infl_status infl__homog_bending_samples(infl_ctx *ctx, infl__homog_cell *c, cons
         infl__homog_cell_energy(c, x, NULL, &hs);
         infl__homog_apply_pin(c, &hs);
         /* one factorization for every direction (the u block does not depend on alpha at kappa = 0) */
-        if (i == 0) {
+        if (i == 0 && c->stiff_factor_ready && c->stiff_blocks == (c->has_reduced && infl__homog_is_symmetric(c, x))) {
+            /* the stability check factored this u block already */
+            shift = c->last_stiffness_shift;
+        } else if (i == 0) {
             c->stiff_blocks = c->has_reduced && infl__homog_is_symmetric(c, x);
             if ((st = infl__hstiff_factor(ctx, c, &shift))) goto done;
         }
