@@ -135,6 +135,8 @@ typedef struct infl__homog_solve_opts {
     int max_iterations;
     int top_bottom_symmetric; /* project every iterate onto the states symmetric under the
                                  exchange of the sheets (z -> -z); planar stage only */
+    double max_stretch_change; /* > 0: stop (not converged) as soon as s1, s2 or s3 moved farther
+                                  than this from the start (the escape from a saddle) */
 } infl__homog_solve_opts;
 /* The projection (keeps the pinned node where it is). */
 void infl__homog_symmetrize(const infl__homog_cell *cell, double *x);

@@ -76,9 +76,11 @@ static void infl__happi_center_height(const infl__homog_cell *c, double *x) {
 /* k_b below -1e-3 k_b,max is buckling (§6.3); above, round-off or a (near-)mechanism such as the
    hinge lines of straight tubes and pillows (k_b ~ -1e-5 .. -5e-4 k_b,max from discretization) */
 #define INFL__HAPI_BUCKLE_REL 1e-3
-/* a u block eigenvalue below -1e-7 mean|diag| is an unstable planar equilibrium; above, round-off
-   or a mechanism (straight tubes: the hinged rings) */
-#define INFL__HAPI_UNSTABLE_REL 1e-7
+/* a u block eigenvalue below -3e-6 mean|diag| is an unstable planar equilibrium (measured at h/25:
+   -1.1e-5 ... -6.2e-5 for the cosine, dash and Voronoi cells that escape or buckle); above, round-off
+   or a mechanism (straight tubes -2e-10, dashes along y -1e-7 ... -4e-7, pillow grids -9e-7, whose
+   escapes collapse the cell along the hinge lines) */
+#define INFL__HAPI_UNSTABLE_REL 3e-6
 /* the step along the unstable mode (max displacement, h units) */
 #define INFL__HAPI_ESCAPE_STEP 1e-3
 /* the largest change of s1, s2, s3 accepted from an escape (a nearby stable state; the dash
@@ -128,6 +130,7 @@ static infl_status infl__happi_stabilize(infl_ctx *ctx, infl__homog_cell *c, dou
         so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
         so.top_bottom_symmetric = 0;
         if (so.max_iterations > INFL__HAPI_ESCAPE_ITERATIONS) so.max_iterations = INFL__HAPI_ESCAPE_ITERATIONS;
+        so.max_stretch_change = INFL__HAPI_ESCAPE_DS; /* a collapse along a mechanism: stop early */
         t_solve = infl__homog_cpu_seconds();
         st = infl__homog_solve(ctx, c, xt, &so, &si);
         t_solve = infl__homog_cpu_seconds() - t_solve;

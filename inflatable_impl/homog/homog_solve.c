@@ -150,7 +150,7 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
     int n = c->nvars, nu3 = 3 * c->nu, nf = 0, fm[INFL__HOMOG_NM], it, i, k;
     double *g = NULL, *rhs = NULL, *d = NULL, *xt = NULL, *d2 = NULL, tau = 0.0, tau_failed = 0.0, e, gnorm = INFINITY, diag_scale = 1.0;
     int fails_this = 0, stalls = 0, use_reduced = 0;
-    double *red_rhs = NULL, *red_y = NULL, *red_hum = NULL;
+    double *red_rhs = NULL, *red_y = NULL, *red_hum = NULL, s_start[3];
     infl__homog_hess hs;
     infl_status st = INFL_OK;
     memset(info, 0, sizeof *info);
@@ -172,6 +172,7 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
         if (!red_rhs || !red_y || !red_hum) { st = infl__no_memory(ctx, "homogenization newton"); goto done; }
     }
     if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
+    for (i = 0; i < 3; i++) s_start[i] = x[nu3 + i];
     for (it = 0; it < opts->max_iterations; it++) {
         double gd, step, dmax, sch[25], r[INFL__HOMOG_NM];
         int ok = 0, tries, stalled = 0;
@@ -381,6 +382,11 @@ infl_status infl__homog_solve(infl_ctx *ctx, infl__homog_cell *c, double *x, con
         memcpy(x, xt, sizeof(double) * (size_t)n);
         if (opts->top_bottom_symmetric) infl__homog_symmetrize(c, x);
         info->iterations++;
+        if (opts->max_stretch_change > 0) {
+            int m, far = 0;
+            for (m = 0; m < 3; m++) far |= fabs(x[nu3 + m] - s_start[m]) > opts->max_stretch_change;
+            if (far) break;
+        }
         /* lower the shift for the next iteration unless the lower value just failed */
         if (fails_this == 0 || tau / INFL__HSOLVE_GROW > tau_failed * 1.01)
             tau = tau > 1e-8 ? tau / (k == 0 ? 16.0 : INFL__HSOLVE_GROW) : 0.0;
