@@ -44,6 +44,18 @@ typedef struct infl__homog_reduced {
     infl_cholesky *chol;     /* analysed on first use */
 } infl__homog_reduced;
 
+/* The gauge-invariant shift of the stiffness (homog_stiffness.c): the factor holds A = H_p + shift I on
+   the pinned unknowns; the shift that does not depend on the pinned node is shift (I - T T^T) (T the
+   orthonormal rigid translations, pinned rows zero), i.e. B = A - U U^T with U = sqrt(shift) T, solved
+   by the Woodbury formula with Z = A^-1 U and the Cholesky factor of K = I - U^T Z. One per solve
+   space: the full u block, or the two blocks of the sheet exchange. */
+typedef struct infl__homog_transfix {
+    int32_t n;               /* unknowns of the space */
+    int k;                   /* columns of U (0: no shift, plain A) */
+    double *u, *z;           /* n x k, column-major */
+    double kl[9];            /* Cholesky factor of K (k x k, row-major lower) */
+} infl__homog_transfix;
+
 /* CPU time (clock()) and counts per phase of one homogenization */
 typedef struct infl__homog_prof {
     double assemble_s, energy_s, factor_s, solve_s;
@@ -89,6 +101,7 @@ typedef struct infl__homog_cell {
     int has_reduced;         /* the pin is fused: reduced[0] (symmetric) and reduced[1] (antisymmetric) exist */
     infl__homog_reduced reduced[2];
     int stiff_blocks;        /* the stiffness factorization is of the two blocks (symmetric state, kappa = 0) */
+    infl__homog_transfix tfix[3]; /* the gauge-invariant stiffness shift: [0] full u block, [1], [2] the blocks */
     int stiff_factor_ready;  /* the stiffness factorization (at last_stiffness_shift) is of the u block at the
                                 state the stability check just analysed (infl__homog_unstable_mode); any
                                 Newton solve clears it */

@@ -156,6 +156,13 @@ void infl__homog_cell_free(infl_ctx *ctx, infl__homog_cell *c) {
     infl__free(ctx, c->trip_val);
     infl__free(ctx, c->hum_buf);
     if (c->chol) infl_cholesky_free(ctx, c->chol);
+    {
+        int k;
+        for (k = 0; k < 3; k++) {
+            infl__free(ctx, c->tfix[k].u);
+            infl__free(ctx, c->tfix[k].z);
+        }
+    }
     infl__homog_reduced_free(ctx, &c->reduced[0]);
     infl__homog_reduced_free(ctx, &c->reduced[1]);
     memset(c, 0, sizeof *c);

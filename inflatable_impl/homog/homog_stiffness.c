@@ -29,14 +29,95 @@ static double infl__hstiff_det_s(const infl__homog_cell *c, const double *x) {
    bisection (at most 6 factorizations instead of a linear scan of up to 30);
    the factor left in the cell is the one at that shift. Returns the shift used. */
 static double infl__hstiff_tau(int k) { return k == 0 ? 0.0 : 1e-10 * pow(4.0, (double)(k - 1)); }
-/* u block + shift I; with c->stiff_blocks its two diagonal blocks of the sheet exchange, which
-   is positive definite exactly when both are (the antisymmetric one, holding the hinge-like
+/* solve with the plain factor A of space sp (0 full, 1 + blk a block) */
+static infl_status infl__hstiff_solve_a(infl_ctx *ctx, infl__homog_cell *c, int sp, int nrhs, const double *b, double *x) {
+    return sp == 0 ? infl__homog_chol_solve(ctx, c, nrhs, b, x) : infl__homog_reduced_solve(ctx, c, sp - 1, nrhs, b, x);
+}
+
+/* The gauge-invariant shift (homog.h, infl__homog_transfix): a shift on the pinned unknowns penalizes
+   a motion by its norm in the gauge of the pinned node, which the cell's symmetries do not fix; near a
+   cancelled eigenvalue that breaks e.g. the mirror oracle (the benchmark cosine cell's saddle: odd q
+   -0.06, -0.36 N mm). shift (I - T T^T) penalizes the motion modulo rigid translations instead. The
+   translations x, y lie in the symmetric block of the sheet exchange, z in the antisymmetric one.
+   Returns INFL_ERR_NOT_POSITIVE_DEFINITE when B = A - U U^T is not (K not positive definite). */
+static infl_status infl__hstiff_tfix_build(infl_ctx *ctx, infl__homog_cell *c, int sp, double shift) {
+    infl__homog_transfix *t = &c->tfix[sp];
+    int32_t nu3 = 3 * c->nu, n = sp == 0 ? nu3 : c->reduced[sp - 1].n, i;
+    double *full = NULL, w = sqrt(shift / c->nu);
+    int d, a, b, k = 0;
+    infl_status st = INFL_OK;
+    t->k = 0;
+    if (!(shift > 0)) return INFL_OK;
+    if (t->n != n || !t->u) {
+        infl__free(ctx, t->u);
+        infl__free(ctx, t->z);
+        t->u = INFL__NEW(ctx, double, 3 * (size_t)n);
+        t->z = INFL__NEW(ctx, double, 3 * (size_t)n);
+        t->n = n;
+        if (!t->u || !t->z) return infl__no_memory(ctx, "stiffness shift");
+    }
+    full = INFL__NEW(ctx, double, nu3);
+    if (!full) return infl__no_memory(ctx, "stiffness shift");
+    for (d = 0; d < 3; d++) {
+        double nn = 0.0, *col = t->u + (size_t)k * n;
+        for (i = 0; i < nu3; i++) full[i] = (i % 3 == d && i / 3 != c->pin_node) ? w : 0.0;
+        if (sp == 0) memcpy(col, full, sizeof(double) * (size_t)n);
+        else infl__homog_reduced_project(c, sp - 1, 1, full, col);
+        for (i = 0; i < n; i++) nn += col[i] * col[i];
+        if (nn > 1e-12 * shift) k++; /* this translation lies in the space */
+    }
+    infl__free(ctx, full);
+    if (k == 0) return INFL_OK;
+    if ((st = infl__hstiff_solve_a(ctx, c, sp, k, t->u, t->z))) return st;
+    for (a = 0; a < k; a++)
+        for (b = 0; b < k; b++) {
+            double v = a == b ? 1.0 : 0.0;
+            for (i = 0; i < n; i++) v -= t->u[(size_t)a * n + i] * t->z[(size_t)b * n + i];
+            t->kl[k * a + b] = v;
+        }
+    for (a = 0; a < k; a++)
+        for (b = 0; b < a; b++) t->kl[k * a + b] = t->kl[k * b + a] = 0.5 * (t->kl[k * a + b] + t->kl[k * b + a]);
+    if (!infl__hsolve_potrf(k, t->kl)) return INFL_ERR_NOT_POSITIVE_DEFINITE;
+    t->k = k;
+    return INFL_OK;
+}
+
+/* x = B^-1 b = A^-1 b + Z K^-1 U^T A^-1 b (x may equal b) */
+static infl_status infl__hstiff_solve(infl_ctx *ctx, infl__homog_cell *c, int sp, int nrhs, const double *b, double *x) {
+    const infl__homog_transfix *t = &c->tfix[sp];
+    int32_t i, n = t->n;
+    int j, a;
+    infl_status st = infl__hstiff_solve_a(ctx, c, sp, nrhs, b, x);
+    if (st || t->k == 0) return st;
+    for (j = 0; j < nrhs; j++) {
+        double r[3], *xj = x + (size_t)j * n;
+        for (a = 0; a < t->k; a++) {
+            double v = 0.0;
+            for (i = 0; i < n; i++) v += t->u[(size_t)a * n + i] * xj[i];
+            r[a] = v;
+        }
+        infl__hsolve_potrs(t->k, t->kl, r);
+        for (a = 0; a < t->k; a++)
+            for (i = 0; i < n; i++) xj[i] += t->z[(size_t)a * n + i] * r[a];
+    }
+    return INFL_OK;
+}
+
+/* u block + shift (I - T T^T); with c->stiff_blocks its two diagonal blocks of the sheet exchange,
+   which is positive definite exactly when both are (the antisymmetric one, holding the hinge-like
    mechanisms, is tried first) */
 static infl_status infl__hstiff_factor_at(infl_ctx *ctx, infl__homog_cell *c, double shift) {
     infl_status st;
-    if (!c->stiff_blocks) return infl__homog_factor(ctx, c, shift);
+    c->tfix[0].k = c->tfix[1].k = c->tfix[2].k = 0;
+    if (!c->stiff_blocks) {
+        st = infl__homog_factor(ctx, c, shift);
+        if (st == INFL_OK) st = infl__hstiff_tfix_build(ctx, c, 0, shift);
+        return st;
+    }
     st = infl__homog_reduced_factor(ctx, c, 1, shift);
+    if (st == INFL_OK) st = infl__hstiff_tfix_build(ctx, c, 2, shift);
     if (st == INFL_OK) st = infl__homog_reduced_factor(ctx, c, 0, shift);
+    if (st == INFL_OK) st = infl__hstiff_tfix_build(ctx, c, 1, shift);
     return st;
 }
 static infl_status infl__hstiff_factor(infl_ctx *ctx, infl__homog_cell *c, double *shift_used) {
@@ -93,7 +174,7 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
         return infl__hstiff_schur_blocks(ctx, c, hs, k, shift, s);
     }
     if (!y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
-    if ((st = infl__homog_chol_solve(ctx, c, k, hs->hum, y))) goto done;
+    if ((st = infl__hstiff_solve(ctx, c, 0, k, hs->hum, y))) goto done;
     {
         /* refinement converges when every eigenvalue l of A_uu has |shift / (l + shift)| < 1; with a
            negative eigenvalue (an unstable mechanism) it diverges: stop as soon as the residual grows
@@ -111,7 +192,7 @@ static infl_status infl__hstiff_schur(infl_ctx *ctx, infl__homog_cell *c, const 
             }
             if (!(rn < 0.25 * last)) break;
             last = rn;
-            if ((st = infl__homog_chol_solve(ctx, c, k, r, r))) goto done;
+            if ((st = infl__hstiff_solve(ctx, c, 0, k, r, r))) goto done;
             for (i = 0; i < nu3 * k; i++) y[i] += r[i];
         }
     }
@@ -143,8 +224,8 @@ static infl_status infl__hstiff_schur_blocks(infl_ctx *ctx, infl__homog_cell *c,
     if (!b || !y || !r) { st = infl__no_memory(ctx, "stiffness"); goto done; }
     infl__homog_reduced_project(c, 0, k, hs->hum, b);
     infl__homog_reduced_project(c, 1, k, hs->hum, b + (size_t)n0 * k);
-    if ((st = infl__homog_reduced_solve(ctx, c, 0, k, b, y))) goto done;
-    if ((st = infl__homog_reduced_solve(ctx, c, 1, k, b + (size_t)n0 * k, y + (size_t)n0 * k))) goto done;
+    if ((st = infl__hstiff_solve(ctx, c, 1, k, b, y))) goto done;
+    if ((st = infl__hstiff_solve(ctx, c, 2, k, b + (size_t)n0 * k, y + (size_t)n0 * k))) goto done;
     {
         double last = INFINITY;
         for (it = 0; shift > 0 && it < 6; it++) {
@@ -165,8 +246,8 @@ static infl_status infl__hstiff_schur_blocks(infl_ctx *ctx, infl__homog_cell *c,
             }
             if (!(rn < 0.25 * last)) break;
             last = rn;
-            if ((st = infl__homog_reduced_solve(ctx, c, 0, k, r, r))) goto done;
-            if ((st = infl__homog_reduced_solve(ctx, c, 1, k, r + (size_t)n0 * k, r + (size_t)n0 * k))) goto done;
+            if ((st = infl__hstiff_solve(ctx, c, 1, k, r, r))) goto done;
+            if ((st = infl__hstiff_solve(ctx, c, 2, k, r + (size_t)n0 * k, r + (size_t)n0 * k))) goto done;
             for (i = 0; i < nt * k; i++) y[i] += r[i];
         }
     }

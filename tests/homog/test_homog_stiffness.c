@@ -350,10 +350,54 @@ static void test_unstable_mode(void) {
     cell_free(&r);
 }
 
+/* The shifted stiffness does not depend on the gauge: at the pillow grid's saddle (shifted u block)
+   the bending samples and the stretching tensor with the pin on another node (full u block) equal
+   those with the original pin, to 1e-9 relative (the shift acts modulo translations). */
+static void test_shifted_stiffness_gauge_invariant(void) {
+    cellrun r;
+    infl__homog_solve_opts so;
+    infl__homog_solve_info si;
+    double alphas[5], kb0[5], kb1[5], c0[9], c1[9];
+    int32_t i, pin0, other = -1;
+    CHECK_OK(infl_ctx_create(&r.ctx, NULL));
+    g_sx = g_sy = 0;
+    grid_mesh(r.ctx, &r.mesh, 16, pillows);
+    CHECK_OK(infl__homog_cell_init(r.ctx, &r.cell, &r.mesh, 5.0, 6.0 / 15));
+    r.x = calloc((size_t)r.cell.nvars, sizeof(double));
+    CHECK_OK(infl__homog_cell_start_inflated(r.ctx, &r.cell, r.x, 0.5));
+    memset(&so, 0, sizeof so);
+    so.fixed_macro[INFL__HOMOG_KAPPA] = so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
+    so.top_bottom_symmetric = 1;
+    so.grad_tol = 1e-11;
+    so.max_iterations = 300;
+    CHECK_OK(infl__homog_solve(r.ctx, &r.cell, r.x, &so, &si));
+    for (i = 0; i < 5; i++) alphas[i] = 0.3 + i * M_PI / 5;
+    r.cell.has_reduced = 0;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kb0));
+    CHECK(r.cell.last_stiffness_shift > 0);
+    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, 1, c0));
+    pin0 = r.cell.pin_node;
+    /* another node: the top node of the last air vertex */
+    for (i = r.cell.nv - 1; i >= 0 && other < 0; i--)
+        if (!r.cell.fused[i]) other = r.cell.node_of[i];
+    REQUIRE(other >= 0 && other != pin0);
+    r.cell.pin_node = other;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kb1));
+    CHECK_OK(infl__homog_stretch_tensor(r.ctx, &r.cell, r.x, 1, c1));
+    printf("    pillows, shift %g: k_b(0.3) pin %d: %.12g, pin %d: %.12g\n", r.cell.last_stiffness_shift, (int)pin0, kb0[0],
+           (int)other, kb1[0]);
+    for (i = 0; i < 5; i++) CHECK_NEAR(kb1[i], kb0[i], 1e-9 * fabs(kb0[2]));
+    for (i = 0; i < 9; i++) CHECK_NEAR(c1[i], c0[i], 1e-9 * (fabs(c0[0]) + fabs(c0[4])));
+    r.cell.pin_node = pin0;
+    r.cell.has_reduced = 1;
+    cell_free(&r);
+}
+
 /* The benchmark cosine cell (A = 0.1837, h/25, the reference's demo sample): its planar equilibrium
    restricted to states symmetric under the exchange of the sheets is a saddle (a u block eigenvalue
-   of -2.3e-5 mean|diag|); kept (stable_equilibrium = 0) its stiffness needs a shift and breaks the
-   mirror oracle (odd q -0.06 and -0.36 N mm against q0 = 2.89). Left along the mode to the stable
+   of -2.3e-5 mean|diag|); kept (stable_equilibrium = 0) its stiffness needs a shift (which broke the
+   mirror oracle, odd q -0.06 and -0.36 N mm against q0 = 2.89, while it was applied in the gauge of
+   the pinned node; now modulo translations). Left along the mode to the stable
    planar equilibrium nearby (lower energy, positive definite u block, no shift), the mirror oracle
    holds: s3 = 0, q1 = q3 = 0, C13 = C23 = 0 (doc/homogenization.md). */
 static void test_mirrored_cosine_benchmark_cell(void) {
@@ -369,14 +413,18 @@ static void test_mirrored_cosine_benchmark_cell(void) {
     CHECK_OK(infl_homogenize_cell(ctx, f, &a, &o, &r));
     o.stable_equilibrium = 0;
     CHECK_OK(infl_homogenize_cell(ctx, f, &a, &o, &r0));
-    printf("    cosine A = %.4f h/25: kept saddle: shifted %d, q = %.4f %.4f %.4f %.4f %.4f; stable (escaped %d, lowest eigenvalue "
+    printf("    cosine A = %.4f h/25: kept saddle: shifted %d, q = %.4f %.3g %.4f %.3g %.4f; stable (escaped %d, lowest eigenvalue "
            "%.3g): shifted %d, q = %.4f %.3g %.4f %.3g %.4f, energy %.10g -> %.10g N/mm\n",
            a, (int)r0.shifted, r0.q[0], r0.q[1], r0.q[2], r0.q[3], r0.q[4], (int)r.escaped, r.min_eigenvalue, (int)r.shifted,
            r.q[0], r.q[1], r.q[2], r.q[3], r.q[4], r0.energy, r.energy);
     CHECK(r.planar && r0.planar);
-    /* the failure mode is there without the escape (a test that can fail) */
+    /* kept, the saddle needs a shift; the shift modulo translations (not in the gauge of the pinned
+       node, which broke the oracle: odd q -0.06, -0.36 N mm) keeps the mirror symmetry, but the
+       values are those of a regularized saddle (q4 1.17 against 1.97 at the stable state) */
     CHECK(r0.shifted && r0.escaped == 0);
-    CHECK(fabs(r0.q[3]) > 1e-2 * r0.kb_max);
+    CHECK_NEAR(r0.q[1], 0.0, 1e-7 * r0.kb_max);
+    CHECK_NEAR(r0.q[3], 0.0, 1e-7 * r0.kb_max);
+    CHECK(fabs(r0.q[4] - r.q[4]) > 0.2 * r.q[4]);
     /* the escape: a lower, stable state; the mirror oracle */
     CHECK(r.escaped >= 1 && !r.shifted);
     CHECK(r.min_eigenvalue < -1e-6);
@@ -402,6 +450,7 @@ static const infl_test TESTS[] = {
     TEST(test_strips_limit),
     TEST(test_tubes_anisotropic),
     TEST(test_unstable_mode),
+    TEST(test_shifted_stiffness_gauge_invariant),
     TEST(test_mirrored_cosine_benchmark_cell),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
