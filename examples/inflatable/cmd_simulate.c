@@ -17,14 +17,15 @@ static void infl_cmd_simulate_help(FILE *out) {
             "SHEET is an SVG sheet (mm; class=\"outline\", \"fuse\", \"hole\"), meshed here, or a\n"
             "mesh file (.obj/.ply/.off/.stl, z = 0) with a per-vertex \"fused\" attribute.\n"
             "\n"
-            "  --pressure KPA      inflation pressure (default 50)\n"
+            "  --pressure KPA      inflation pressure (default: the SVG's data-pressure-kpa, else 50)\n"
             "  --young MPA         Young's modulus (default 300)\n"
             "  --thickness MM      sheet thickness (default 0.075)\n"
             "  --gravity N_PER_MM2 weight per rest sheet area, acting along -z (default 0)\n"
             "  --fix-outline       hold the outline at its rest position (default: rigid-motion pins)\n"
             "  --max-iter N        Newton iterations (default 200)\n"
             "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
-            "  --max-edge MM       SVG input: longest mesh edge (default: bounding box / 60)\n"
+            "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
+            "                      which a design's curves.svg carries, else bounding box / 60)\n"
             "  --rest REST.obj     also write the rest mesh (vertex i = vertex i of both groups)\n"
             "  --json              print energy, volume, iterations, max strain, seconds as JSON\n"
             "  -j T                threads (default: all)\n"
@@ -39,11 +40,18 @@ static int infl_cmd_simulate_is_svg(const char *path) {
     return n >= 4 && (!strcmp(path + n - 4, ".svg") || !strcmp(path + n - 4, ".SVG"));
 }
 
-/* mesh an SVG sheet at a default resolution unless --max-edge is given */
-static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, double max_edge, infl_mesh *out) {
+/* mesh an SVG sheet: at --max-edge, else at the file's data-max-edge-mm hint (a design's
+   curves.svg records its mesh size), else at a default resolution; *pressure (< 0: not
+   given) takes the file's data-pressure-kpa hint */
+static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, double *max_edge_io, double *pressure,
+                                              infl_mesh *out) {
     infl_curve_set cs;
-    infl_status st = infl_sheet_svg_read(ctx, path, &cs);
+    infl_sheet_info info;
+    infl_status st = infl_sheet_svg_read_info(ctx, path, &cs, &info);
+    double max_edge = *max_edge_io;
     if (st) return st;
+    if (!(max_edge > 0)) max_edge = info.max_edge_mm;
+    if (*pressure < 0 && info.pressure_kpa > 0) *pressure = info.pressure_kpa;
     if (!(max_edge > 0)) {
         double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
         for (int32_t c = 0; c < cs.num_curves; c++)
@@ -59,6 +67,8 @@ static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, d
     infl_sheet_mesh_opts mo;
     infl_sheet_mesh_defaults(&mo);
     mo.max_edge_length = max_edge;
+    if (info.merge_tol_mm > 0) mo.merge_tol = info.merge_tol_mm;
+    *max_edge_io = max_edge;
     st = infl_sheet_mesh(ctx, &cs, &mo, out);
     infl_curve_set_free(ctx, &cs);
     return st;
@@ -70,6 +80,8 @@ int infl_cmd_simulate(int argc, char **argv) {
     double max_edge = 0;
     infl_sim_opts o;
     infl_sim_defaults(&o);
+    double default_pressure = o.pressure_kpa;
+    o.pressure_kpa = -1; /* not given */
     for (int i = 1; i < argc; i++) {
         if (infl_cli_is_help(argv[i])) { infl_cmd_simulate_help(stdout); return INFL_CLI_OK; }
         if (infl_cli_opt(argc, argv, &i, "--pressure", &v)) {
@@ -120,8 +132,9 @@ int infl_cmd_simulate(int argc, char **argv) {
     if (!ctx) return INFL_CLI_ERROR;
     infl_mesh rest;
     memset(&rest, 0, sizeof rest);
-    infl_status st = infl_cmd_simulate_is_svg(in) ? infl_cmd_simulate_mesh_svg(ctx, in, max_edge, &rest)
-                                                  : infl_mesh_read(ctx, in, &rest);
+    int svg = infl_cmd_simulate_is_svg(in);
+    infl_status st = svg ? infl_cmd_simulate_mesh_svg(ctx, in, &max_edge, &o.pressure_kpa, &rest) : infl_mesh_read(ctx, in, &rest);
+    if (o.pressure_kpa < 0) o.pressure_kpa = default_pressure;
     if (!st && restp) st = infl_mesh_write(ctx, restp, &rest);
     if (st) {
         infl_cli_progress_done();
@@ -151,6 +164,7 @@ int infl_cmd_simulate(int argc, char **argv) {
         infl_cli_json_int(&j, "triangles", rest.num_triangles);
         infl_cli_json_int(&j, "variables", res.num_variables);
         infl_cli_json_number(&j, "pressure_kpa", o.pressure_kpa);
+        if (svg) infl_cli_json_number(&j, "max_edge_mm", max_edge);
         infl_cli_json_number(&j, "energy", res.energy);
         infl_cli_json_number(&j, "elastic_energy", res.elastic_energy);
         infl_cli_json_number(&j, "volume", res.volume);

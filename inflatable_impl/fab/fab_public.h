@@ -108,6 +108,9 @@ infl_status infl_toolpath_write_preview_png(infl_ctx *ctx, const char *path, con
 
 /* Write curves in the SVG sheet format (mm, viewBox in mm). */
 infl_status infl_sheet_svg_write(infl_ctx *ctx, const char *path, const infl_curve_set *curves);
+/* The same with simulation hints on the root element (infl_sheet_info; NULL or 0 fields: none). */
+infl_status infl_sheet_svg_write_info(infl_ctx *ctx, const char *path, const infl_curve_set *curves,
+                                      const infl_sheet_info *info);
 infl_status infl_sheet_svg_write_to(infl_ctx *ctx, const infl_curve_set *curves, infl_write_fn write, void *user);
 /* DXF (AutoCAD R2000 ASCII, $INSUNITS = 4 mm): one LWPOLYLINE per curve on layer
    OUTLINE, FUSE or HOLE. */

@@ -6,9 +6,10 @@
    that reading the file back gives the same numbers (curves at negative coordinates
    are kept in the file but fall outside the viewBox). */
 #include "fab.h"
+#include <math.h>
 #include <string.h>
 
-static void infl__fab_svg_build(const infl_curve_set *curves, infl__buf *b) {
+static void infl__fab_svg_build(const infl_curve_set *curves, const infl_sheet_info *info, infl__buf *b) {
     static const char *cls[3] = {"outline", "fuse", "hole"};
     static const char *colour[3] = {"#000000", "#d62728", "#1f77b4"};
     double box[4] = {1e300, 1e300, -1e300, -1e300};
@@ -40,7 +41,23 @@ static void infl__fab_svg_build(const infl_curve_set *curves, infl__buf *b) {
     infl__buf_fixed(b, box[2] - box[0], 3);
     infl__buf_puts(b, " ");
     infl__buf_fixed(b, box[3] - box[1], 3);
-    infl__buf_puts(b, "\">\n");
+    infl__buf_puts(b, "\"");
+    if (info && info->max_edge_mm > 0 && isfinite(info->max_edge_mm)) {
+        infl__buf_puts(b, " data-max-edge-mm=\"");
+        infl__buf_double(b, info->max_edge_mm);
+        infl__buf_puts(b, "\"");
+    }
+    if (info && info->merge_tol_mm > 0 && isfinite(info->merge_tol_mm)) {
+        infl__buf_puts(b, " data-merge-tol-mm=\"");
+        infl__buf_double(b, info->merge_tol_mm);
+        infl__buf_puts(b, "\"");
+    }
+    if (info && info->pressure_kpa > 0 && isfinite(info->pressure_kpa)) {
+        infl__buf_puts(b, " data-pressure-kpa=\"");
+        infl__buf_double(b, info->pressure_kpa);
+        infl__buf_puts(b, "\"");
+    }
+    infl__buf_puts(b, ">\n");
     infl__buf_printf(b, "<!-- inflatable %s sheet curves, mm: outline, fuse, hole -->\n", infl_version_string());
     for (c = 0; c < curves->num_curves; c++) {
         const infl_curve *cv = &curves->curves[c];
@@ -75,21 +92,26 @@ infl_status infl_sheet_svg_write_to(infl_ctx *ctx, const infl_curve_set *curves,
     if (!write) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "svg: write callback is NULL");
     if ((st = infl__fab_check_curves(ctx, curves, "svg")) != INFL_OK) return st;
     infl__buf_init(&b, ctx);
-    infl__fab_svg_build(curves, &b);
+    infl__fab_svg_build(curves, NULL, &b);
     if (b.failed) st = infl__no_memory(ctx, "svg");
     else if (write(user, b.data, b.len) != 0) st = infl__error(ctx, INFL_ERR_IO, "svg: the write callback failed");
     infl__buf_free(&b);
     return st;
 }
 
-infl_status infl_sheet_svg_write(infl_ctx *ctx, const char *path, const infl_curve_set *curves) {
+infl_status infl_sheet_svg_write_info(infl_ctx *ctx, const char *path, const infl_curve_set *curves,
+                                      const infl_sheet_info *info) {
     infl__buf b;
     infl_status st;
     if (!path) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "svg: path is NULL");
     if ((st = infl__fab_check_curves(ctx, curves, "svg")) != INFL_OK) return st;
     infl__buf_init(&b, ctx);
-    infl__fab_svg_build(curves, &b);
+    infl__fab_svg_build(curves, info, &b);
     st = infl__buf_write_file(&b, path);
     infl__buf_free(&b);
     return st;
+}
+
+infl_status infl_sheet_svg_write(infl_ctx *ctx, const char *path, const infl_curve_set *curves) {
+    return infl_sheet_svg_write_info(ctx, path, curves, NULL);
 }

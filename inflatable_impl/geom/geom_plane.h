@@ -206,7 +206,7 @@ infl_status infl__polyline_network(infl_ctx *ctx, int32_t num, const infl__polyl
 /* ---------------------------------------------------------- sheets */
 /* In-memory SVG sheet reader (name is used in messages). */
 infl_status infl__sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, const char *name,
-                                  infl_curve_set *out);
+                                  infl_curve_set *out, infl_sheet_info *info);
 /* Check outline and hole curves for self-intersection; INFL_ERR_PARSE naming the curve. */
 infl_status infl__sheet_check(infl_ctx *ctx, const infl_curve_set *cs, const char *name, const int32_t *lines);
 #endif

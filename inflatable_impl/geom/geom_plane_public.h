@@ -15,6 +15,18 @@ typedef struct infl_curve_set {
 } infl_curve_set;
 void infl_curve_set_free(infl_ctx *ctx, infl_curve_set *curves);
 infl_status infl_sheet_svg_read(infl_ctx *ctx, const char *path, infl_curve_set *out);
+/* Simulation hints a sheet file may carry on its root element (a design's curves.svg
+   does): data-max-edge-mm and data-merge-tol-mm (the sheet mesh options the design
+   simulated with: infl_sheet_mesh_opts max_edge_length, merge_tol) and data-pressure-kpa
+   (its inflation pressure). 0 = absent. */
+typedef struct infl_sheet_info {
+    double max_edge_mm;
+    double merge_tol_mm;
+    double pressure_kpa;
+} infl_sheet_info;
+/* infl_sheet_svg_read that also returns the hints (info may be NULL); a hint that is not a
+   positive number is an INFL_ERR_PARSE naming the attribute. */
+infl_status infl_sheet_svg_read_info(infl_ctx *ctx, const char *path, infl_curve_set *out, infl_sheet_info *info);
 /* In-memory variant of infl_sheet_svg_read (messages name "<memory>"). */
 infl_status infl_sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, infl_curve_set *out);
 

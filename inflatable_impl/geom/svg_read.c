@@ -33,6 +33,8 @@ typedef struct infl__svg {
     /* current curve points */
     double *pts;
     size_t cap_pts, npts;
+    /* simulation hints of the root element (infl_sheet_info) */
+    infl_sheet_info info;
 } infl__svg;
 
 typedef struct infl__svg_attr { const char *name, *value; size_t nlen, vlen; } infl__svg_attr;
@@ -507,6 +509,17 @@ static infl_status infl__svg_run(infl__svg *s) {
                          H = infl__svg_length_mm(infl__svg_find(at, na, "height"));
             double m[6] = {1, 0, 0, 1, 0, 0};
             seen_svg = 1;
+            {
+                /* simulation hints (positive numbers) */
+                static const char *const hint[3] = {"data-max-edge-mm", "data-merge-tol-mm", "data-pressure-kpa"};
+                double *slot[3] = {&s->info.max_edge_mm, &s->info.merge_tol_mm, &s->info.pressure_kpa};
+                for (int k = 0; k < 3; k++) {
+                    const infl__svg_attr *ha = infl__svg_find(at, na, hint[k]);
+                    if (!ha) continue;
+                    if (!infl__svg_num_attr(ha, slot[k]) || !(*slot[k] > 0) || !isfinite(*slot[k]))
+                        return infl__svg_err(s, "attribute wants a positive number:", hint[k]);
+                }
+            }
             if (vb) {
                 const char *q = vb->value;
                 if (infl__svg_numbers(&q, vb->value + vb->vlen, v, 4) != 4 || !(v[2] > 0) || !(v[3] > 0))
@@ -628,11 +641,13 @@ void infl_curve_set_free(infl_ctx *ctx, infl_curve_set *cs) {
     cs->num_curves = 0;
 }
 
-infl_status infl__sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, const char *name, infl_curve_set *out) {
+infl_status infl__sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, const char *name, infl_curve_set *out,
+                                  infl_sheet_info *info) {
     infl__svg s;
     infl_status st;
     memset(&s, 0, sizeof s);
     memset(out, 0, sizeof *out);
+    if (info) memset(info, 0, sizeof *info);
     s.ctx = ctx;
     s.text = text;
     s.end = text + size;
@@ -655,24 +670,30 @@ infl_status infl__sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, 
     }
     out->num_curves = s.num_curves;
     out->curves = s.curves;
+    if (info) *info = s.info;
     return INFL_OK;
 }
 
-infl_status infl_sheet_svg_read(infl_ctx *ctx, const char *path, infl_curve_set *out) {
+infl_status infl_sheet_svg_read_info(infl_ctx *ctx, const char *path, infl_curve_set *out, infl_sheet_info *info) {
     char *data = NULL;
     size_t size = 0;
     infl_status st;
     if (out) memset(out, 0, sizeof *out);
+    if (info) memset(info, 0, sizeof *info);
     if (!ctx || !path || !out) return ctx ? infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "svg read: NULL argument") : INFL_ERR_INVALID_ARGUMENT;
     st = infl__read_file(ctx, path, (size_t)512 << 20, &data, &size);
     if (st) return st;
-    st = infl__sheet_svg_parse(ctx, data, size, path, out);
+    st = infl__sheet_svg_parse(ctx, data, size, path, out, info);
     infl__free(ctx, data);
     return st;
+}
+
+infl_status infl_sheet_svg_read(infl_ctx *ctx, const char *path, infl_curve_set *out) {
+    return infl_sheet_svg_read_info(ctx, path, out, NULL);
 }
 
 infl_status infl_sheet_svg_parse(infl_ctx *ctx, const char *text, size_t size, infl_curve_set *out) {
     if (out) memset(out, 0, sizeof *out);
     if (!ctx || (!text && size) || !out) return ctx ? infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "svg parse: NULL argument") : INFL_ERR_INVALID_ARGUMENT;
-    return infl__sheet_svg_parse(ctx, text ? text : "", size, "<memory>", out);
+    return infl__sheet_svg_parse(ctx, text ? text : "", size, "<memory>", out, NULL);
 }

@@ -80,6 +80,33 @@ static void test_simulate_svg(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* a sheet file's simulation hints (data-max-edge-mm, data-pressure-kpa, as a design's
+   curves.svg has) are the defaults; options given override them */
+static void test_simulate_svg_hints(void) {
+    char svg[512], out[512], json[512], args[2048];
+    infl_test_path(svg, sizeof svg, "sim_hints.svg");
+    infl_test_path(out, sizeof out, "sim_hints.obj");
+    infl_test_path(json, sizeof json, "sim_hints.json");
+    FILE *f = fopen(svg, "w");
+    REQUIRE(f);
+    fputs("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 30 20\" data-max-edge-mm=\"2.5\" "
+          "data-pressure-kpa=\"20\">\n<polygon class=\"outline\" points=\"0,0 30,0 30,20 0,20\"/>\n"
+          "<polygon class=\"fuse\" points=\"12,7 18,7 18,13 12,13\"/>\n</svg>\n", f);
+    fclose(f);
+    snprintf(args, sizeof args, "%s --json -o %s", svg, out);
+    CHECK(test_sim_run(args, json) == 0);
+    char *report = test_sim_slurp(json);
+    REQUIRE(report);
+    CHECK_MSG(strstr(report, "\"pressure_kpa\":20,") && strstr(report, "\"max_edge_mm\":2.5,"), "%s", report);
+    free(report);
+    snprintf(args, sizeof args, "%s --pressure 30 --max-edge 3 --json -o %s", svg, out);
+    CHECK(test_sim_run(args, json) == 0);
+    report = test_sim_slurp(json);
+    REQUIRE(report);
+    CHECK_MSG(strstr(report, "\"pressure_kpa\":30,") && strstr(report, "\"max_edge_mm\":3,"), "%s", report);
+    free(report);
+}
+
 static void test_simulate_usage_and_errors(void) {
     char out[512], args[1024];
     infl_test_path(out, sizeof out, "sim_bad.obj");
@@ -95,7 +122,7 @@ static void test_simulate_usage_and_errors(void) {
 }
 
 static const infl_test TESTS[] = {
-    TEST(test_simulate_svg),
+    TEST(test_simulate_svg), TEST(test_simulate_svg_hints),
     TEST(test_simulate_usage_and_errors),
 };
 int main(int argc, char **argv) {

@@ -102,6 +102,41 @@ static void test_svg_writer(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* simulation hints on the root element: written, read back exactly, absent = 0, and a
+   hint that is not a positive number is a parse error naming it */
+static void test_svg_simulation_hints(void) {
+    infl_ctx *ctx = new_ctx();
+    infl_curve_set s = sample_set(), back;
+    infl_sheet_info info = {5.0 / 3.0, 0.9, 49.614824416853196}, got;
+    char path[512];
+    REQUIRE(ctx);
+    infl_test_path(path, sizeof path, "sheet_hints.svg");
+    CHECK_OK(infl_sheet_svg_write_info(ctx, path, &s, &info));
+    CHECK_OK(infl_sheet_svg_read_info(ctx, path, &back, &got));
+    CHECK(back.num_curves == 3);
+    CHECK(got.max_edge_mm == info.max_edge_mm && got.merge_tol_mm == info.merge_tol_mm &&
+          got.pressure_kpa == info.pressure_kpa);
+    infl_curve_set_free(ctx, &back);
+    /* the plain writer carries none */
+    CHECK_OK(infl_sheet_svg_write(ctx, path, &s));
+    got.max_edge_mm = got.pressure_kpa = got.merge_tol_mm = 7;
+    CHECK_OK(infl_sheet_svg_read_info(ctx, path, &back, &got));
+    CHECK(got.max_edge_mm == 0 && got.merge_tol_mm == 0 && got.pressure_kpa == 0);
+    infl_curve_set_free(ctx, &back);
+    {
+        static const char bad[] = "<svg xmlns=\"http://www.w3.org/2000/svg\" data-pressure-kpa=\"-3\">\n"
+                                  "<polygon class=\"outline\" points=\"0,0 10,0 10,10\"/></svg>\n";
+        FILE *f = fopen(path, "w");
+        REQUIRE(f);
+        fputs(bad, f);
+        fclose(f);
+        CHECK_STATUS(infl_sheet_svg_read_info(ctx, path, &back, &got), INFL_ERR_PARSE);
+        CHECK_MSG(strstr(infl_ctx_message(ctx), "data-pressure-kpa") != NULL, "%s", infl_ctx_message(ctx));
+        CHECK(back.num_curves == 0 && back.curves == NULL);
+    }
+    infl_ctx_destroy(ctx);
+}
+
 static int have_ezdxf(void) {
     if (system("/usr/bin/python3 -c 'import ezdxf' >/dev/null 2>&1") == 0) return 1;
     if (getenv("CI") && strcmp(getenv("CI"), "true") == 0)
@@ -215,7 +250,7 @@ static void test_toolpath_curves_and_preview(void) {
 
 int main(int argc, char **argv) {
     static const infl_test tests[] = {
-        TEST(test_svg_writer),
+        TEST(test_svg_writer), TEST(test_svg_simulation_hints),
         TEST(test_dxf_read_by_ezdxf),
         TEST(test_toolpath_curves_and_preview),
     };
