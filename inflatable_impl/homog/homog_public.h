@@ -69,10 +69,12 @@ typedef struct infl_homog_result {
     int32_t num_vertices;     /* vertices of the cell mesh (per sheet) */
     double cell_rect[4];      /* the homogenized cell, mm */
     int32_t shifted;          /* 1: the u block at the equilibrium was not positive definite (a
-                                 (near-)mechanism); the stiffness used the smallest positive shift */
+                                 (near-)mechanism, or a saddle kept); the stiffness used the smallest positive shift
+                                 (applied modulo rigid translations) */
     int32_t escaped;          /* number of escapes from unstable planar equilibria (stable_equilibrium) */
     double min_eigenvalue;    /* the lowest eigenvalue of the u block at the first planar equilibrium, relative
-                                 to its mean |diagonal| (0 when positive definite; computed when compute_stiffness) */
+                                 to its mean |diagonal| (0 when positive definite; computed with compute_stiffness and
+                                 stable_equilibrium) */
 } infl_homog_result;
 
 /* Homogenize one periodic cell mesh. opts NULL: defaults. Reentrant (one context
