@@ -186,6 +186,15 @@ infl_status infl__homog_chol_solve(infl_ctx *ctx, infl__homog_cell *cell, int nr
    (mode, 3 nu, max |.| = 1; zero when positive definite). homog_stability.c */
 infl_status infl__homog_unstable_mode(infl_ctx *ctx, infl__homog_cell *cell, const double *x, double *lambda,
                                       double *mode);
+/* Mean height of the inflated sheets (lumped area weights, both sheets) -> 0 (§5.1.3; at kappa = 0
+   the reparametrization only shifts u3). */
+void infl__homog_center_height(const infl__homog_cell *cell, double *x);
+/* A planar equilibrium x that is a saddle: follow its most negative mode with an unrestricted Newton
+   solve (kappa, alpha held; base: the planar stage's options) to a stable state nearby, at most 3
+   times (homog_stability.c). *lambda0: the lowest relative eigenvalue at the first state; escapes and
+   iterations are added to. */
+infl_status infl__homog_stabilize(infl_ctx *ctx, infl__homog_cell *cell, double *x, const infl__homog_solve_opts *base,
+                                  double *lambda0, int32_t *escapes, int32_t *iterations);
 /* q from k_b at alpha_i = i pi / 5 + shift (exact 5x5 solve, eq. 8). */
 int infl__homog_fit_q(const double *alphas, const double *kb, double q[5]);
 

@@ -56,107 +56,11 @@ double infl_homog_stretching_stiffness(const double cs[9], double beta) {
     return v != 0.0 ? 1.0 / v : INFINITY;
 }
 
-/* mean height of the inflated sheets (lumped area weights, both sheets) -> 0 (§5.1.3; at kappa = 0
-   the reparametrization only shifts u3) */
-static void infl__happi_center_height(const infl__homog_cell *c, double *x) {
-    double num = 0.0, den = 0.0;
-    int32_t t, i;
-    for (t = 0; t < c->nt; t++)
-        for (i = 0; i < 3; i++) {
-            int32_t v = c->tris[3 * t + i];
-            num += c->tri_area[t] * (x[3 * c->node_of[v] + 2] + x[3 * c->node_of[c->nv + v] + 2]);
-            den += 2.0 * c->tri_area[t];
-        }
-    if (den > 0)
-        for (i = 0; i < c->nu; i++) x[3 * i + 2] -= num / den;
-}
-
 #define INFL__HAPI_NPROFILE 1000
 #define INFL__HAPI_PI_CONTINUE 0.03
 /* k_b below -1e-3 k_b,max is buckling (§6.3); above, round-off or a (near-)mechanism such as the
    hinge lines of straight tubes and pillows (k_b ~ -1e-5 .. -5e-4 k_b,max from discretization) */
 #define INFL__HAPI_BUCKLE_REL 1e-3
-/* a u block eigenvalue below -3e-6 mean|diag| is an unstable planar equilibrium (measured at h/25:
-   -1.1e-5 ... -6.2e-5 for the cosine, dash and Voronoi cells that escape or buckle); above, round-off
-   or a mechanism (straight tubes -2e-10, dashes along y -1e-7 ... -4e-7, pillow grids -9e-7, whose
-   escapes collapse the cell along the hinge lines) */
-#define INFL__HAPI_UNSTABLE_REL 3e-6
-/* the step along the unstable mode (max displacement, h units) */
-#define INFL__HAPI_ESCAPE_STEP 1e-3
-/* the largest change of s1, s2, s3 accepted from an escape (a nearby stable state; the dash
-   cell (0.436, 0.9) at h/25 moves by 2.1e-3 to a lower, mirror-symmetric state) */
-#define INFL__HAPI_ESCAPE_DS 1e-2
-/* Newton iterations of one escape (the mirrored cosine cells at h/25: 6 at A = 0.184, 49 at A = 0.331) */
-#define INFL__HAPI_ESCAPE_ITERATIONS 100
-
-/* A planar equilibrium that is a saddle (homog_stability.c): follow its most negative mode with an
-   unrestricted Newton solve (kappa, alpha held) while that lowers the energy, at most 3 times.
-   *lambda0: the lowest relative eigenvalue at the first state. */
-static infl_status infl__happi_stabilize(infl_ctx *ctx, infl__homog_cell *c, double *x, const infl__homog_solve_opts *base,
-                                         double *lambda0, int32_t *escapes, int32_t *iterations) {
-    int32_t nu3 = 3 * c->nu, i;
-    double *mode = INFL__NEW(ctx, double, nu3), *xt = INFL__NEW(ctx, double, c->nvars);
-    infl_status st = INFL_OK;
-    int round;
-    if (!mode || !xt) { st = infl__no_memory(ctx, "homogenize"); goto done; }
-    for (round = 0; round < 3; round++) {
-        double lambda, e0, e1;
-        infl__homog_solve_opts so = *base;
-        infl__homog_solve_info si;
-        double t_mode = infl__homog_cpu_seconds(), t_solve;
-        if ((st = infl__homog_unstable_mode(ctx, c, x, &lambda, mode))) goto done;
-        t_mode = infl__homog_cpu_seconds() - t_mode;
-        if (round == 0) *lambda0 = lambda;
-        if (!(lambda < -INFL__HAPI_UNSTABLE_REL)) break;
-        e0 = infl__homog_cell_energy(c, x, NULL, NULL);
-        {
-            /* the step along the mode: doubled from INFL__HAPI_ESCAPE_STEP while the energy falls
-               (energy evaluations only; Newton then starts near the stable state) */
-            double step = INFL__HAPI_ESCAPE_STEP, ebest = INFINITY, sbest = step;
-            for (; step <= 0.1; step *= 2.0) {
-                double et;
-                memcpy(xt, x, sizeof(double) * (size_t)c->nvars);
-                for (i = 0; i < nu3; i++) xt[i] += step * mode[i];
-                et = infl__homog_cell_energy(c, xt, NULL, NULL);
-                if (!(et < ebest)) break;
-                ebest = et;
-                sbest = step;
-            }
-            memcpy(xt, x, sizeof(double) * (size_t)c->nvars);
-            for (i = 0; i < nu3; i++) xt[i] += sbest * mode[i];
-            if (getenv("INFL_HOMOG_DEBUG")) fprintf(stderr, "homog escape: step %g along the mode, E %.15g\n", sbest, ebest);
-        }
-        so.fixed_macro[INFL__HOMOG_KAPPA] = 1;
-        so.fixed_macro[INFL__HOMOG_ALPHA] = 1;
-        so.top_bottom_symmetric = 0;
-        if (so.max_iterations > INFL__HAPI_ESCAPE_ITERATIONS) so.max_iterations = INFL__HAPI_ESCAPE_ITERATIONS;
-        so.max_stretch_change = INFL__HAPI_ESCAPE_DS; /* a collapse along a mechanism: stop early */
-        t_solve = infl__homog_cpu_seconds();
-        st = infl__homog_solve(ctx, c, xt, &so, &si);
-        t_solve = infl__homog_cpu_seconds() - t_solve;
-        *iterations += si.iterations;
-        if (st) goto done;
-        e1 = infl__homog_cell_energy(c, xt, NULL, NULL);
-        if (getenv("INFL_HOMOG_DEBUG"))
-            fprintf(stderr, "homog escape %d: lambda %g, E %.15g -> %.15g (%.3e), s %.9f %.9f %.3g -> %.9f %.9f %.3g, converged %d in %d; cpu mode %.3f s, newton %.3f s\n",
-                    round, lambda, e0, e1, e1 - e0, x[nu3], x[nu3 + 1], x[nu3 + 2], xt[nu3], xt[nu3 + 1], xt[nu3 + 2], si.converged, si.iterations, t_mode, t_solve);
-        /* a stable state near the saddle (a symmetry-breaking branch: the mirrored cosine cell moves
-           s by 5e-5) is taken; a distant one is not (pillow grids collapse along their hinge mechanism
-           to s1 = 0, the Voronoi seed-1 cell moves s by 0.05 and then buckles): the saddle is kept then */
-        if (!si.converged || !(e1 < e0 - 1e-12 * fabs(e0))) break;
-        if (fabs(xt[nu3] - x[nu3]) > INFL__HAPI_ESCAPE_DS || fabs(xt[nu3 + 1] - x[nu3 + 1]) > INFL__HAPI_ESCAPE_DS ||
-            fabs(xt[nu3 + 2] - x[nu3 + 2]) > INFL__HAPI_ESCAPE_DS)
-            break;
-        memcpy(x, xt, sizeof(double) * (size_t)c->nvars);
-        infl__happi_center_height(c, x);
-        (*escapes)++;
-    }
-done:
-    infl__free(ctx, mode);
-    infl__free(ctx, xt);
-    return st;
-}
-
 infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, const infl_homog_opts *opts_in,
                                  infl_homog_result *result) {
     infl_homog_opts opts;
@@ -228,10 +132,10 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
             goto done;
         }
         if (!opts.compute_stiffness) break;
-        infl__happi_center_height(&cell, x);
+        infl__homog_center_height(&cell, x);
         if (opts.stable_equilibrium) {
             double lambda0 = 0.0;
-            st = infl__happi_stabilize(ctx, &cell, x, &so, &lambda0, &r.escaped, &r.newton_iterations);
+            st = infl__homog_stabilize(ctx, &cell, x, &so, &lambda0, &r.escaped, &r.newton_iterations);
             if (st) goto done;
             if (attempt == 0) r.min_eigenvalue = lambda0;
         }
