@@ -191,7 +191,13 @@ infl_status infl__homog_stabilize(infl_ctx *ctx, infl__homog_cell *c, double *x,
         st = infl__homog_solve(ctx, c, xt, &so, &si);
         t_solve = infl__homog_cpu_seconds() - t_solve;
         *iterations += si.iterations;
-        if (st) goto done;
+        if (st == INFL_ERR_NO_MEMORY || st == INFL_ERR_CANCELLED) goto done;
+        if (st) {
+            /* the escape failed (e.g. a non-finite energy on the way): keep the saddle */
+            infl__clear_message(ctx);
+            st = INFL_OK;
+            break;
+        }
         e1 = infl__homog_cell_energy(c, xt, NULL, NULL);
         if (getenv("INFL_HOMOG_DEBUG"))
             fprintf(stderr, "homog escape %d: lambda %g, E %.15g -> %.15g (%.3e), s %.9f %.9f %.3g -> %.9f %.9f %.3g, converged %d in %d; cpu mode %.3f s, newton %.3f s\n",
