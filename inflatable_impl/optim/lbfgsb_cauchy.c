@@ -281,8 +281,8 @@ static int infl__lb_cauchy(infl__lb *lb, const double *x, double sbgnrm) {
                             int32_t va = heap[spos + INFL__LB_AHEAD].var;
                             INFL__LB_PREFETCH(dc + va);
                             INFL__LB_PREFETCH(x + va);
-                            INFL__LB_PREFETCH(lo + va);
-                            INFL__LB_PREFETCH(hi + va);
+                            if (lo) INFL__LB_PREFETCH(lo + va);
+                            if (hi) INFL__LB_PREFETCH(hi + va);
                             if (col > 0) {
                                 INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2);
                                 INFL__LB_PREFETCH(lb->w + (size_t)va * (size_t)m2 + 8);
