@@ -125,6 +125,9 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_int(&j, "shape_opt_evaluations", r->shape_opt_evaluations);
     infl_cli_json_int(&j, "shape_opt_newton_iterations", r->shape_opt_newton_iterations);
     infl_cli_json_int(&j, "shape_opt_unconverged_equilibria", r->shape_opt_unconverged);
+    infl_cli_json_int(&j, "released", r->released);
+    infl_cli_json_number(&j, "shape_error_mean_rel_attracted", r->shape_error_mean_rel_attracted);
+    infl_cli_json_number(&j, "shape_error_max_rel_attracted", r->shape_error_max_rel_attracted);
     infl_cli_json_number(&j, "bbox_diagonal_mm", r->bbox_diagonal_mm);
     infl_cli_json_number(&j, "cell_size_mm", r->cell_size_mm);
     infl_cli_json_number(&j, "pressure_kpa", r->pressure_kpa);
@@ -166,6 +169,7 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_number(&j, "mesh", r->seconds.mesh);
     infl_cli_json_number(&j, "simulate", r->seconds.simulate);
     infl_cli_json_number(&j, "shape_opt", r->seconds.shape_opt);
+    infl_cli_json_number(&j, "release", r->seconds.release);
     infl_cli_json_number(&j, "toolpath", r->seconds.toolpath);
     infl_cli_json_number(&j, "total", total);
     infl_cli_json_object_end(&j);
@@ -253,7 +257,15 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         if (st != INFL_OK) { rc = infl_cli_fail(cmd, ctx, st); goto done; } \
     } while (0)
     INFL_CLI_WRITE("target.obj", infl_mesh_write(ctx, path, &target));
-    INFL_CLI_WRITE("curves.svg", infl_sheet_svg_write(ctx, path, &r.curves));
+    {
+        /* the mesh options and pressure of the design's simulation, so that
+           `inflatable simulate curves.svg` re-simulates it as designed */
+        infl_sheet_info info;
+        info.max_edge_mm = r.mesh_max_edge_mm;
+        info.merge_tol_mm = r.mesh_merge_tol_mm;
+        info.pressure_kpa = r.pressure_kpa;
+        INFL_CLI_WRITE("curves.svg", infl_sheet_svg_write_info(ctx, path, &r.curves, &info));
+    }
     INFL_CLI_WRITE("design.gcode", infl_toolpath_write_gcode(ctx, path, &tp));
     INFL_CLI_WRITE("sheet.obj", infl_mesh_write(ctx, path, &r.sheet));
     INFL_CLI_WRITE("inflated.obj", infl_cli_write_inflated(ctx, path, &r));
@@ -295,15 +307,16 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
         printf("  sheet %.0f x %.0f mm, %d mesh vertices, %d fusing curves, weld %.0f mm (about %.0f min on the bed)\n",
                size[0], size[1], r.sheet.num_vertices, r.dehom.fuse_curves, tp.weld_length_mm,
                tp.estimated_seconds / 60.0);
-        printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%% (before shape optimization "
-               "%.3f%%, %.3f%%)\n",
-               100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel, 100 * r.shape_error_mean_rel_before,
-               100 * r.shape_error_max_rel_before);
+        printf("  shape error (fused curves to target / bbox diagonal): mean %.3f%%, max %.3f%%%s (target-attracted "
+               "%.3f%%, %.3f%%; before shape optimization %.3f%%, %.3f%%)\n",
+               100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel, r.released ? " free" : "",
+               100 * r.shape_error_mean_rel_attracted, 100 * r.shape_error_max_rel_attracted,
+               100 * r.shape_error_mean_rel_before, 100 * r.shape_error_max_rel_before);
         printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s, shape optimization %.1f s "
-               "(%d iterations); equilibrium %s after %d Newton steps\n",
+               "(%d iterations), free equilibrium %.1f s; equilibrium %s after %d Newton steps (relative gradient %.1e)\n",
                r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract, r.seconds.mesh,
-               r.seconds.simulate, r.seconds.shape_opt, r.shape_opt_iterations, r.sim.converged ? "converged" : "not converged",
-               r.sim.iterations);
+               r.seconds.simulate, r.seconds.shape_opt, r.shape_opt_iterations, r.seconds.release,
+               r.sim.converged ? "converged" : "not converged", r.sim.iterations, r.sim.gradient_rel);
     }
 done:
     infl_toolpath_free(ctx, &tp);

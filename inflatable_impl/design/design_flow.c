@@ -16,6 +16,9 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->fit_weight_rel = 1e-2;
     opts->shape_opt_iterations = 40;
     opts->shape_opt_rounds = 2;
+    opts->shape_opt_weight_decay = 1;
+    opts->release_springs = 1;
+    opts->release_max_iter = 400;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);
@@ -108,8 +111,9 @@ static void infl__flow_apply(const double r[9], const double t[3], int32_t n, co
 }
 
 /* The inflated sheet in the target's frame (identity with target springs, which hold the
-   frame; otherwise the rigid fit of the fused points to their target points) and the
-   shape error: the fused vertices' distance to the target over the bbox diagonal. */
+   frame; otherwise the rigid fit of the fused points to their target points, refined by
+   closest points) and the shape error: the fused vertices' distance to the target over
+   the bbox diagonal. */
 static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const double *fused, int32_t nfused,
                                       const double *fused_target, int held_frame, double *fused_sim,
                                       infl_design_result *out) {
@@ -120,7 +124,24 @@ static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target
     if (!out->inflated_top) out->inflated_top = INFL__NEW(ctx, double, 3 * (size_t)nv);
     if (!out->inflated_bottom) out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)nv);
     if (!out->inflated_top || !out->inflated_bottom) return infl__no_memory(ctx, "design");
-    if (!held_frame && nfused >= 3) infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
+    if (!held_frame && nfused >= 3) {
+        /* rigid fit to the fused vertices' own target points, then a few closest-point
+           refinements (ICP): the free equilibrium's frame is arbitrary */
+        double *moved = INFL__NEW(ctx, double, 6 * (size_t)nfused), *closest;
+        if (!moved) return infl__no_memory(ctx, "design");
+        closest = moved + 3 * (size_t)nfused;
+        infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
+        for (int icp = 0; icp < 8; icp++) {
+            infl__flow_apply(r, t, nfused, fused_sim, moved);
+            for (i = 0; i < nfused; i++) {
+                infl_closest_point cp;
+                infl_mesh_bvh_closest(target_bvh, moved + 3 * (size_t)i, &cp);
+                memcpy(closest + 3 * (size_t)i, cp.point, 3 * sizeof(double));
+            }
+            infl__flow_rigid_fit(nfused, fused_sim, closest, r, t);
+        }
+        infl__free(ctx, moved);
+    }
     infl__flow_apply(r, t, nv, out->sim.top, out->inflated_top);
     infl__flow_apply(r, t, nv, out->sim.bottom, out->inflated_bottom);
     for (v = 0; v < nv; v++) {
@@ -209,6 +230,8 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     infl_sheet_mesh_defaults(&mopts);
     mopts.max_edge_length = out->cell_size_mm * opts->mesh_edge_fraction;
     mopts.merge_tol = 0.03 * out->cell_size_mm; /* sub-millimetre gaps would give tiny, stiff pockets */
+    out->mesh_max_edge_mm = mopts.max_edge_length;
+    out->mesh_merge_tol_mm = mopts.merge_tol;
     st = infl_sheet_mesh(ctx, &out->curves, &mopts, &out->sheet);
     out->seconds.mesh = infl__seconds() - t0;
     if (st != INFL_OK) goto done;
@@ -293,6 +316,33 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
         out->seconds.shape_opt = infl__seconds() - t0;
         st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 1, fused_sim, out);
         if (st != INFL_OK) goto done;
+    }
+
+    /* (v) release the springs: the free equilibrium (rigid-motion pins only) from the
+       attracted one. It is what re-simulating curves.svg gives, so its error is the one
+       reported; the attracted equilibrium's error is kept beside it. */
+    out->shape_error_mean_rel_attracted = out->shape_error_mean_rel;
+    out->shape_error_max_rel_attracted = out->shape_error_max_rel;
+    if (opts->release_springs && sopts.fit_weight > 0) {
+        infl_sim_opts fo = sopts;
+        infl_sim_result fr;
+        t0 = infl__seconds();
+        fo.fit_weight = 0;
+        fo.fit_targets = NULL;
+        fo.start_top = out->sim.top;
+        fo.start_bottom = out->sim.bottom;
+        if (opts->release_max_iter > 0) fo.max_iter = opts->release_max_iter;
+        st = infl_sheet_simulate(ctx, &out->sheet, &fo, &fr);
+        if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
+        if (st != INFL_OK) goto done;
+        out->attracted_iterations = out->sim.iterations;
+        out->attracted_gradient_rel = out->sim.gradient_rel;
+        infl_sim_result_free(ctx, &out->sim);
+        out->sim = fr;
+        out->released = 1;
+        st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 0, fused_sim, out);
+        if (st != INFL_OK) goto done;
+        out->seconds.release = infl__seconds() - t0;
     }
 done:
     if (st != INFL_OK) infl_design_result_free(ctx, out);

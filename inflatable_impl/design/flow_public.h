@@ -23,12 +23,20 @@ typedef struct infl_design_opts {
                                         (no shape optimization then) */
     int shape_opt_iterations;        /* L-BFGS-B iterations of the full-scale shape optimization, default 40; 0: off */
     int shape_opt_rounds;            /* rounds (closest target points refreshed between rounds), default 2 */
+    double shape_opt_weight_decay;   /* the springs' weight is multiplied by this after each round (continuation
+                                        toward the free equilibrium), in (0, 1], default 1 */
+    int release_springs;             /* 1 (default): after the shape optimization, release the springs and solve the
+                                        free equilibrium (rigid-motion pins) from the attracted one; inflated.obj and
+                                        shape_error_* are then that free equilibrium's, i.e. what re-simulating the
+                                        sheet gives. 0: report the target-attracted equilibrium */
+    int release_max_iter;            /* Newton iterations of the free equilibrium, default 400 (0: sim.max_iter) */
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);
 
 /* Stage times, seconds (report.json "seconds") */
 typedef struct infl_design_seconds {
     double flatten, coarsened, stripes, extract, mesh, simulate, shape_opt, toolpath;
+    double release;                  /* the free equilibrium of stage (v) */
 } infl_design_seconds;
 
 typedef struct infl_design_result {
@@ -39,6 +47,7 @@ typedef struct infl_design_result {
     infl_curve_set curves;           /* outline, holes and fusing curves on the sheet (mm) */
     infl_dehom_info dehom;
     infl_mesh sheet;                 /* rest mesh of the sheet (z = 0) with the "fused" mark */
+    double mesh_max_edge_mm, mesh_merge_tol_mm; /* the sheet mesh options used (infl_sheet_mesh_opts) */
     infl_sim_result sim;             /* the inflated equilibrium (simulation frame) */
     double *inflated_top, *inflated_bottom; /* 3 per sheet vertex, in the target's frame */
     double shape_error_mean_rel, shape_error_max_rel;  /* fused vertices' distance to the target / bbox diagonal */
@@ -47,6 +56,11 @@ typedef struct infl_design_result {
     int shape_opt_evaluations;       /* objective evaluations (each an equilibrium solve) */
     int shape_opt_newton_iterations; /* Newton iterations of those equilibria, summed */
     int shape_opt_unconverged;       /* evaluations whose equilibrium stopped at its iteration cap */
+    /* stage (v): with released = 1, sim and shape_error_* are the free equilibrium's */
+    int released;
+    double shape_error_mean_rel_attracted, shape_error_max_rel_attracted; /* the target-attracted equilibrium */
+    int attracted_iterations;        /* Newton iterations of the attracted equilibrium (all solves) */
+    double attracted_gradient_rel;
     infl_design_seconds seconds;
 } infl_design_result;
 void infl_design_result_free(infl_ctx *ctx, infl_design_result *r);

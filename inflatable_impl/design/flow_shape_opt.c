@@ -39,6 +39,28 @@ static infl_status infl__flow_move_curves(infl_ctx *ctx, const infl_mesh *old_sh
     return INFL_OK;
 }
 
+/* the target-attracted equilibrium of the sheet at this spring weight, from out->sim's
+   state, to the full tolerance; it replaces out->sim (Newton steps accumulate) */
+static infl_status infl__flow_so_equilibrium(infl_ctx *ctx, const infl_mesh *sheet, const infl_design_opts *opts,
+                                            infl_design_result *out, double weight, const double *targets) {
+    infl_sim_opts sopts = opts->sim;
+    infl_sim_result r;
+    sopts.pressure_kpa = out->pressure_kpa;
+    sopts.young_mpa = opts->young_mpa;
+    sopts.thickness_mm = opts->thickness_mm;
+    sopts.start_top = out->sim.top;
+    sopts.start_bottom = out->sim.bottom;
+    sopts.fit_weight = weight;
+    sopts.fit_targets = targets;
+    infl_status st = infl_sheet_simulate(ctx, sheet, &sopts, &r);
+    if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK;
+    if (st != INFL_OK) return st;
+    r.iterations += out->sim.iterations;
+    infl_sim_result_free(ctx, &out->sim);
+    out->sim = r;
+    return INFL_OK;
+}
+
 infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
                                       double fit_weight, const double *fused, infl_design_result *out) {
     infl_mesh *sheet = &out->sheet;
@@ -52,10 +74,12 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
     infl__sopt *so = NULL;
     infl_status st = INFL_OK;
     int rounds = opts->shape_opt_rounds > 0 ? opts->shape_opt_rounds : 1;
+    double decay = opts->shape_opt_weight_decay > 0 && opts->shape_opt_weight_decay <= 1 ? opts->shape_opt_weight_decay : 1;
     if (!targets || !rest_xy) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
     st = infl_mesh_copy(ctx, sheet, &old);
     if (st != INFL_OK) goto done;
-    for (int round = 0; round < rounds; round++) {
+    double weight = fit_weight;
+    for (int round = 0; round < rounds; round++, weight *= decay) {
         for (int32_t v = 0; v < nv; v++) {
             infl_closest_point cp;
             double *tp = targets + 3 * (size_t)v;
@@ -63,12 +87,17 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
             infl_mesh_bvh_closest(target_bvh, out->sim.top + 3 * (size_t)v, &cp);
             memcpy(tp, cp.point, 3 * sizeof(double));
         }
+        if (round > 0 && decay < 1) {
+            /* the weaker springs move the equilibrium: solve it before optimizing */
+            st = infl__flow_so_equilibrium(ctx, sheet, opts, out, weight, targets);
+            if (st != INFL_OK) goto done;
+        }
         infl__sopt_params p;
         memset(&p, 0, sizeof p);
         p.young_mpa = opts->young_mpa;
         p.thickness_mm = opts->thickness_mm;
         p.pressure_kpa = out->pressure_kpa;
-        p.fit_weight = fit_weight;
+        p.fit_weight = weight;
         p.design_scale = 0.05 * h;   /* a unit step moves a fusing curve by h/20 */
         p.mu_collapse = h * h;
         p.mu_smooth = 0.01 * h * h;
@@ -112,23 +141,8 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         so = NULL;
     }
     /* equilibrium of the final design: warm start, no evaluation cap */
-    {
-        infl_sim_opts sopts = opts->sim;
-        infl_sim_result r;
-        sopts.pressure_kpa = out->pressure_kpa;
-        sopts.young_mpa = opts->young_mpa;
-        sopts.thickness_mm = opts->thickness_mm;
-        sopts.start_top = out->sim.top;
-        sopts.start_bottom = out->sim.bottom;
-        sopts.fit_weight = fit_weight;
-        sopts.fit_targets = targets;
-        st = infl_sheet_simulate(ctx, sheet, &sopts, &r);
-        if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK;
-        if (st != INFL_OK) goto done;
-        r.iterations += out->sim.iterations;
-        infl_sim_result_free(ctx, &out->sim);
-        out->sim = r;
-    }
+    st = infl__flow_so_equilibrium(ctx, sheet, opts, out, weight / decay /* the last round's */, targets);
+    if (st != INFL_OK) goto done;
     st = infl__flow_move_curves(ctx, &old, rest_xy, &out->curves);
 done:
     if (so) infl__sopt_free(so);

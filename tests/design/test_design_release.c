@@ -1,0 +1,74 @@
+/* Stage (v) of the design flow: the springs released. On a small canopy design the
+   result's equilibrium is the free one (no spring energy), inflated_top is a rigid motion
+   of it, the reported shape error is the distance of those fused vertices to the target
+   (recomputed here independently), and the target-attracted error is kept beside it. */
+#include "../harness.h"
+#include "../../inflatable.h"
+#include <math.h>
+#include <string.h>
+
+static const double *test_rel_fused(const infl_mesh *m) {
+    for (int32_t k = 0; k < m->num_attributes; k++)
+        if (!strcmp(m->attributes[k].name, "fused")) return m->attributes[k].values;
+    return NULL;
+}
+
+static void test_release_reports_the_free_equilibrium(void) {
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    infl_mesh target;
+    CHECK_OK(infl_demo_target(ctx, 12, 8, &target));
+    infl_design_opts o;
+    infl_design_defaults(&o);
+    o.cell_size_mm = 100;
+    o.shape_opt_iterations = 1;
+    o.shape_opt_rounds = 1;
+    o.release_max_iter = 60;
+    infl_design_result r;
+    CHECK_OK(infl_design(ctx, &target, &o, &r));
+    CHECK(r.released == 1);
+    CHECK(r.sim.fit_energy == 0);
+    CHECK(isfinite(r.shape_error_mean_rel_attracted) && r.shape_error_max_rel_attracted >= r.shape_error_mean_rel_attracted);
+    const double *fused = test_rel_fused(&r.sheet);
+    REQUIRE(fused);
+    /* inflated_top = R sim.top + t: pairwise distances kept */
+    int32_t nv = r.sheet.num_vertices, a = 0, b = nv / 2, c = nv - 1;
+    int32_t pairs[3][2] = {{a, b}, {b, c}, {a, c}};
+    for (int k = 0; k < 3; k++) {
+        double d0 = 0, d1 = 0;
+        for (int e = 0; e < 3; e++) {
+            double u = r.sim.top[3 * pairs[k][0] + e] - r.sim.top[3 * pairs[k][1] + e];
+            double w = r.inflated_top[3 * pairs[k][0] + e] - r.inflated_top[3 * pairs[k][1] + e];
+            d0 += u * u;
+            d1 += w * w;
+        }
+        CHECK_REL(sqrt(d1), sqrt(d0), 1e-9);
+    }
+    /* the reported error is that of the written inflated sheet */
+    infl_mesh_bvh *bvh = NULL;
+    CHECK_OK(infl_mesh_bvh_build(ctx, &target, &bvh));
+    double sum = 0, mx = 0;
+    int32_t n = 0;
+    for (int32_t v = 0; v < nv; v++) {
+        if (fused[v] == 0) continue;
+        infl_closest_point cp;
+        infl_mesh_bvh_closest(bvh, r.inflated_top + 3 * (size_t)v, &cp);
+        sum += cp.distance;
+        mx = fmax(mx, cp.distance);
+        n++;
+    }
+    REQUIRE(n > 0);
+    CHECK_REL(r.shape_error_mean_rel, sum / n / r.bbox_diagonal_mm, 1e-9);
+    CHECK_REL(r.shape_error_max_rel, mx / r.bbox_diagonal_mm, 1e-9);
+    infl_mesh_bvh_free(ctx, bvh);
+    infl_design_result_free(ctx, &r);
+    infl_mesh_free(ctx, &target);
+    infl_ctx_destroy(ctx);
+}
+
+int main(int argc, char **argv) {
+    static const infl_test tests[] = {
+        TEST(test_release_reports_the_free_equilibrium),
+    };
+    return infl_test_main(argc, argv, tests, TEST_COUNT(tests));
+}
