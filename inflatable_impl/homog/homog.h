@@ -102,6 +102,8 @@ typedef struct infl__homog_cell {
     infl__homog_reduced reduced[2];
     int stiff_blocks;        /* the stiffness factorization is of the two blocks (symmetric state, kappa = 0) */
     infl__homog_transfix tfix[3]; /* the gauge-invariant stiffness shift: [0] full u block, [1], [2] the blocks */
+    int shift_modulo_translations; /* 1 (default): the stiffness shift is gauge invariant (tfix); 0: tau I on the
+                                      pinned unknowns (before homog2; opts.stable_equilibrium = 0) */
     int stiff_factor_ready;  /* the stiffness factorization (at last_stiffness_shift) is of the u block at the
                                 state the stability check just analysed (infl__homog_unstable_mode); any
                                 Newton solve clears it */

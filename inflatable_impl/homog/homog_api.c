@@ -93,6 +93,7 @@ infl_status infl_homogenize_mesh(infl_ctx *ctx, const infl_cell_mesh *mesh, cons
     if (st) return st;
     cpu_init = infl__homog_cpu_seconds() - cpu0;
     cell.wall_tension_field = opts.wall_tension_field;
+    cell.shift_modulo_translations = opts.stable_equilibrium != 0;
     nu3 = 3 * cell.nu;
     x = INFL__NEW(ctx, double, cell.nvars);
     if (!x) { st = infl__no_memory(ctx, "homogenize"); goto done; }

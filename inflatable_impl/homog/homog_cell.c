@@ -190,6 +190,7 @@ infl_status infl__homog_cell_init(infl_ctx *ctx, infl__homog_cell *c, const infl
     c->h_mm = h_mm;
     c->pressure = pressure_nd;
     c->wall_tension_field = 1;
+    c->shift_modulo_translations = 1;
     c->size[0] = (mesh->rect[2] - mesh->rect[0]) / h_mm;
     c->size[1] = (mesh->rect[3] - mesh->rect[1]) / h_mm;
     c->area0 = c->size[0] * c->size[1];

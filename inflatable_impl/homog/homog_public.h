@@ -38,7 +38,9 @@ typedef struct infl_homog_opts {
                                       applies in fused regions; 0: fused regions (strips) resist compression */
     int32_t stable_equilibrium;    /* 1 (default): a planar equilibrium whose u block has a negative eigenvalue
                                       (a saddle; below -3e-6 mean|diag|) is left along that mode to a stable
-                                      planar equilibrium before the stiffness analysis; 0: kept (shifted stiffness) */
+                                      planar equilibrium before the stiffness analysis, and a shifted stiffness
+                                      (mechanisms, saddles kept) shifts modulo rigid translations (gauge invariant);
+                                      0: the behaviour before both (saddles kept, shift on the pinned unknowns) */
 } infl_homog_opts;
 void infl_homog_opts_defaults(infl_homog_opts *opts);
 

@@ -47,7 +47,7 @@ static infl_status infl__hstiff_tfix_build(infl_ctx *ctx, infl__homog_cell *c, i
     int d, a, b, k = 0;
     infl_status st = INFL_OK;
     t->k = 0;
-    if (!(shift > 0)) return INFL_OK;
+    if (!(shift > 0) || !c->shift_modulo_translations) return INFL_OK;
     if (t->n != n || !t->u) {
         infl__free(ctx, t->u);
         infl__free(ctx, t->z);

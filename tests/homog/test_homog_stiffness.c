@@ -352,7 +352,8 @@ static void test_unstable_mode(void) {
 
 /* The shifted stiffness does not depend on the gauge: at the pillow grid's saddle (shifted u block)
    the bending samples and the stretching tensor with the pin on another node (full u block) equal
-   those with the original pin, to 1e-9 relative (the shift acts modulo translations). */
+   those with the original pin, to 1e-9 relative (the shift acts modulo translations); with the
+   shift on the pinned unknowns (before) they differ by 3e-5. */
 static void test_shifted_stiffness_gauge_invariant(void) {
     cellrun r;
     infl__homog_solve_opts so;
@@ -388,16 +389,22 @@ static void test_shifted_stiffness_gauge_invariant(void) {
            (int)other, kb1[0]);
     for (i = 0; i < 5; i++) CHECK_NEAR(kb1[i], kb0[i], 1e-9 * fabs(kb0[2]));
     for (i = 0; i < 9; i++) CHECK_NEAR(c1[i], c0[i], 1e-9 * (fabs(c0[0]) + fabs(c0[4])));
+    /* the shift on the pinned unknowns (before): it depends on the pin */
+    r.cell.shift_modulo_translations = 0;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kb1));
     r.cell.pin_node = pin0;
+    CHECK_OK(infl__homog_bending_samples(r.ctx, &r.cell, r.x, 5, alphas, kb0));
+    printf("    shift on the pinned unknowns: k_b(0.3) pin %d: %.12g, pin %d: %.12g\n", (int)pin0, kb0[0], (int)other, kb1[0]);
+    CHECK(fabs(kb1[0] - kb0[0]) > 1e-6 * fabs(kb0[0]));
+    r.cell.shift_modulo_translations = 1;
     r.cell.has_reduced = 1;
     cell_free(&r);
 }
 
 /* The benchmark cosine cell (A = 0.1837, h/25, the reference's demo sample): its planar equilibrium
    restricted to states symmetric under the exchange of the sheets is a saddle (a u block eigenvalue
-   of -2.3e-5 mean|diag|); kept (stable_equilibrium = 0) its stiffness needs a shift (which broke the
-   mirror oracle, odd q -0.06 and -0.36 N mm against q0 = 2.89, while it was applied in the gauge of
-   the pinned node; now modulo translations). Left along the mode to the stable
+   of -2.3e-5 mean|diag|); kept (stable_equilibrium = 0, the old behaviour) its stiffness needs a shift
+   and breaks the mirror oracle (odd q -0.06 and -0.36 N mm against q0 = 2.89). Left along the mode to the stable
    planar equilibrium nearby (lower energy, positive definite u block, no shift), the mirror oracle
    holds: s3 = 0, q1 = q3 = 0, C13 = C23 = 0 (doc/homogenization.md). */
 static void test_mirrored_cosine_benchmark_cell(void) {
@@ -418,13 +425,10 @@ static void test_mirrored_cosine_benchmark_cell(void) {
            a, (int)r0.shifted, r0.q[0], r0.q[1], r0.q[2], r0.q[3], r0.q[4], (int)r.escaped, r.min_eigenvalue, (int)r.shifted,
            r.q[0], r.q[1], r.q[2], r.q[3], r.q[4], r0.energy, r.energy);
     CHECK(r.planar && r0.planar);
-    /* kept, the saddle needs a shift; the shift modulo translations (not in the gauge of the pinned
-       node, which broke the oracle: odd q -0.06, -0.36 N mm) keeps the mirror symmetry, but the
-       values are those of a regularized saddle (q4 1.17 against 1.97 at the stable state) */
+    /* the old behaviour: the saddle kept, its stiffness shifted in the gauge of the pinned node, breaks
+       the oracle (a test that can fail) */
     CHECK(r0.shifted && r0.escaped == 0);
-    CHECK_NEAR(r0.q[1], 0.0, 1e-7 * r0.kb_max);
-    CHECK_NEAR(r0.q[3], 0.0, 1e-7 * r0.kb_max);
-    CHECK(fabs(r0.q[4] - r.q[4]) > 0.2 * r.q[4]);
+    CHECK(fabs(r0.q[3]) > 1e-2 * r0.kb_max);
     /* the escape: a lower, stable state; the mirror oracle */
     CHECK(r.escaped >= 1 && !r.shifted);
     CHECK(r.min_eigenvalue < -1e-6);
