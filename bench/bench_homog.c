@@ -4,11 +4,16 @@
    (the machine may be shared, so CPU time is the figure to compare).
    Usage: bench_homog [--family F] [--params a,b,c] [--resolution R] [--repeat N] */
 #include "../inflatable.h"
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+static void bench_homog_num(double v, const char *after) {
+    if (isfinite(v)) printf("%.6g%s", v, after);
+    else printf("null%s", after);
+}
 static int g_stable = 1; /* --stable 0: keep unstable planar equilibria (opts.stable_equilibrium) */
 static void run(const char *family, const double *params, double resolution, int repeat) {
     infl_ctx_config cfg;
@@ -46,15 +51,19 @@ static void run(const char *family, const double *params, double resolution, int
         if (r.seconds < best) best = r.seconds;
     }
     printf("{\"bench\":\"homog\",\"case\":\"%s\",\"params\":[%.6g,%.6g,%.6g],\"n\":%d,\"resolution\":%.6g,"
-           "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"mesh_cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,"
-           "\"Cs\":[%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g],\"q\":[%.6g,%.6g,%.6g,%.6g,%.6g],"
-           "\"kb_min\":%.6g,\"kb_max\":%.6g,\"ks_min\":%.6g,\"ks_max\":%.6g,\"planar\":%d,\"restarted\":%d,"
-           "\"shifted\":%d,\"escaped\":%d,\"min_eigenvalue\":%.3g}\n",
+           "\"seconds\":%.4f,\"cpu_seconds\":%.4f,\"mesh_cpu_seconds\":%.4f,\"newton_iterations\":%d,\"s\":[%.7f,%.7f],\"s3\":%.3g,",
            family, params[0], f->num_params > 1 ? params[1] : 0.0, f->num_params > 2 ? params[2] : 0.0,
-           (int)r.num_vertices, resolution, best, best_cpu, mesh_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3, r.Cs[0], r.Cs[1],
-           r.Cs[2], r.Cs[3], r.Cs[4], r.Cs[5], r.Cs[6], r.Cs[7], r.Cs[8], r.q[0], r.q[1], r.q[2], r.q[3], r.q[4],
-           r.kb_min, r.kb_max, r.ks_min, r.ks_max, (int)r.planar, (int)r.restarted, (int)r.shifted, (int)r.escaped,
-           r.min_eigenvalue);
+           (int)r.num_vertices, resolution, best, best_cpu, mesh_cpu, (int)r.newton_iterations, r.s[0], r.s[1], r.s3);
+    /* stiffnesses are NaN for a buckled cell: JSON null */
+    fputs("\"Cs\":[", stdout);
+    for (k = 0; k < 9; k++) bench_homog_num(r.Cs[k], k < 8 ? "," : "],\"q\":[");
+    for (k = 0; k < 5; k++) bench_homog_num(r.q[k], k < 4 ? "," : "],\"kb_min\":");
+    bench_homog_num(r.kb_min, ",\"kb_max\":");
+    bench_homog_num(r.kb_max, ",\"ks_min\":");
+    bench_homog_num(r.ks_min, ",\"ks_max\":");
+    bench_homog_num(r.ks_max, "");
+    printf(",\"planar\":%d,\"restarted\":%d,\"shifted\":%d,\"escaped\":%d,\"min_eigenvalue\":%.3g}\n", (int)r.planar,
+           (int)r.restarted, (int)r.shifted, (int)r.escaped, r.min_eigenvalue);
     fflush(stdout);
     infl_ctx_destroy(ctx);
 }
