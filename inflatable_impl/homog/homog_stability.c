@@ -133,7 +133,8 @@ void infl__homog_center_height(const infl__homog_cell *c, double *x) {
 }
 
 /* a u block eigenvalue below -3e-6 mean|diag| is an unstable planar equilibrium (measured at h/25:
-   -1.1e-5 ... -6.2e-5 for the cosine, dash and Voronoi cells that escape or buckle); above, round-off
+   -3.2e-6 ... -6.2e-5 for the cosine, dash, elliptic-hole and Voronoi cells that escape or buckle;
+   the gap to the mechanisms is narrow: elliptic (42 deg, 0.16, 0.26) has -2.3e-6); above, round-off
    or a mechanism (straight tubes -2e-10, dashes along y -1e-7 ... -4e-7, pillow grids -9e-7, whose
    escapes collapse the cell along the hinge lines) */
 #define INFL__HSTAB_UNSTABLE_REL 3e-6
