@@ -14,6 +14,9 @@ static double infl__lb_clamp(const infl__lb *lb, int i, double v) {
 /* Minimize the model over the free variables starting from the Cauchy point z (with
    c = W^T (z - x) from the Cauchy step); writes the result into lb->z. x is the iterate.
    Returns 0, or nonzero when the memory must be refreshed. */
+#ifndef INFL__LB_SUB_AHEAD
+#define INFL__LB_SUB_AHEAD 32   /* rows ahead prefetched by the subspace pass */
+#endif
 static int infl__lb_subspace(infl__lb *lb, const double *x) {
     int m = lb->m, ms = lb->ms, m2 = 2 * lb->ms, col = lb->col, col2 = 2 * col, nfree = lb->nfree, ii, j, k;
     double th = lb->theta, *z = lb->z, *rz = lb->rz, *sv = lb->slotv, *wv = lb->v;
@@ -78,9 +81,9 @@ static int infl__lb_subspace(infl__lb *lb, const double *x) {
         int iv[8];
         double dk[8];
         for (q = 0; q < 8; q++) iv[q] = lb->ind[ii + (q < cnt ? q : 0)];
-        if (ii + 40 < nfree) {   /* fetch the rows of a later block */
+        if (ii + INFL__LB_SUB_AHEAD + 8 < nfree) {   /* fetch the rows of a later block */
             for (q = 0; q < 8; q++) {
-                const char *pw = (const char *)(lb->w + (size_t)lb->ind[ii + 32 + q] * (size_t)m2);
+                const char *pw = (const char *)(lb->w + (size_t)lb->ind[ii + INFL__LB_SUB_AHEAD + q] * (size_t)m2);
                 INFL__LB_PREFETCH(pw);
                 INFL__LB_PREFETCH(pw + 64);
                 INFL__LB_PREFETCH(pw + 8 * m2 - 8);
