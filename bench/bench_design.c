@@ -1,7 +1,8 @@
 /* bench_design — the whole design flow (coarsened design, stripes, extraction, sheet
    mesh, inflation, full-scale shape optimization) on a dome and a saddle target of
    1.5k vertices (300 x 300 mm), built-in cosine database. One JSON line per case with
-   the shape errors before and after the shape optimization and the stage times.
+   the shape errors before and after the shape optimization (after: of the free equilibrium,
+   springs released, and of the target-attracted one) and the stage times.
    Usage: bench_design [cell_mm] [shape_opt_iterations] [threads] */
 #include "../inflatable.h"
 #include "bench_grid.h"
@@ -41,12 +42,16 @@ int main(int argc, char **argv) {
                    "\"shape_error_mean_rel\":%.5f,\"shape_error_max_rel\":%.5f,\"shape_opt_iterations\":%d,"
                    "\"shape_opt_evaluations\":%d,\"shape_opt_newton_iterations\":%d,\"equilibrium_converged\":%d,"
                    "\"seconds_coarsened\":%.2f,\"seconds_stripes_extract_mesh\":%.2f,\"seconds_inflation\":%.2f,"
-                   "\"seconds_shape_opt\":%.2f,\"cpu_seconds\":%.2f}\n",
+                   "\"seconds_shape_opt\":%.2f,\"released\":%d,\"shape_error_mean_rel_attracted\":%.5f,"
+                   "\"shape_error_max_rel_attracted\":%.5f,\"release_newton_iterations\":%d,"
+                   "\"release_gradient_rel\":%.3g,\"seconds_release\":%.2f,\"cpu_seconds\":%.2f}\n",
                    kinds[k], target.num_vertices, r.sheet.num_vertices, r.cell_size_mm, r.shape_error_mean_rel_before,
                    r.shape_error_max_rel_before, r.shape_error_mean_rel, r.shape_error_max_rel, r.shape_opt_iterations,
                    r.shape_opt_evaluations, r.shape_opt_newton_iterations, r.sim.converged,
                    r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract + r.seconds.mesh,
-                   r.seconds.simulate, r.seconds.shape_opt, cpu);
+                   r.seconds.simulate, r.seconds.shape_opt, r.released, r.shape_error_mean_rel_attracted,
+                   r.shape_error_max_rel_attracted, r.released ? r.sim.iterations : 0, r.sim.gradient_rel,
+                   r.seconds.release, cpu);
             infl_design_result_free(ctx, &r);
         }
         fflush(stdout);
