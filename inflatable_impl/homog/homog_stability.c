@@ -6,13 +6,15 @@
    The planar Newton stage is restricted to states symmetric under the exchange of the
    sheets. Such a state can be a saddle of the full cell problem: the mirrored cosine cell
    at h/25 has a u block eigenvalue of -2.3e-5 mean|diag| in a mode that is antisymmetric
-   under the exchange (a common-height corrugation of the wrinkled regions, odd under
-   one mirror); the energy falls along it at second order and an unrestricted Newton solve
+   under the exchange (95% relative in-plane sliding of the sheets, 5% common height, in
+   wrinkled regions; odd under one mirror); the energy falls along it at second order and an
+   unrestricted Newton solve
    from the perturbed state ends in a lower, stable state. The stiffness of the saddle
    (eq. 7) would need a shifted u block, whose inverse depends on the gauge (the pinned
-   node, not fixed by the mirrors) and amplifies it by the nearly cancelled eigenvalue:
-   odd q of the mirrored cell of -0.06 and -0.36 N mm instead of 0, and q0, q4 off by 10%
-   and 30%. See doc/homogenization.md (Known limitations, measurements).
+   node, not fixed by the mirrors; homog_stiffness.c now shifts modulo translations) and
+   amplifies it by the nearly cancelled eigenvalue: odd q of the mirrored cell of -0.06 and
+   -0.36 N mm instead of 0, and q0, q4 9% and 32% below the stable state's. See
+   doc/homogenization.md ("The benchmark cosine cell"; bench_homog_symmetry).
 
    The mode comes from inverse iteration with the factorization at the smallest positive
    shift (infl__hstiff_factor), which converges to the eigenvalue nearest -shift, the most
