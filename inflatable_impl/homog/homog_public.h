@@ -37,7 +37,7 @@ typedef struct infl_homog_opts {
     int32_t wall_tension_field;    /* 1 (default, as the reference code): the tension-field relaxation also
                                       applies in fused regions; 0: fused regions (strips) resist compression */
     int32_t stable_equilibrium;    /* 1 (default): a planar equilibrium whose u block has a negative eigenvalue
-                                      (a saddle; below -3e-6 mean|diag|) is left along that mode to a stable
+                                      (a saddle; below -1e-7 mean|diag|) is left along that mode to a stable
                                       planar equilibrium before the stiffness analysis, and a shifted stiffness
                                       (mechanisms, saddles kept) shifts modulo rigid translations (gauge invariant);
                                       0: the behaviour before both (saddles kept, shift on the pinned unknowns) */

@@ -134,12 +134,14 @@ void infl__homog_center_height(const infl__homog_cell *c, double *x) {
         for (i = 0; i < c->nu; i++) x[3 * i + 2] -= num / den;
 }
 
-/* a u block eigenvalue below -3e-6 mean|diag| is an unstable planar equilibrium (measured at h/25:
-   -3.2e-6 ... -6.2e-5 for the cosine, dash, elliptic-hole and Voronoi cells that escape or buckle;
-   the gap to the mechanisms is narrow: elliptic (42 deg, 0.16, 0.26) has -2.3e-6); above, round-off
-   or a mechanism (straight tubes -2e-10, dashes along y -1e-7 ... -4e-7, pillow grids -9e-7, whose
-   escapes collapse the cell along the hinge lines) */
-#define INFL__HSTAB_UNSTABLE_REL 3e-6
+/* a u block eigenvalue below -1e-7 mean|diag| is taken as an unstable planar equilibrium and an
+   escape is tried; above, round-off or a mechanism (straight tubes -2e-10). Small negative
+   eigenvalues matter: cosine A = 0.3 at h/16 has -6.3e-7, and its shifted saddle stiffness gave
+   k_b down to -0.18 N mm (a spurious buckling restart that failed); its escape (12 Newton
+   iterations, s moved by 2e-4) gives a stable state with k_b >= 0.005. Mechanisms (dashes along
+   y -1e-7 ... -4e-7, pillow grids -9e-7) collapse when followed and are rejected by the 1e-2
+   bound on s, stopping early. */
+#define INFL__HSTAB_UNSTABLE_REL 1e-7
 /* the step along the unstable mode (max displacement, h units) */
 #define INFL__HSTAB_ESCAPE_STEP 1e-3
 /* the largest change of s1, s2, s3 accepted from an escape (a nearby stable state; the dash
