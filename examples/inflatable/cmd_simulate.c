@@ -27,6 +27,8 @@ static void infl_cmd_simulate_help(FILE *out) {
             "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
             "                      which a design's curves.svg carries, else bounding box / 60)\n"
             "  --rest REST.obj     also write the rest mesh (vertex i = vertex i of both groups)\n"
+            "  --start IN.obj      start from an inflated state of this rest mesh (e.g. a design's\n"
+            "                      inflated.obj with its sheet.obj as SHEET; default: automatic start)\n"
             "  --json              print energy, volume, iterations, max strain, seconds as JSON\n"
             "  -j T                threads (default: all)\n"
             "  -q                  no progress bar\n"
@@ -75,7 +77,7 @@ static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, d
 }
 
 int infl_cmd_simulate(int argc, char **argv) {
-    const char *in = NULL, *outp = NULL, *restp = NULL, *v;
+    const char *in = NULL, *outp = NULL, *restp = NULL, *startp = NULL, *v;
     int json = 0, quiet = 0, threads = 0;
     double max_edge = 0;
     infl_sim_opts o;
@@ -110,6 +112,8 @@ int infl_cmd_simulate(int argc, char **argv) {
                 return infl_cli_usage_error("simulate", "-j wants a thread count >= 1, not '%s'", v);
         } else if (infl_cli_opt(argc, argv, &i, "--rest", &v)) {
             restp = v;
+        } else if (infl_cli_opt(argc, argv, &i, "--start", &v)) {
+            startp = v;
         } else if (infl_cli_opt(argc, argv, &i, "-o", &v)) {
             outp = v;
         } else if (!strcmp(argv[i], "--fix-outline")) {
@@ -143,8 +147,32 @@ int infl_cmd_simulate(int argc, char **argv) {
         infl_ctx_destroy(ctx);
         return r;
     }
+    infl_mesh start;
+    memset(&start, 0, sizeof start);
+    if (startp) {
+        /* an inflated file of this rest mesh (groups top then bottom, 2n vertices) */
+        st = infl_mesh_read(ctx, startp, &start);
+        int mismatch = !st && start.num_vertices != 2 * rest.num_vertices;
+        if (st || mismatch) {
+            infl_cli_progress_done();
+            int r = INFL_CLI_ERROR;
+            if (mismatch)
+                fprintf(stderr, "inflatable simulate: %s: %d vertices, but a start of this sheet has 2 x %d (groups top, bottom)\n",
+                        startp, (int)start.num_vertices, (int)rest.num_vertices);
+            else
+                r = infl_cli_fail("simulate", ctx, st);
+            infl_mesh_free(ctx, &start);
+            infl_mesh_free(ctx, &rest);
+            infl_ctx_destroy(ctx);
+            return r;
+        }
+        o.start_top = start.vertices;
+        o.start_bottom = start.vertices + 3 * (size_t)rest.num_vertices;
+    }
     infl_sim_result res;
     st = infl_sheet_simulate(ctx, &rest, &o, &res);
+    o.start_top = o.start_bottom = NULL;
+    infl_mesh_free(ctx, &start);
     infl_cli_progress_done();
     int code = INFL_CLI_OK;
     if (st != INFL_OK && st != INFL_ERR_NOT_CONVERGED) {

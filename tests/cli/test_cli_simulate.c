@@ -74,6 +74,21 @@ static void test_simulate_svg(void) {
     CHECK(vol > 100);
     infl_mesh_free(ctx, &rm);
     infl_mesh_free(ctx, &im);
+    /* started from its own equilibrium (--start), the same sheet is at equilibrium at once */
+    {
+        char out2[512];
+        infl_test_path(out2, sizeof out2, "sim_restart.obj");
+        snprintf(args, sizeof args, "%s --pressure 30 --start %s --json -o %s", rest, out, out2);
+        CHECK(test_sim_run(args, json) == 0);
+        report = test_sim_slurp(json);
+        REQUIRE(report);
+        const char *it = strstr(report, "\"iterations\":");
+        CHECK_MSG(it && atoi(it + 13) <= 3, "%s", report);
+        free(report);
+        /* a start that is not an inflated file of this sheet is refused */
+        snprintf(args, sizeof args, "%s --pressure 30 --start %s -q -o %s", rest, rest, out2);
+        CHECK(test_sim_run(args, NULL) == 1);
+    }
     /* a rest mesh with fused marks is accepted as SHEET too */
     snprintf(args, sizeof args, "%s --pressure 30 -q -o %s", rest, out);
     CHECK(test_sim_run(args, NULL) == 0);
