@@ -445,6 +445,34 @@ static void test_mirrored_cosine_benchmark_cell(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* A small negative eigenvalue matters: cosine A = 0.3 at h/16 (u block eigenvalue -6.3e-7 mean|diag|,
+   in the antisymmetric block with the kappa column). Kept, the shifted saddle's k_b is negative
+   (down to -0.18 N mm), the §6.3 restarts return to the planar state and the solve fails; escaped,
+   the stable state nearby has k_b > 0 everywhere and the mirror oracle holds. */
+static void test_cosine_spurious_buckling(void) {
+    const infl_pattern_family *f = infl_pattern_family_find("cosine");
+    double a = 0.3;
+    infl_ctx *ctx = NULL;
+    infl_homog_opts o;
+    infl_homog_result r;
+    REQUIRE(f != NULL);
+    CHECK_OK(infl_ctx_create(&ctx, NULL));
+    infl_homog_opts_defaults(&o);
+    o.resolution = 1.0 / 16;
+    CHECK_OK(infl_homogenize_cell(ctx, f, &a, &o, &r));
+    printf("    cosine A = 0.3 h/16: escaped %d (lowest eigenvalue %.3g), k_b in [%.4f, %.4f] N mm, q1 %.2g, q3 %.2g\n",
+           (int)r.escaped, r.min_eigenvalue, r.kb_min, r.kb_max, r.q[1], r.q[3]);
+    CHECK(r.planar && r.escaped >= 1 && !r.shifted && !r.restarted);
+    CHECK(r.min_eigenvalue < 0 && r.min_eigenvalue > -3e-6);
+    CHECK(r.kb_min > 0);
+    CHECK_NEAR(r.q[1], 0.0, 1e-7 * r.kb_max);
+    CHECK_NEAR(r.q[3], 0.0, 1e-7 * r.kb_max);
+    CHECK_NEAR(r.s3, 0.0, 1e-9);
+    o.stable_equilibrium = 0;
+    CHECK_STATUS(infl_homogenize_cell(ctx, f, &a, &o, &r), INFL_ERR_NOT_CONVERGED);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
     TEST(test_stretch_tensor_vs_fd),
     TEST(test_symmetry_blocks_equal_full),
@@ -456,5 +484,6 @@ static const infl_test TESTS[] = {
     TEST(test_unstable_mode),
     TEST(test_shifted_stiffness_gauge_invariant),
     TEST(test_mirrored_cosine_benchmark_cell),
+    TEST(test_cosine_spurious_buckling),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
