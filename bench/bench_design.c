@@ -3,7 +3,7 @@
    1.5k vertices (300 x 300 mm), built-in cosine database. One JSON line per case with
    the shape errors before and after the shape optimization (after: of the free equilibrium,
    springs released, and of the target-attracted one) and the stage times.
-   Usage: bench_design [cell_mm] [shape_opt_iterations] [threads] */
+   Usage: bench_design [cell_mm] [shape_opt_iterations] [threads] [rounds] [weight_decay] */
 #include "../inflatable.h"
 #include "bench_grid.h"
 #include <math.h>
@@ -31,6 +31,8 @@ int main(int argc, char **argv) {
         infl_design_defaults(&opts);
         opts.cell_size_mm = cell;
         opts.shape_opt_iterations = iterations;
+        if (argc > 4) opts.shape_opt_rounds = atoi(argv[4]);
+        if (argc > 5) opts.shape_opt_weight_decay = atof(argv[5]);
         double c0 = bench_design_cpu();
         infl_status st = infl_design(ctx, &target, &opts, &r);
         double cpu = bench_design_cpu() - c0;

@@ -230,9 +230,8 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     if (demo) {
         /* the demo favours a short run: a coarser sheet mesh (edges h/3.3) */
         opts.mesh_edge_fraction = 0.3;
-        /* and 10 shape-optimization iterations in one round (max error about 0.5%) */
-        opts.shape_opt_iterations = 10;
-        opts.shape_opt_rounds = 1;
+        /* and 15 shape-optimization iterations (in the default 3 rounds of weaker springs) */
+        opts.shape_opt_iterations = 15;
     }
     if (a.shape_opt_iterations >= 0) opts.shape_opt_iterations = a.shape_opt_iterations;
     if (a.mesh_edge > 0) opts.mesh_edge_fraction = a.mesh_edge;

@@ -15,8 +15,8 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->start_offset_fraction = 0.15;
     opts->fit_weight_rel = 1e-2;
     opts->shape_opt_iterations = 40;
-    opts->shape_opt_rounds = 2;
-    opts->shape_opt_weight_decay = 1;
+    opts->shape_opt_rounds = 3;
+    opts->shape_opt_weight_decay = 0.1;
     opts->release_springs = 1;
     opts->release_max_iter = 400;
     infl_coarsened_defaults(&opts->coarsened);

@@ -22,9 +22,11 @@ typedef struct infl_design_opts {
                                         fit_weight * distance, i.e. vanishes as the fit improves. 0: rigid-motion pins
                                         (no shape optimization then) */
     int shape_opt_iterations;        /* L-BFGS-B iterations of the full-scale shape optimization, default 40; 0: off */
-    int shape_opt_rounds;            /* rounds (closest target points refreshed between rounds), default 2 */
-    double shape_opt_weight_decay;   /* the springs' weight is multiplied by this after each round (continuation
-                                        toward the free equilibrium), in (0, 1], default 1 */
+    int shape_opt_rounds;            /* rounds (closest target points refreshed between rounds), default 3 */
+    double shape_opt_weight_decay;   /* the springs' weight is multiplied by this after each round, and the
+                                        equilibrium re-solved at the new weight: a continuation toward the free
+                                        equilibrium (the last round of the default runs at 1/100 of fit_weight),
+                                        in (0, 1], default 0.1 */
     int release_springs;             /* 1 (default): after the shape optimization, release the springs and solve the
                                         free equilibrium (rigid-motion pins) from the attracted one; inflated.obj and
                                         shape_error_* are then that free equilibrium's, i.e. what re-simulating the
