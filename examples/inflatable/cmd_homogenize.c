@@ -154,6 +154,10 @@ int infl_cmd_homogenize(int argc, char **argv) {
         fputs(",\"pi\":", out); infl_cmd_homogenize_num(out, r.pi);
         fprintf(out, ",\"planar\":%s", r.planar ? "true" : "false");
         fprintf(out, ",\"restarted\":%s", r.restarted ? "true" : "false");
+        fprintf(out, ",\"shifted\":%s", r.shifted ? "true" : "false");
+        fprintf(out, ",\"escaped\":%d", (int)r.escaped);
+        fputs(",\"min_eigenvalue\":", out);
+        infl_cmd_homogenize_num(out, r.min_eigenvalue);
         fputs(",\"kappa\":", out); infl_cmd_homogenize_num(out, r.kappa);
         fputs(",\"pressure_kpa\":", out); infl_cmd_homogenize_num(out, r.pressure_kpa);
         fputs(",\"cell_size_mm\":", out); infl_cmd_homogenize_num(out, o.cell_size_mm);
