@@ -324,21 +324,11 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     out->shape_error_mean_rel_attracted = out->shape_error_mean_rel;
     out->shape_error_max_rel_attracted = out->shape_error_max_rel;
     if (opts->release_springs && sopts.fit_weight > 0) {
-        infl_sim_opts fo = sopts;
-        infl_sim_result fr;
         t0 = infl__seconds();
-        fo.fit_weight = 0;
-        fo.fit_targets = NULL;
-        fo.start_top = out->sim.top;
-        fo.start_bottom = out->sim.bottom;
-        if (opts->release_max_iter > 0) fo.max_iter = opts->release_max_iter;
-        st = infl_sheet_simulate(ctx, &out->sheet, &fo, &fr);
-        if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
-        if (st != INFL_OK) goto done;
         out->attracted_iterations = out->sim.iterations;
         out->attracted_gradient_rel = out->sim.gradient_rel;
-        infl_sim_result_free(ctx, &out->sim);
-        out->sim = fr;
+        st = infl__flow_equilibrium(ctx, &out->sheet, opts, out, 0, NULL, opts->release_max_iter, 0);
+        if (st != INFL_OK) goto done;
         out->released = 1;
         st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 0, fused_sim, out);
         if (st != INFL_OK) goto done;

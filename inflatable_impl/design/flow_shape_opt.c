@@ -39,12 +39,16 @@ static infl_status infl__flow_move_curves(infl_ctx *ctx, const infl_mesh *old_sh
     return INFL_OK;
 }
 
-/* the target-attracted equilibrium of the sheet at this spring weight, from out->sim's
-   state, to the full tolerance; it replaces out->sim (Newton steps accumulate) */
-static infl_status infl__flow_so_equilibrium(infl_ctx *ctx, const infl_mesh *sheet, const infl_design_opts *opts,
-                                            infl_design_result *out, double weight, const double *targets) {
+/* the equilibrium of the sheet with springs of this weight toward targets (weight 0: free,
+   rigid-motion pins), from out->sim's state, to the full tolerance within max_iter Newton
+   steps (0: opts->sim's); it replaces out->sim, whose Newton steps are added to the new
+   count when accumulate is set. Not converging is reported through sim.converged. */
+static infl_status infl__flow_equilibrium(infl_ctx *ctx, const infl_mesh *sheet, const infl_design_opts *opts,
+                                         infl_design_result *out, double weight, const double *targets, int max_iter,
+                                         int accumulate) {
     infl_sim_opts sopts = opts->sim;
     infl_sim_result r;
+    if (max_iter > 0) sopts.max_iter = max_iter;
     sopts.pressure_kpa = out->pressure_kpa;
     sopts.young_mpa = opts->young_mpa;
     sopts.thickness_mm = opts->thickness_mm;
@@ -55,7 +59,7 @@ static infl_status infl__flow_so_equilibrium(infl_ctx *ctx, const infl_mesh *she
     infl_status st = infl_sheet_simulate(ctx, sheet, &sopts, &r);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK;
     if (st != INFL_OK) return st;
-    r.iterations += out->sim.iterations;
+    if (accumulate) r.iterations += out->sim.iterations;
     infl_sim_result_free(ctx, &out->sim);
     out->sim = r;
     return INFL_OK;
@@ -89,7 +93,7 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         }
         if (round > 0 && decay < 1) {
             /* the weaker springs move the equilibrium: solve it before optimizing */
-            st = infl__flow_so_equilibrium(ctx, sheet, opts, out, weight, targets);
+            st = infl__flow_equilibrium(ctx, sheet, opts, out, weight, targets, 0, 1);
             if (st != INFL_OK) goto done;
         }
         infl__sopt_params p;
@@ -141,7 +145,7 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         so = NULL;
     }
     /* equilibrium of the final design: warm start, no evaluation cap */
-    st = infl__flow_so_equilibrium(ctx, sheet, opts, out, weight / decay /* the last round's */, targets);
+    st = infl__flow_equilibrium(ctx, sheet, opts, out, weight / decay /* the last round's */, targets, 0, 1);
     if (st != INFL_OK) goto done;
     st = infl__flow_move_curves(ctx, &old, rest_xy, &out->curves);
 done:
