@@ -134,9 +134,21 @@ void infl__sopt_initial(const infl__sopt *o, double *z);
    collapses or its equilibrium fails */
 double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad);
 infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, double *top, double *bottom);
+/* the Newton cap and tolerance of the evaluations' equilibria */
+void infl__sopt_set_newton(infl__sopt *o, int max_iter, double tolerance);
 void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations);
+/* fit points of the shape optimization (fit_targets.c) */
+typedef struct infl__fit_targets {
+    const infl_mesh_bvh *bvh;    /* the target's */
+    double *rim;                 /* the target's boundary edges, 6 doubles each */
+    int32_t num_rim;
+} infl__fit_targets;
+infl_status infl__fit_targets_init(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *bvh, infl__fit_targets *f);
+void infl__fit_targets_free(infl_ctx *ctx, infl__fit_targets *f);
+void infl__fit_targets_point(const infl__fit_targets *f, int on_outline, const double q[3], double out[3]);
 /* stage (iv) of infl_design (flow_shape_opt.c) */
-infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
-                                      double fit_weight, const double *fused, infl_design_result *out);
+infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *target_bvh,
+                                      const infl_design_opts *opts, double fit_weight, const double *fused,
+                                      infl_design_result *out);
 
 #endif

@@ -311,7 +311,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     /* (iv) full-scale shape optimization (needs the target springs: they hold the frame) */
     if (opts->shape_opt_iterations > 0 && sopts.fit_weight > 0) {
         t0 = infl__seconds();
-        st = infl__flow_shape_optimize(ctx, target_bvh, opts, sopts.fit_weight, fused, out);
+        st = infl__flow_shape_optimize(ctx, target, target_bvh, opts, sopts.fit_weight, fused, out);
         if (st != INFL_OK) goto done;
         out->seconds.shape_opt = infl__seconds() - t0;
         st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 1, fused_sim, out);

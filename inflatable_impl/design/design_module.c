@@ -14,6 +14,7 @@
 #include "coarsened_objective.c"      /* coarsened design: objective and gradient (lead) */
 #include "coarsened_design.c"         /* coarsened design: driver (lead) */
 #include "dehom_extract.c"             /* dehomogenization: curves from stripes and cells (lead) */
+#include "fit_targets.c"               /* fit points: closest target point, outline to the target rim (lead) */
 #include "shape_opt.c"                 /* full-scale shape optimization (lead) */
 #include "flow_shape_opt.c"            /* design flow stage (iv): shape optimization (lead) */
 #include "design_flow.c"               /* the design flow (lead) */

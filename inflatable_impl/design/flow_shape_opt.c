@@ -7,6 +7,10 @@
 #include "design.h"
 #include <math.h>
 #include <string.h>
+#ifdef INFL__DESIGN_TRACE
+#include <stdio.h>
+#include <stdlib.h>
+#endif
 
 typedef struct infl__flow_so_user { infl__sopt *so; } infl__flow_so_user;
 
@@ -65,10 +69,18 @@ static infl_status infl__flow_equilibrium(infl_ctx *ctx, const infl_mesh *sheet,
     return INFL_OK;
 }
 
-infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
-                                      double fit_weight, const double *fused, infl_design_result *out) {
+infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *target_bvh,
+                                      const infl_design_opts *opts, double fit_weight, const double *fused,
+                                      infl_design_result *out) {
     infl_mesh *sheet = &out->sheet;
     int32_t nv = sheet->num_vertices;
+    const double *outline = NULL;
+    infl__fit_targets fit;
+    memset(&fit, 0, sizeof fit);
+    for (int32_t k = 0; k < sheet->num_attributes; k++)
+        if (strcmp(sheet->attributes[k].name, "boundary") == 0 && sheet->attributes[k].domain == INFL_ATTR_VERTEX &&
+            sheet->attributes[k].components == 1)
+            outline = sheet->attributes[k].values;
     double h = out->cell_size_mm;
     double *targets = INFL__NEW(ctx, double, 3 * (size_t)nv);
     double *rest_xy = INFL__NEW(ctx, double, 2 * (size_t)nv);
@@ -81,15 +93,14 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
     double decay = opts->shape_opt_weight_decay > 0 && opts->shape_opt_weight_decay <= 1 ? opts->shape_opt_weight_decay : 1;
     if (!targets || !rest_xy) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
     st = infl_mesh_copy(ctx, sheet, &old);
+    if (st == INFL_OK) st = infl__fit_targets_init(ctx, target, target_bvh, &fit);
     if (st != INFL_OK) goto done;
     double weight = fit_weight;
     for (int round = 0; round < rounds; round++, weight *= decay) {
         for (int32_t v = 0; v < nv; v++) {
-            infl_closest_point cp;
             double *tp = targets + 3 * (size_t)v;
             if (!(fused && fused[v] != 0)) { tp[0] = tp[1] = tp[2] = NAN; continue; }
-            infl_mesh_bvh_closest(target_bvh, out->sim.top + 3 * (size_t)v, &cp);
-            memcpy(tp, cp.point, 3 * sizeof(double));
+            infl__fit_targets_point(&fit, outline && outline[v] != 0, out->sim.top + 3 * (size_t)v, tp);
         }
         if (round > 0 && decay < 1) {
             /* the weaker springs move the equilibrium: solve it before optimizing */
@@ -107,9 +118,15 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         p.mu_smooth = 0.01 * h * h;
         /* the equilibria of the line search stop early: near equilibrium the tension-field
            states chatter and Newton creeps (relative gradients 1e-4..1e-3 for tens of steps);
-           the final design's equilibrium below is solved to the full tolerance */
-        p.newton_max_iter = 15;
-        p.newton_tolerance = fmax(opts->sim.tolerance, 1e-4);
+           the final design's equilibrium below is solved to the full tolerance. At 1e-4 the
+           objective's noise stopped L-BFGS-B after 2 iterations in the weak-spring rounds
+           (saddle, 60 iterations); 1e-5 within 40 steps lets them run */
+        p.newton_max_iter = 40;
+        p.newton_tolerance = fmax(opts->sim.tolerance, 1e-5);
+#ifdef INFL__DESIGN_TRACE
+        if (getenv("EXP_NEWTON") && round > 0) p.newton_max_iter = atoi(getenv("EXP_NEWTON"));
+        if (getenv("EXP_TOL") && round > 0) p.newton_tolerance = atof(getenv("EXP_TOL"));
+#endif
         st = infl__sopt_create(ctx, sheet, &p, out->sim.top, out->sim.bottom, targets, &so);
         if (st != INFL_OK) goto done;
         int32_t n = infl__sopt_num_variables(so);
@@ -117,6 +134,25 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
         z = INFL__NEW(ctx, double, (size_t)n);
         if (!z) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
         infl__sopt_initial(so, z);
+#ifdef INFL__DESIGN_TRACE
+        if (getenv("EXP_FD")) {
+            /* directional check of the adjoint gradient at the round's start, equilibria converged */
+            double *g0 = INFL__NEW(ctx, double, (size_t)n), *zt = INFL__NEW(ctx, double, (size_t)n), gn = 0;
+            infl__sopt_set_newton(so, 300, 1e-9);
+            double j0 = infl__sopt_evaluate(so, z, g0);
+            for (int32_t i = 0; i < n; i++) gn += g0[i] * g0[i];
+            gn = sqrt(gn);
+            for (double t = 1e-1; t > 1e-4; t *= 0.1) {
+                for (int32_t i = 0; i < n; i++) zt[i] = z[i] - t * g0[i] / gn;
+                double jt = infl__sopt_evaluate(so, zt, NULL);
+                fprintf(stderr, "FD round %d: J %.9e  t %.0e  (J(z - t d) - J) / t = %.6e  adjoint -|g| = %.6e\n", round, j0, t,
+                        (jt - j0) / t, -gn);
+            }
+            infl__sopt_set_newton(so, p.newton_max_iter, p.newton_tolerance);
+            infl__free(ctx, g0);
+            infl__free(ctx, zt);
+        }
+#endif
         infl_lbfgsb_opts lo;
         infl_lbfgsb_defaults(&lo);
         lo.max_iter = (opts->shape_opt_iterations + rounds - 1) / rounds;
@@ -133,6 +169,10 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh_bvh *target
             out->shape_opt_evaluations += ev;
             out->shape_opt_newton_iterations += newton;
             out->shape_opt_unconverged += fails;
+#ifdef INFL__DESIGN_TRACE
+            fprintf(stderr, "round %d weight %.3e: J %.6e after %d iterations, %d evaluations (%d unconverged, %d Newton), stop %d\n",
+                    round, weight, lr.f, lr.iterations, lr.evaluations, fails, newton, lr.stop_reason);
+#endif
         }
         /* the best design: rest mesh, its equilibrium */
         st = infl__sopt_best(so, z, rest_xy, out->sim.top, out->sim.bottom);
@@ -152,6 +192,7 @@ done:
     if (so) infl__sopt_free(so);
     infl_mesh_free(ctx, &old);
     infl__free(ctx, targets);
+    infl__fit_targets_free(ctx, &fit);
     infl__free(ctx, rest_xy);
     infl__free(ctx, z);
     return st;

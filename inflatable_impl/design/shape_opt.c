@@ -3,7 +3,8 @@
    rest vertices follow harmonically (L_ii X_i = -L_ib X_b, L the P1 cotangent
    Laplacian of the initial rest mesh). For each design the target-attracted
    equilibrium x*(X) is solved (warm-started from the best design so far) and
-     J(X) = 1/(2 A_f) sum_b A_b |x*_b - P_b|^2            (fit of the fused vertices)
+     J(X) = 1/(2 L) sum_b l_b |x*_b - P_b|^2              (fit of the fused curves: l_b the
+                                                           vertex's share of their rest length L)
           + mu_c / A sum_T A0_T c(det F_T)                 (collapse barrier, F = dX/dX0)
           + mu_s / (2 A) sum_T A0_T |grad (X - X0)|^2      (smoothness of the change)
    with P_b the closest target points (held fixed during one optimization round),
@@ -16,6 +17,7 @@
 #include "design.h"
 #include "../sim/sim.h"
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define INFL__SOPT_COLLAPSE_A 0.5
@@ -36,8 +38,9 @@ struct infl__sopt {
     int32_t *lib_vertex;
     double *lib_value;
     double *fit_coef, *fit_target;  /* per reduced vertex (springs of the equilibrium) */
-    double fit_coef_total;       /* sum of fit_coef: the objective weighs vertex r by fit_coef[r] / total,
-                                    i.e. by its barycentric rest area A_b / A_f */
+    double *line_coef;           /* per reduced vertex: its share of the fusing curves' rest length (the
+                                    objective weighs vertex r by line_coef[r] / line_total) */
+    double line_total;
     double sheet_area;
     double design_scale;         /* mm per unit design variable */
     double mu_collapse, mu_smooth;
@@ -178,8 +181,8 @@ static double infl__sopt_fit(const infl__sopt *o, const double *x, double *gx) {
     double total = 0;
     if (gx) memset(gx, 0, 3 * sizeof(double) * (size_t)s->num_reduced);
     for (int32_t r = 0; r < s->num_reduced; r++) {
-        if (!(o->fit_coef[r] > 0)) continue;
-        double w = o->fit_coef[r] / o->fit_coef_total;
+        if (!(o->fit_coef[r] > 0) || !(o->line_coef[r] > 0)) continue;
+        double w = o->line_coef[r] / o->line_total;
         for (int c = 0; c < 3; c++) {
             double d = x[3 * (int64_t)r + c] - o->fit_target[3 * (int64_t)r + c];
             total += 0.5 * w * d * d;
@@ -187,6 +190,42 @@ static double infl__sopt_fit(const infl__sopt *o, const double *x, double *gx) {
         }
     }
     return total;
+}
+
+static int infl__sopt_key_cmp(const void *a, const void *b) {
+    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+    return (x > y) - (x < y);
+}
+
+/* Line-integral weights of the fit (the issue's "line integral of squared distance of
+   the inflated fused curves"): every rest edge joining two fused vertices on a triangle
+   with air (a zero-width curve, the outline, a hole rim or the rim of a fused region)
+   gives half its length to each end; edges inside fused regions give nothing. */
+static infl_status infl__sopt_line_weights(infl__sopt *o) {
+    const infl__sim_sheet *s = &o->sheet;
+    int64_t nv = s->num_vertices, n = 0;
+    int64_t *key = INFL__NEW(o->ctx, int64_t, 3 * (size_t)(s->num_triangles > 0 ? s->num_triangles : 1));
+    if (!key) return infl__no_memory(o->ctx, "shape optimization");
+    for (int32_t t = 0; t < s->num_triangles; t++) {
+        if (s->wall[t]) continue;
+        for (int i = 0; i < 3; i++) {
+            int64_t a = s->triangles[3 * t + i], b = s->triangles[3 * t + (i + 1) % 3];
+            if (s->fused[a] && s->fused[b]) key[n++] = a < b ? a * nv + b : b * nv + a;
+        }
+    }
+    qsort(key, (size_t)n, sizeof *key, infl__sopt_key_cmp);
+    for (int64_t e = 0; e < n; e++) {
+        if (e > 0 && key[e] == key[e - 1]) continue;
+        int64_t a = key[e] / nv, b = key[e] % nv;
+        double half = 0.5 * hypot(s->rest[2 * a] - s->rest[2 * b], s->rest[2 * a + 1] - s->rest[2 * b + 1]);
+        o->line_coef[s->reduced[0][a]] += half;
+        o->line_coef[s->reduced[0][b]] += half;
+    }
+    infl__free(o->ctx, key);
+    o->line_total = 0;
+    for (int32_t r = 0; r < s->num_reduced; r++)
+        if (o->fit_coef[r] > 0) o->line_total += o->line_coef[r];
+    return INFL_OK;
 }
 
 /* lambda^T d(grad_x E_membrane)/dX, accumulated with a minus sign into g (2 per vertex) */
@@ -322,6 +361,7 @@ void infl__sopt_free(infl__sopt *o) {
     infl__free(ctx, o->lib_vertex);
     infl__free(ctx, o->lib_value);
     infl__free(ctx, o->fit_coef);
+    infl__free(ctx, o->line_coef);
     infl__free(ctx, o->fit_target);
     infl__free(ctx, o->x_best);
     infl__free(ctx, o->x);
@@ -413,10 +453,11 @@ infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__
     o->design_vertex = INFL__NEW(ctx, int32_t, (size_t)nv);
     o->interior_index = INFL__NEW(ctx, int32_t, (size_t)nv);
     o->fit_coef = INFL__NEW(ctx, double, (size_t)s->num_reduced);
+    o->line_coef = INFL__NEW(ctx, double, (size_t)s->num_reduced);
     o->fit_target = INFL__NEW(ctx, double, 3 * (size_t)s->num_reduced);
     o->x = INFL__NEW(ctx, double, (size_t)nvar);
     o->x_best = INFL__NEW(ctx, double, (size_t)nvar);
-    if (!o->rest0 || !o->work_rest || !o->grad0 || !o->area0 || !o->design_vertex || !o->interior_index || !o->fit_coef ||
+    if (!o->rest0 || !o->work_rest || !o->grad0 || !o->area0 || !o->design_vertex || !o->interior_index || !o->fit_coef || !o->line_coef ||
         !o->fit_target || !o->x || !o->x_best) {
         infl__sopt_free(o);
         return infl__no_memory(ctx, "shape optimization");
@@ -434,8 +475,9 @@ infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__
         }
     }
     infl__sim_fit_springs(s, p->fit_weight, targets, o->fit_coef, o->fit_target);
-    for (int32_t r = 0; r < s->num_reduced; r++) o->fit_coef_total += o->fit_coef[r];
-    if (!(o->fit_coef_total > 0)) {
+    st = infl__sopt_line_weights(o);
+    if (st != INFL_OK) { infl__sopt_free(o); return st; }
+    if (!(o->line_total > 0)) {
         infl__sopt_free(o);
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT,
                            "shape optimization: needs fit_weight > 0 and a finite target point for some fused vertex");
@@ -476,6 +518,11 @@ infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, dou
     infl__free(o->ctx, xb);
     if (st == INFL_OK) infl__sim_sheet_scatter(&o->sheet, o->x_best, top, bottom);
     return st;
+}
+
+void infl__sopt_set_newton(infl__sopt *o, int max_iter, double tolerance) {
+    o->newton_max_iter = max_iter;
+    o->newton_tol = tolerance;
 }
 
 void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations) {
