@@ -134,8 +134,6 @@ void infl__sopt_initial(const infl__sopt *o, double *z);
    collapses or its equilibrium fails */
 double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad);
 infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, double *top, double *bottom);
-/* the Newton cap and tolerance of the evaluations' equilibria */
-void infl__sopt_set_newton(infl__sopt *o, int max_iter, double tolerance);
 void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations);
 /* fit points of the shape optimization (fit_targets.c) */
 typedef struct infl__fit_targets {

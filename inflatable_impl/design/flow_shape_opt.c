@@ -9,7 +9,6 @@
 #include <string.h>
 #ifdef INFL__DESIGN_TRACE
 #include <stdio.h>
-#include <stdlib.h>
 #endif
 
 typedef struct infl__flow_so_user { infl__sopt *so; } infl__flow_so_user;
@@ -123,10 +122,6 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, co
            (saddle, 60 iterations); 1e-5 within 40 steps lets them run */
         p.newton_max_iter = 40;
         p.newton_tolerance = fmax(opts->sim.tolerance, 1e-5);
-#ifdef INFL__DESIGN_TRACE
-        if (getenv("EXP_NEWTON") && round > 0) p.newton_max_iter = atoi(getenv("EXP_NEWTON"));
-        if (getenv("EXP_TOL") && round > 0) p.newton_tolerance = atof(getenv("EXP_TOL"));
-#endif
         st = infl__sopt_create(ctx, sheet, &p, out->sim.top, out->sim.bottom, targets, &so);
         if (st != INFL_OK) goto done;
         int32_t n = infl__sopt_num_variables(so);
@@ -134,25 +129,6 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, co
         z = INFL__NEW(ctx, double, (size_t)n);
         if (!z) { st = infl__no_memory(ctx, "shape optimization"); goto done; }
         infl__sopt_initial(so, z);
-#ifdef INFL__DESIGN_TRACE
-        if (getenv("EXP_FD")) {
-            /* directional check of the adjoint gradient at the round's start, equilibria converged */
-            double *g0 = INFL__NEW(ctx, double, (size_t)n), *zt = INFL__NEW(ctx, double, (size_t)n), gn = 0;
-            infl__sopt_set_newton(so, 300, 1e-9);
-            double j0 = infl__sopt_evaluate(so, z, g0);
-            for (int32_t i = 0; i < n; i++) gn += g0[i] * g0[i];
-            gn = sqrt(gn);
-            for (double t = 1e-1; t > 1e-4; t *= 0.1) {
-                for (int32_t i = 0; i < n; i++) zt[i] = z[i] - t * g0[i] / gn;
-                double jt = infl__sopt_evaluate(so, zt, NULL);
-                fprintf(stderr, "FD round %d: J %.9e  t %.0e  (J(z - t d) - J) / t = %.6e  adjoint -|g| = %.6e\n", round, j0, t,
-                        (jt - j0) / t, -gn);
-            }
-            infl__sopt_set_newton(so, p.newton_max_iter, p.newton_tolerance);
-            infl__free(ctx, g0);
-            infl__free(ctx, zt);
-        }
-#endif
         infl_lbfgsb_opts lo;
         infl_lbfgsb_defaults(&lo);
         lo.max_iter = (opts->shape_opt_iterations + rounds - 1) / rounds;

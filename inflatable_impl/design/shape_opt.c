@@ -520,11 +520,6 @@ infl_status infl__sopt_best(infl__sopt *o, const double *z, double *rest_xy, dou
     return st;
 }
 
-void infl__sopt_set_newton(infl__sopt *o, int max_iter, double tolerance) {
-    o->newton_max_iter = max_iter;
-    o->newton_tol = tolerance;
-}
-
 void infl__sopt_stats(const infl__sopt *o, int *evaluations, int *equilibrium_failures, int *newton_iterations) {
     *evaluations = o->evaluations;
     *equilibrium_failures = o->equilibrium_failures;
