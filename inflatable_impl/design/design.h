@@ -144,6 +144,11 @@ typedef struct infl__fit_targets {
 infl_status infl__fit_targets_init(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *bvh, infl__fit_targets *f);
 void infl__fit_targets_free(infl_ctx *ctx, infl__fit_targets *f);
 void infl__fit_targets_point(const infl__fit_targets *f, int on_outline, const double q[3], double out[3]);
+/* the curves moved with the rest deformation old_sheet -> new_xy (2 per vertex), with the
+   old mesh's fused vertices that split their segments (within tol) inserted; cell: grid
+   size for the search, about the mesh edge length (curve_follow.c) */
+infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const double *fused, const double *new_xy,
+                                double cell, double tol, infl_curve_set *curves);
 /* stage (iv) of infl_design (flow_shape_opt.c) */
 infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *target_bvh,
                                       const infl_design_opts *opts, double fit_weight, const double *fused,

@@ -17,31 +17,6 @@ static double infl__flow_so_fn(void *user, const double *z, double *grad) {
     return infl__sopt_evaluate(((infl__flow_so_user *)user)->so, z, grad);
 }
 
-/* curve points moved by the rest deformation old -> new (same triangles) */
-static infl_status infl__flow_move_curves(infl_ctx *ctx, const infl_mesh *old_sheet, const double *new_xy,
-                                         infl_curve_set *curves) {
-    infl_mesh_bvh *bvh = NULL;
-    infl_status st = infl_mesh_bvh_build(ctx, old_sheet, &bvh);
-    if (st != INFL_OK) return st;
-    for (int32_t c = 0; c < curves->num_curves; c++) {
-        infl_curve *cv = &curves->curves[c];
-        for (int32_t i = 0; i < cv->num_points; i++) {
-            double q[3] = { cv->points[2 * (size_t)i], cv->points[2 * (size_t)i + 1], 0 };
-            infl_closest_point cp;
-            infl_mesh_bvh_closest(bvh, q, &cp);
-            if (cp.face < 0) continue;
-            const int32_t *tri = old_sheet->triangles + 3 * (size_t)cp.face;
-            double p[2] = { 0, 0 };
-            for (int a = 0; a < 3; a++)
-                for (int k = 0; k < 2; k++) p[k] += cp.bary[a] * new_xy[2 * (size_t)tri[a] + k];
-            cv->points[2 * (size_t)i] = p[0];
-            cv->points[2 * (size_t)i + 1] = p[1];
-        }
-    }
-    infl_mesh_bvh_free(ctx, bvh);
-    return INFL_OK;
-}
-
 /* the equilibrium of the sheet with springs of this weight toward targets (weight 0: free,
    rigid-motion pins), from out->sim's state, to the full tolerance within max_iter Newton
    steps (0: opts->sim's); it replaces out->sim, whose Newton steps are added to the new
@@ -163,7 +138,8 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, co
     /* equilibrium of the final design: warm start, no evaluation cap */
     st = infl__flow_equilibrium(ctx, sheet, opts, out, weight / decay /* the last round's */, targets, 0, 1);
     if (st != INFL_OK) goto done;
-    st = infl__flow_move_curves(ctx, &old, rest_xy, &out->curves);
+    st = infl__curves_follow(ctx, &old, fused, rest_xy, out->mesh_max_edge_mm,
+                             fmax(4 * out->mesh_merge_tol_mm, 1e-6), &out->curves);
 done:
     if (so) infl__sopt_free(so);
     infl_mesh_free(ctx, &old);

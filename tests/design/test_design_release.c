@@ -60,6 +60,27 @@ static void test_release_reports_the_free_equilibrium(void) {
     REQUIRE(n > 0);
     CHECK_REL(r.shape_error_mean_rel, sum / n / r.bbox_diagonal_mm, 1e-9);
     CHECK_REL(r.shape_error_max_rel, mx / r.bbox_diagonal_mm, 1e-9);
+    /* the written curves pass through every fused vertex of the optimized sheet (the
+       mesher's split points moved on their own), so re-meshing curves.svg gives that sheet */
+    double worst = 0;
+    for (int32_t v = 0; v < nv; v++) {
+        if (fused[v] == 0) continue;
+        const double *p = r.sheet.vertices + 3 * (size_t)v;
+        double best = INFINITY;
+        for (int32_t ci = 0; ci < r.curves.num_curves; ci++) {
+            const infl_curve *cv = &r.curves.curves[ci];
+            int32_t ns = cv->closed ? cv->num_points : cv->num_points - 1;
+            for (int32_t i = 0; i < ns; i++) {
+                const double *p0 = cv->points + 2 * (size_t)i, *p1 = cv->points + 2 * (size_t)((i + 1) % cv->num_points);
+                double dx = p1[0] - p0[0], dy = p1[1] - p0[1], l2 = dx * dx + dy * dy;
+                double t = l2 > 0 ? ((p[0] - p0[0]) * dx + (p[1] - p0[1]) * dy) / l2 : 0;
+                t = fmin(1, fmax(0, t));
+                best = fmin(best, hypot(p0[0] + t * dx - p[0], p0[1] + t * dy - p[1]));
+            }
+        }
+        worst = fmax(worst, best);
+    }
+    CHECK_MSG(worst < 1e-6 * r.bbox_diagonal_mm, "a fused vertex lies %.3g mm off the written curves", worst);
     infl_mesh_bvh_free(ctx, bvh);
     infl_design_result_free(ctx, &r);
     infl_mesh_free(ctx, &target);
