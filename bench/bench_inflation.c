@@ -21,6 +21,13 @@ static double bench_infl_now(void) {
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static double bench_infl_cpu(void) { /* user + system CPU seconds of the process (all threads) */
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+           1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
 static double bench_infl_peak_mb(void) {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
@@ -74,17 +81,20 @@ int main(int argc, char **argv) {
     o.pressure_kpa = pressure;
     o.planar_fused = mirror;
     infl_sim_result r;
+    double cpu0 = bench_infl_cpu();
     st = infl_sheet_simulate(ctx, &rest, &o, &r);
+    double cpu_s = bench_infl_cpu() - cpu0;
     if (st != INFL_OK && st != INFL_ERR_NOT_CONVERGED) {
         fprintf(stderr, "bench_inflation: simulate: %s\n", infl_ctx_message(ctx));
         return 1;
     }
     printf("{\"bench\":\"inflation\",\"case\":\"parallel_curves_%gmm_%gkPa_%s\",\"n\":%d,\"triangles\":%d,"
-           "\"variables\":%d,\"threads\":%d,\"iterations\":%d,\"converged\":%s,\"gradient_rel\":%.3e,"
-           "\"seconds\":%.3f,\"mesh_seconds\":%.3f,\"assembly_seconds\":%.3f,\"factor_seconds\":%.3f,"
+           "\"variables\":%d,\"threads\":%d,\"iterations\":%d,\"factorizations\":%d,\"failed_factorizations\":%d,"
+           "\"converged\":%s,\"gradient_rel\":%.3e,\"energy\":%.12e,\"cpu_seconds\":%.2f,\"seconds\":%.3f,\"mesh_seconds\":%.3f,\"assembly_seconds\":%.3f,\"factor_seconds\":%.3f,"
            "\"solve_seconds\":%.3f,\"volume_mm3\":%.6g,\"max_strain\":%.5f,\"peak_rss_mb\":%.1f}\n",
            spacing, pressure, mirror ? "mirror" : "free", (int)rest.num_vertices, (int)rest.num_triangles, (int)r.num_variables,
-           infl_ctx_num_threads(ctx), r.iterations, r.converged ? "true" : "false", r.gradient_rel, r.seconds, mesh_s,
+           infl_ctx_num_threads(ctx), r.iterations, r.factorizations, r.failed_factorizations, r.converged ? "true" : "false",
+           r.gradient_rel, r.energy, cpu_s, r.seconds, mesh_s,
            r.assembly_seconds, r.factor_seconds, r.solve_seconds, r.volume, r.max_strain, bench_infl_peak_mb());
     infl_sim_result_free(ctx, &r);
     infl_mesh_free(ctx, &rest);

@@ -275,12 +275,68 @@ void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fi
     fixed[rq + 2] = 1;
 }
 
+
+#ifdef INFL__SIM_TRACE
+/* trace diagnostics (developer build only): where the accepted step moves, how many
+   elements switched tension state, the mirror asymmetry of the iterate */
+static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, const double *dx, double alpha,
+                                 int8_t *prev_state, int first) {
+    const infl__sim_sheet *s = e->sheet;
+    int32_t nv = s->num_vertices;
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+    for (int32_t v = 0; v < nv; v++) {
+        xmin = fmin(xmin, s->rest[2 * v]); xmax = fmax(xmax, s->rest[2 * v]);
+        ymin = fmin(ymin, s->rest[2 * v + 1]); ymax = fmax(ymax, s->rest[2 * v + 1]);
+    }
+    double band[3] = { 0, 0, 0 }, inplane = 0, normal = 0, big = 0, asym = 0;
+    int32_t bigv = 0;
+    for (int32_t v = 0; v < nv; v++) {
+        double bd = fmin(fmin(s->rest[2 * v] - xmin, xmax - s->rest[2 * v]), fmin(s->rest[2 * v + 1] - ymin, ymax - s->rest[2 * v + 1]));
+        int b = bd < 15 ? 0 : bd < 30 ? 1 : 2;
+        for (int sh = 0; sh < 2; sh++) {
+            if (sh == 1 && s->fused[v]) break;
+            const double *d = dx + 3 * (int64_t)s->reduced[sh][v];
+            double d2 = alpha * alpha * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            band[b] += d2;
+            inplane += alpha * alpha * (d[0] * d[0] + d[1] * d[1]);
+            normal += alpha * alpha * d[2] * d[2];
+            if (d2 > big) { big = d2; bigv = v; }
+        }
+        if (!s->fused[v]) {
+            const double *a = x + 3 * (int64_t)s->reduced[0][v], *c = x + 3 * (int64_t)s->reduced[1][v];
+            asym = fmax(asym, fmax(fmax(fabs(a[0] - c[0]), fabs(a[1] - c[1])), fabs(a[2] + c[2])));
+        }
+    }
+    int64_t flips = 0, count[3] = { 0, 0, 0 };
+    for (int64_t el = 0; el < e->num_elements; el++) {
+        int st = e->elem_state[el];
+        if (st >= 0 && st < 3) count[st]++;
+        if (!first && st != prev_state[el]) flips++;
+        prev_state[el] = (int8_t)st;
+    }
+    double tot = band[0] + band[1] + band[2];
+    fprintf(stderr, "   step |dx| %.3e max %.3e at (%.1f, %.1f)%s  share edge<15 %.2f 15-30 %.2f in %.2f  z %.2f  flips %lld  "
+            "slack %lld wrinkled %lld taut %lld  asym %.2e\n", sqrt(tot), sqrt(big), s->rest[2 * bigv], s->rest[2 * bigv + 1],
+            s->fused[bigv] ? " fused" : "", band[0] / tot, band[1] / tot, band[2] / tot, normal / (inplane + normal),
+            (long long)flips, (long long)count[0], (long long)count[1], (long long)count[2], asym);
+}
+#endif
+
 /* ---- Newton */
 static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, const double *b, int64_t nvar) {
     infl__sd_ksum s = { 0, 0 };
     for (int64_t i = 0; i < nvar; i++)
         if (e->free_index[i] >= 0) infl__sd_ksum_add(&s, a[i] * b[i]);
     return infl__sd_ksum_value(&s);
+}
+
+/* the convergence norm of a force vector (weighted in mirror mode: the full model's norm) */
+static double infl__sim_force_norm(const infl__sim_energy *e, const double *a, int64_t nvar) {
+    if (!e->norm_weight) return sqrt(infl__sim_free_dot(e, a, a, nvar));
+    infl__sd_ksum s = { 0, 0 };
+    for (int64_t i = 0; i < nvar; i++)
+        if (e->free_index[i] >= 0) infl__sd_ksum_add(&s, e->norm_weight[i] * a[i] * a[i]);
+    return sqrt(infl__sd_ksum_value(&s));
 }
 
 infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
@@ -296,6 +352,9 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double *rhs = INFL__NEW(ctx, double, (size_t)(nf > 0 ? nf : 1));
     infl_cholesky *chol = NULL;
     infl_status st = INFL_OK;
+#ifdef INFL__SIM_TRACE
+    int8_t *trace_state = NULL;
+#endif
     if (!g || !gext || !xt || !step || !rhs) { st = infl__no_memory(ctx, "Newton"); goto done; }
     if (nf == 0) { stats->converged = 1; stats->energy = infl__sim_energy_eval(e, x, NULL); goto done; }
     /* force scale: pressure and weight forces at the start */
@@ -304,7 +363,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         ext.params.k = 0;
         (void)infl__sim_energy_eval(&ext, x, gext);
     }
-    double force_scale = sqrt(infl__sim_free_dot(e, gext, gext, nvar));
+    double force_scale = infl__sim_force_norm(e, gext, nvar);
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = opts->tolerance * force_scale;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
@@ -313,13 +372,13 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
     for (int it = 0;; it++) {
-        double gnorm = sqrt(infl__sim_free_dot(e, g, g, nvar));
+        double gnorm = infl__sim_force_norm(e, g, nvar);
         stats->gradient_rel = gnorm / force_scale;
         stats->energy = energy;
         stats->iterations = it;
         if (opts->verbose)
-            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g\n", it, energy,
-                    gnorm / force_scale, tau, lm, last_alpha);
+            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g  failed %d\n", it, energy,
+                    gnorm / force_scale, tau, lm, last_alpha, stats->failed_factorizations);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
@@ -343,6 +402,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         tau = lm;
         for (;;) {
             st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
+            stats->factorizations++;
             if (st == INFL_OK) break;
             if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
             tau = fmax(4 * tau, beta);
@@ -401,9 +461,9 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         double slope = infl__sim_free_dot(e, g, step, nvar);
         if (!(slope < 0)) {
             /* not a descent direction: steepest descent scaled like the Newton step */
-            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
-            for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? -g[i] * (sn / gnorm) : 0;
-            slope = -sn * gnorm;
+            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar)), gu = sqrt(infl__sim_free_dot(e, g, g, nvar));
+            for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? -g[i] * (sn / gu) : 0;
+            slope = -sn * gu;
         }
         /* backtracking Armijo */
         double alpha = 1, new_energy = energy;
@@ -422,7 +482,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
             if (++gd_fallbacks > 3) break;
             /* gradient step with the length of the Newton step */
             double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
-            alpha = sn / gnorm;
+            alpha = sn / sqrt(infl__sim_free_dot(e, g, g, nvar));
             for (int bt = 0; bt < 40 && !accepted; bt++, alpha *= 0.5) {
                 for (int64_t i = 0; i < nvar; i++) xt[i] = e->free_index[i] >= 0 ? x[i] - alpha * g[i] : x[i];
                 new_energy = infl__sim_energy_eval(e, xt, NULL);
@@ -437,6 +497,12 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         else lm = fmax(4 * lm, 1e-8);
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         energy = infl__sim_energy_eval(e, x, g);
+#ifdef INFL__SIM_TRACE
+        if (opts->verbose) {
+            if (!trace_state) trace_state = INFL__NEW(ctx, int8_t, (size_t)e->num_elements);
+            if (trace_state) infl__sim_trace_step(e, x, step, alpha, trace_state, it == 0);
+        }
+#endif
     }
     if (chol) {
         infl_cholesky_stats cs;
@@ -446,6 +512,9 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     /* leave the element data (states, strains) at the returned x */
     (void)infl__sim_energy_eval(e, x, g);
 done:
+#ifdef INFL__SIM_TRACE
+    infl__free(ctx, trace_state);
+#endif
     if (chol) infl_cholesky_free(ctx, chol);
     infl__free(ctx, g);
     infl__free(ctx, gext);

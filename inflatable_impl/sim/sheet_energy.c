@@ -30,9 +30,10 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
     infl__sim_energy *e = job->e;
     const infl__sim_sheet *s = e->sheet;
     const infl__sim_params *par = &e->params;
+    double mult = par->mirror ? 2.0 : 1.0; /* mirror: the bottom element equals the top one */
     for (int64_t el = begin; el < end; el++) {
-        int64_t t = el >> 1;
-        int sheet = (int)(el & 1);
+        int64_t t = par->mirror ? el : el >> 1;
+        int sheet = par->mirror ? 0 : (int)(el & 1);
         const int32_t *tri = s->triangles + 3 * t;
         double xl[9];
         for (int a = 0; a < 3; a++)
@@ -54,13 +55,14 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
         double wscale = area / 6.0; /* A/3 per vertex, half per sheet */
         double gw = wscale * (par->gravity[0] * (xl[0] + xl[3] + xl[6]) + par->gravity[1] * (xl[1] + xl[4] + xl[7]) +
                               par->gravity[2] * (xl[2] + xl[5] + xl[8]));
-        e->elem_energy[el] = energy - par->pressure * vol - gw;
-        e->elem_volume[el] = vol;
+        e->elem_energy[el] = mult * (energy - par->pressure * vol - gw);
+        e->elem_volume[el] = mult * vol;
         if (job->want_grad) {
             double *g = e->elem_grad + 9 * el;
             for (int i = 0; i < 9; i++) {
                 g[i] = grad[i] - wscale * par->gravity[i % 3];
                 if (air) g[i] -= par->pressure * sign * vgrad[i];
+                g[i] *= mult;
             }
         }
         if (job->want_hess) {
@@ -69,7 +71,7 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
                 for (int p = 0; p < 81; p++) hess[p] -= par->pressure * sign * vhess[p];
             int n = 0;
             for (int p = 0; p < 9; p++)
-                for (int q = 0; q <= p; q++) h[n++] = hess[9 * p + q];
+                for (int q = 0; q <= p; q++) h[n++] = mult * hess[9 * p + q];
         }
     }
 }
@@ -104,26 +106,27 @@ void infl__sim_energy_free(infl__sim_energy *e) {
     infl__free(ctx, e->free_index);
     infl__free(ctx, e->hess_ptr);
     infl__free(ctx, e->hess_src);
+    infl__free(ctx, e->norm_weight);
     if (e->have_pattern) infl_sparse_free(ctx, &e->hessian);
     memset(e, 0, sizeof *e);
 }
 
 /* variable of element el, local dof p (vertex p/3, component p%3) */
-static inline int64_t infl__sim_elem_var(const infl__sim_sheet *s, int64_t el, int p) {
-    int64_t t = el >> 1;
-    int sheet = (int)(el & 1);
+static inline int64_t infl__sim_elem_var(const infl__sim_energy *e, int64_t el, int p) {
+    const infl__sim_sheet *s = e->sheet;
+    int64_t t = e->params.mirror ? el : el >> 1;
+    int sheet = e->params.mirror ? 0 : (int)(el & 1);
     return 3 * (int64_t)s->reduced[sheet][s->triangles[3 * t + p / 3]] + p % 3;
 }
 
 static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
     infl_ctx *ctx = e->ctx;
-    const infl__sim_sheet *s = e->sheet;
     int64_t ne = e->num_elements;
     int64_t count = 0;
     for (int64_t el = 0; el < ne; el++)
         for (int p = 0; p < 9; p++)
             for (int q = 0; q <= p; q++)
-                if (e->free_index[infl__sim_elem_var(s, el, p)] >= 0 && e->free_index[infl__sim_elem_var(s, el, q)] >= 0)
+                if (e->free_index[infl__sim_elem_var(e, el, p)] >= 0 && e->free_index[infl__sim_elem_var(e, el, q)] >= 0)
                     count++;
     count += e->num_free; /* every free variable has a diagonal entry */
     int32_t *rows = INFL__NEW(ctx, int32_t, (size_t)count);
@@ -135,7 +138,7 @@ static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
     int64_t n = 0;
     for (int64_t el = 0; el < ne; el++) {
         int32_t fi[9];
-        for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(s, el, p)];
+        for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(e, el, p)];
         for (int p = 0; p < 9; p++)
             for (int q = 0; q <= p; q++)
                 if (fi[p] >= 0 && fi[q] >= 0) {
@@ -168,7 +171,7 @@ static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
         int64_t k = 0;
         for (int64_t el = 0; el < ne; el++) {
             int32_t fi[9];
-            for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(s, el, p)];
+            for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(e, el, p)];
             int local = 0;
             for (int p = 0; p < 9; p++)
                 for (int q = 0; q <= p; q++, local++)
@@ -189,7 +192,7 @@ infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl
     e->ctx = ctx;
     e->sheet = s;
     e->params = *params;
-    e->num_elements = 2 * (int64_t)s->num_triangles;
+    e->num_elements = (params->mirror ? 1 : 2) * (int64_t)s->num_triangles;
     int64_t ne = e->num_elements, nvar = 3 * (int64_t)s->num_reduced;
     e->elem_energy = INFL__NEW(ctx, double, (size_t)ne);
     e->elem_volume = INFL__NEW(ctx, double, (size_t)ne);
@@ -205,19 +208,28 @@ infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl
         return infl__no_memory(ctx, "sheet energy");
     }
     for (int64_t el = 0; el < ne; el++)
-        for (int p = 0; p < 9; p++) e->grad_ptr[infl__sim_elem_var(s, el, p) + 1]++;
+        for (int p = 0; p < 9; p++) e->grad_ptr[infl__sim_elem_var(e, el, p) + 1]++;
     for (int64_t i = 0; i < nvar; i++) e->grad_ptr[i + 1] += e->grad_ptr[i];
     {
         int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nvar);
         if (!cursor) { infl__sim_energy_free(e); return infl__no_memory(ctx, "sheet energy"); }
         memcpy(cursor, e->grad_ptr, sizeof(int64_t) * (size_t)nvar);
         for (int64_t el = 0; el < ne; el++)
-            for (int p = 0; p < 9; p++) e->grad_src[cursor[infl__sim_elem_var(s, el, p)]++] = 9 * el + p;
+            for (int p = 0; p < 9; p++) e->grad_src[cursor[infl__sim_elem_var(e, el, p)]++] = 9 * el + p;
         infl__free(ctx, cursor);
     }
     int32_t nf = 0;
-    for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) ? -1 : nf++;
+    for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) || (params->mirror && e->grad_ptr[i + 1] == e->grad_ptr[i]) ? -1 : nf++;
     e->num_free = nf;
+    if (params->mirror) {
+        /* only the top copies carry elements (bottom copies of non-fused vertices have none and
+           are fixed above); norm weights: a non-fused top variable stands for itself and its
+           mirror image, whose full-model gradients are each half of the doubled one */
+        e->norm_weight = INFL__NEW(ctx, double, (size_t)nvar);
+        if (!e->norm_weight) { infl__sim_energy_free(e); return infl__no_memory(ctx, "sheet energy"); }
+        for (int32_t v = 0; v < s->num_vertices; v++)
+            for (int c = 0; c < 3; c++) e->norm_weight[3 * (int64_t)s->reduced[0][v] + c] = s->fused[v] ? 1.0 : 0.5;
+    }
     return INFL_OK;
 }
 
@@ -276,6 +288,17 @@ infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
             if (j >= 0) e->hessian.values[e->hessian.col_ptr[j]] += e->fit_coef[i / 3];
         }
     return INFL_OK;
+}
+
+void infl__sim_mirror_bottom(const infl__sim_sheet *s, double *x) {
+    for (int32_t v = 0; v < s->num_vertices; v++) {
+        if (s->fused[v]) continue;
+        const double *a = x + 3 * (int64_t)s->reduced[0][v];
+        double *b = x + 3 * (int64_t)s->reduced[1][v];
+        b[0] = a[0];
+        b[1] = a[1];
+        b[2] = -a[2];
+    }
 }
 
 double infl__sim_volume(const infl__sim_sheet *s, const double *x) {

@@ -63,6 +63,10 @@ typedef struct infl__sim_params {
     int wall_tension_field;/* 1: relaxation also in wall (fused-region) triangles (reference default) */
     double pressure;       /* MPa */
     double gravity[3];     /* weight per rest sheet area (both sheets together), N/mm^2, as a vector */
+    int mirror;            /* 1: the bottom sheet is the reflection z -> -z of the top: only the top
+                              elements are evaluated, their energy, volume, gradient and Hessian
+                              doubled; the bottom copies of non-fused vertices are fixed (set them
+                              with infl__sim_mirror_bottom). Needs gravity[2] == 0 and fused z held. */
 } infl__sim_params;
 /* note: initialize with infl__sim_params_defaults, then set fields */
 void infl__sim_params_defaults(infl__sim_params *p);
@@ -93,7 +97,12 @@ typedef struct infl__sim_energy {
     const double *fit_coef, *fit_target;
     /* last evaluation */
     double elastic_energy, volume, gravity_work, fit_energy;
+    /* mirror mode: per variable weight of the convergence norm (1/2 on non-fused top variables,
+       1 on fused ones) so that the norm equals the full two-sheet model's; NULL otherwise */
+    double *norm_weight;
 } infl__sim_energy;
+/* Mirror mode: bottom copies of non-fused vertices := reflection of the top copies. */
+void infl__sim_mirror_bottom(const infl__sim_sheet *s, double *x);
 
 infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl__sim_sheet *sheet,
                                   const infl__sim_params *params, const uint8_t *fixed /* per variable or NULL */);
@@ -114,6 +123,7 @@ typedef struct infl__sim_newton_opts {
 } infl__sim_newton_opts;
 typedef struct infl__sim_newton_stats {
     int iterations, converged, failed_factorizations, curvature_steps;
+    int factorizations;        /* all numeric factorizations, failed ones included */
     double gradient_rel, energy;
     double assembly_seconds, factor_seconds, solve_seconds;
     int64_t nnz_l;

@@ -19,6 +19,7 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->start_contract = 1;
     o->wall_tension_field = 1;
     o->negative_curvature = 1;
+    o->mirror_solve = 1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -167,6 +168,18 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
                          opts.gravity_direction[2] * opts.gravity_direction[2]);
         for (int c = 0; c < 3; c++) par.gravity[c] = opts.gravity * opts.gravity_direction[c] / gd;
     }
+    /* mirror-symmetric solve: the top sheet only (see mirror_solve); a given start must be
+       symmetric itself */
+    par.mirror = opts.planar_fused && opts.mirror_solve && !(opts.fit_weight > 0) && par.gravity[2] == 0;
+    if (par.mirror && opts.start_top) {
+        double scale = 0, asym = 0;
+        for (int32_t v = 0; v < sheet.num_vertices; v++) {
+            const double *a = opts.start_top + 3 * (int64_t)v, *b = opts.start_bottom + 3 * (int64_t)v;
+            scale = fmax(scale, fmax(fabs(a[0]), fabs(a[1])));
+            if (!sheet.fused[v]) asym = fmax(asym, fmax(fmax(fabs(a[0] - b[0]), fabs(a[1] - b[1])), fabs(a[2] + b[2])));
+        }
+        if (asym > 1e-12 * fmax(scale, 1.0)) par.mirror = 0;
+    }
     st = infl__sim_energy_init(ctx, &energy, &sheet, &par, fixed);
     if (st != INFL_OK) goto done;
     if (opts.fit_weight > 0) {
@@ -184,6 +197,15 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     infl__sim_newton_stats stats;
     st = infl__sim_newton(&energy, x, &nopts, &stats);
     if (st != INFL_OK) goto done;
+    if (par.mirror) {
+        /* back to the two-sheet model for the result (states and strains of both sheets) */
+        infl__sim_mirror_bottom(&sheet, x);
+        infl__sim_energy_free(&energy);
+        par.mirror = 0;
+        st = infl__sim_energy_init(ctx, &energy, &sheet, &par, fixed);
+        if (st != INFL_OK) goto done;
+        (void)infl__sim_energy_eval(&energy, x, NULL);
+    }
     /* fill the result */
     int32_t nv = sheet.num_vertices, nt = sheet.num_triangles;
     r.num_vertices = nv;
@@ -228,6 +250,8 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.assembly_seconds = stats.assembly_seconds;
     r.factor_seconds = stats.factor_seconds;
     r.solve_seconds = stats.solve_seconds;
+    r.factorizations = stats.factorizations;
+    r.failed_factorizations = stats.failed_factorizations;
     r.seconds = infl__seconds() - t_start;
     if (!r.converged)
         st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,

@@ -53,6 +53,11 @@ typedef struct infl_sim_opts {
                                    follows the most negative curvature direction (a few inverse
                                    iterations with the shifted factor); 0: shifted Newton only */
     const double *fit_targets;  /* 3 per rest vertex */
+    int mirror_solve;           /* with planar_fused, no weight along z and no target springs:
+                                   1 (default) solves for the top sheet only, the bottom being its
+                                   mirror image z -> -z (half the unknowns, no antisymmetric modes;
+                                   the same equilibrium when the two-sheet solution is symmetric,
+                                   as measured on the channel sheets); 0: both sheets free */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
@@ -72,6 +77,8 @@ typedef struct infl_sim_result {
     int8_t *tension_top, *tension_bottom; /* per triangle: 0 slack, 1 wrinkled, 2 taut */
     int32_t num_variables;      /* 3 * (vertices + non-fused vertices) */
     double fit_energy;          /* the target springs' part of energy (0 without fit_weight) */
+    int factorizations;         /* Newton's numeric factorizations, failed (indefinite) ones included */
+    int failed_factorizations;  /* factorizations that found the shifted Hessian indefinite */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);
