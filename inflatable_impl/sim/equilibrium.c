@@ -5,6 +5,9 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
+#ifdef INFL__SIM_TRACE
+#include <stdlib.h>
+#endif
 
 /* ---- automatic start: top +z, bottom -z, shaped like the circular tube of the local
    channel half-width D (flat distance to the nearest fused vertex d, D the largest d
@@ -492,9 +495,52 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         } else {
             gd_fallbacks = 0;
         }
+#ifdef INFL__SIM_TRACE
+        if (accepted && alpha == 1 && getenv("INFL_X_EXTRA")) {
+            /* experiment: extrapolate while the energy keeps falling */
+            double *xs = INFL__NEW(ctx, double, (size_t)nvar);
+            if (xs) {
+                double a2 = 2;
+                for (int k = 0; k < 4; k++, a2 *= 2) {
+                    for (int64_t i = 0; i < nvar; i++) xs[i] = x[i] + a2 * step[i];
+                    double e2 = infl__sim_energy_eval(e, xs, NULL);
+                    if (!(e2 < new_energy)) break;
+                    new_energy = e2;
+                    alpha = a2;
+                    memcpy(xt, xs, sizeof(double) * (size_t)nvar);
+                }
+                infl__free(ctx, xs);
+                if (alpha > 1) fprintf(stderr, "   extrapolated alpha %g\n", alpha);
+            }
+        }
+        int lm_mode = getenv("INFL_X_LM") ? atoi(getenv("INFL_X_LM")) : 0;
+        double lm_up = getenv("INFL_X_UP") ? atof(getenv("INFL_X_UP")) : 4, lm_down = getenv("INFL_X_DOWN") ? atof(getenv("INFL_X_DOWN")) : 4;
+        double raise_below = getenv("INFL_X_RAISE") ? atof(getenv("INFL_X_RAISE")) : 1;
+        if (lm_mode == 1) {
+            /* ratio of actual to predicted decrease (unshifted quadratic model) */
+            double *hs = INFL__NEW(ctx, double, (size_t)nf + 1), *sf = INFL__NEW(ctx, double, (size_t)nf + 1);
+            double shs = 0;
+            if (hs && sf) {
+                for (int64_t i = 0; i < nvar; i++) if (e->free_index[i] >= 0) sf[e->free_index[i]] = step[i];
+                infl_sparse_matvec(&e->hessian, sf, hs);
+                for (int32_t j = 0; j < nf; j++) shs += sf[j] * hs[j];
+            }
+            infl__free(ctx, hs);
+            infl__free(ctx, sf);
+            double pred = alpha * slope + 0.5 * alpha * alpha * shs, rho = (new_energy - energy) / pred;
+            fprintf(stderr, "   rho %.3f\n", rho);
+            if (rho < 0.25 || alpha < raise_below) lm = fmax(lm_up * lm, 1e-8);
+            else if (rho > 0.75 && alpha >= 1) lm = lm < 1e-9 ? 0 : lm / lm_down;
+        } else {
+            if (accepted && alpha >= raise_below) { if (alpha >= 1) lm = lm < 1e-9 ? 0 : lm / lm_down; }
+            else lm = fmax(lm_up * lm, 1e-8);
+        }
+        last_alpha = alpha;
+#else
         last_alpha = alpha;
         if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
         else lm = fmax(4 * lm, 1e-8);
+#endif
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         energy = infl__sim_energy_eval(e, x, g);
 #ifdef INFL__SIM_TRACE

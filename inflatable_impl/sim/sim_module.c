@@ -6,3 +6,4 @@
 #include "sheet_energy.c"    /* assembled potential, gradient, fixed-pattern Hessian */
 #include "equilibrium.c"     /* Newton, automatic start, rigid-motion pins */
 #include "sim_api.c"         /* public API, result, inflated OBJ */
+#include "sim_transfer.c"     /* coarse-to-fine transfer of an inflated state */

@@ -94,3 +94,10 @@ infl_status infl_sim_write_obj(infl_ctx *ctx, const char *path, const infl_mesh 
 /* Volume enclosed by given top/bottom positions of a rest mesh (same conventions). */
 infl_status infl_sheet_volume(infl_ctx *ctx, const infl_mesh *rest, const double *top,
                               const double *bottom, double *volume);
+
+/* Transfer an inflated state to another rest mesh of the same sheet (coarse-to-fine starts):
+   each vertex of dst is located in a triangle of src's rest mesh and gets the barycentric
+   interpolation of its top and bottom positions (nearest triangle, clamped, outside src).
+   Pass the result as start_top / start_bottom (dst vertex order, 3 per vertex each). */
+infl_status infl_sim_transfer(infl_ctx *ctx, const infl_mesh *src, const double *src_top, const double *src_bottom,
+                              const infl_mesh *dst, double *dst_top, double *dst_bottom);
