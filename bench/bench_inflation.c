@@ -87,7 +87,6 @@ int main(int argc, char **argv) {
     memset(&prev, 0, sizeof prev);
     double mesh_s = 0, cpu_total = 0, wall_total = 0, asm_s = 0, fac_s = 0, sol_s = 0;
     int coarse_iterations = 0, coarse_factorizations = 0;
-    int status = 0;
     for (int level = levels; level >= 0; level--) {
         double tgt = (double)target / pow(4.0, level);
         infl_sheet_mesh_opts mo;
@@ -107,6 +106,7 @@ int main(int argc, char **argv) {
         infl_sim_defaults(&o);
         o.pressure_kpa = pressure;
         o.planar_fused = mirror;
+        o.max_iter = 400; /* the library default is 200; the 100k sheet needs more */
         if (level > 0) o.tolerance = coarse_tol;
         double *start = NULL;
         if (prev.top) {
@@ -160,12 +160,11 @@ int main(int argc, char **argv) {
                r.factorizations, r.failed_factorizations, coarse_iterations, coarse_factorizations,
                r.converged ? "true" : "false", r.gradient_rel, r.energy, cpu_total, wall_total, mesh_s, asm_s, fac_s, sol_s,
                r.volume, r.max_strain, bench_infl_peak_mb());
-        if (!r.converged) status = 0; /* reported, not an error of the benchmark */
         infl_sim_result_free(ctx, &r);
         infl_mesh_free(ctx, &rest);
     }
     free(sheet.pts);
     free(sheet.cs.curves);
     infl_ctx_destroy(ctx);
-    return status;
+    return 0;
 }

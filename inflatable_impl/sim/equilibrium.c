@@ -5,9 +5,6 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
-#ifdef INFL__SIM_TRACE
-#include <stdlib.h>
-#endif
 
 /* ---- automatic start: top +z, bottom -z, shaped like the circular tube of the local
    channel half-width D (flat distance to the nearest fused vertex d, D the largest d
@@ -372,6 +369,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
     double last_alpha = 0;
+    double prev_shift = 0; /* shift of the last successful factorization */
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
     for (int it = 0;; it++) {
@@ -403,6 +401,13 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         /* damping: tau starts at the Levenberg-Marquardt level lm (raised after short steps,
            lowered after full ones); it damps the near-null hinge modes of fusing lines */
         tau = lm;
+        /* warm shift: when the previous Hessian needed a shift above its damping level, start
+           from half that shift instead of retrying lm (saves the failed factorization that
+           retrying usually costs; measured -16% factorizations on three channel sheets) */
+        if (prev_shift > lm) {
+            tau = fmax(lm, prev_shift / 2);
+            beta = fmax(tau / 2, beta_min);
+        }
         for (;;) {
             st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
             stats->factorizations++;
@@ -414,6 +419,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
             if (tau > 1e80) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: Hessian shift overflow"); goto done; }
         }
         if (tau == lm) beta = fmax(beta / 2, beta_min);
+        prev_shift = tau;
         stats->factor_seconds += infl__seconds() - t0;
         t0 = infl__seconds();
         for (int64_t i = 0; i < nvar; i++)
@@ -495,52 +501,9 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         } else {
             gd_fallbacks = 0;
         }
-#ifdef INFL__SIM_TRACE
-        if (accepted && alpha == 1 && getenv("INFL_X_EXTRA")) {
-            /* experiment: extrapolate while the energy keeps falling */
-            double *xs = INFL__NEW(ctx, double, (size_t)nvar);
-            if (xs) {
-                double a2 = 2;
-                for (int k = 0; k < 4; k++, a2 *= 2) {
-                    for (int64_t i = 0; i < nvar; i++) xs[i] = x[i] + a2 * step[i];
-                    double e2 = infl__sim_energy_eval(e, xs, NULL);
-                    if (!(e2 < new_energy)) break;
-                    new_energy = e2;
-                    alpha = a2;
-                    memcpy(xt, xs, sizeof(double) * (size_t)nvar);
-                }
-                infl__free(ctx, xs);
-                if (alpha > 1) fprintf(stderr, "   extrapolated alpha %g\n", alpha);
-            }
-        }
-        int lm_mode = getenv("INFL_X_LM") ? atoi(getenv("INFL_X_LM")) : 0;
-        double lm_up = getenv("INFL_X_UP") ? atof(getenv("INFL_X_UP")) : 4, lm_down = getenv("INFL_X_DOWN") ? atof(getenv("INFL_X_DOWN")) : 4;
-        double raise_below = getenv("INFL_X_RAISE") ? atof(getenv("INFL_X_RAISE")) : 1;
-        if (lm_mode == 1) {
-            /* ratio of actual to predicted decrease (unshifted quadratic model) */
-            double *hs = INFL__NEW(ctx, double, (size_t)nf + 1), *sf = INFL__NEW(ctx, double, (size_t)nf + 1);
-            double shs = 0;
-            if (hs && sf) {
-                for (int64_t i = 0; i < nvar; i++) if (e->free_index[i] >= 0) sf[e->free_index[i]] = step[i];
-                infl_sparse_matvec(&e->hessian, sf, hs);
-                for (int32_t j = 0; j < nf; j++) shs += sf[j] * hs[j];
-            }
-            infl__free(ctx, hs);
-            infl__free(ctx, sf);
-            double pred = alpha * slope + 0.5 * alpha * alpha * shs, rho = (new_energy - energy) / pred;
-            fprintf(stderr, "   rho %.3f\n", rho);
-            if (rho < 0.25 || alpha < raise_below) lm = fmax(lm_up * lm, 1e-8);
-            else if (rho > 0.75 && alpha >= 1) lm = lm < 1e-9 ? 0 : lm / lm_down;
-        } else {
-            if (accepted && alpha >= raise_below) { if (alpha >= 1) lm = lm < 1e-9 ? 0 : lm / lm_down; }
-            else lm = fmax(lm_up * lm, 1e-8);
-        }
-        last_alpha = alpha;
-#else
         last_alpha = alpha;
         if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
         else lm = fmax(4 * lm, 1e-8);
-#endif
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         energy = infl__sim_energy_eval(e, x, g);
 #ifdef INFL__SIM_TRACE
