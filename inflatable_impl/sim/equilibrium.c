@@ -278,7 +278,8 @@ void infl__sim_rigid_pins(const infl__sim_sheet *s, const double *x, uint8_t *fi
 
 #ifdef INFL__SIM_TRACE
 /* trace diagnostics (developer build only): where the accepted step moves, how many
-   elements switched tension state, the mirror asymmetry of the iterate */
+   elements switched tension state, the mirror asymmetry of the iterate (meaningless in
+   mirror mode, where the bottom copies are only set after Newton) */
 static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, const double *dx, double alpha,
                                  int8_t *prev_state, int first) {
     const infl__sim_sheet *s = e->sheet;
