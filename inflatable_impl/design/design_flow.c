@@ -114,6 +114,31 @@ static void infl__flow_apply(const double r[9], const double t[3], int32_t n, co
    frame; otherwise the rigid fit of the fused points to their target points, refined by
    closest points) and the shape error: the fused vertices' distance to the target over
    the bbox diagonal. */
+/* Translate the sheet (curves, rest mesh, flattening) so that the curves start at 5 mm
+   from the origin: the SVG sheet writer's viewBox begins at 0 0, so curves at negative
+   coordinates (the flattening is centred on the origin) would lie outside it in a viewer.
+   The inflated states do not depend on the rest translation. */
+static void infl__flow_place_sheet(infl_design_result *out) {
+    double lo[2] = {INFINITY, INFINITY}, d[2];
+    int32_t c, i, v;
+    for (c = 0; c < out->curves.num_curves; c++)
+        for (i = 0; i < out->curves.curves[c].num_points; i++)
+            for (int k = 0; k < 2; k++) lo[k] = fmin(lo[k], out->curves.curves[c].points[2 * (size_t)i + k]);
+    if (!isfinite(lo[0]) || !isfinite(lo[1])) return;
+    d[0] = 5 - lo[0];
+    d[1] = 5 - lo[1];
+    for (c = 0; c < out->curves.num_curves; c++)
+        for (i = 0; i < out->curves.curves[c].num_points; i++)
+            for (int k = 0; k < 2; k++) out->curves.curves[c].points[2 * (size_t)i + k] += d[k];
+    for (v = 0; v < out->sheet.num_vertices; v++)
+        for (int k = 0; k < 2; k++) out->sheet.vertices[3 * (size_t)v + k] += d[k];
+    for (v = 0; v < out->flat.num_vertices; v++)
+        for (int k = 0; k < 2; k++) out->flat.vertices[3 * (size_t)v + k] += d[k];
+    if (out->coarsened.flat_positions)
+        for (v = 0; v < out->coarsened.num_vertices; v++)
+            for (int k = 0; k < 2; k++) out->coarsened.flat_positions[2 * (size_t)v + k] += d[k];
+}
+
 static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const double *fused, int32_t nfused,
                                       const double *fused_target, int held_frame, double *fused_sim,
                                       infl_design_result *out) {
@@ -334,6 +359,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
         if (st != INFL_OK) goto done;
         out->seconds.release = infl__seconds() - t0;
     }
+    infl__flow_place_sheet(out);
 done:
     if (st != INFL_OK) infl_design_result_free(ctx, out);
     infl_material_model_free(ctx, model);

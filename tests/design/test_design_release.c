@@ -81,6 +81,13 @@ static void test_release_reports_the_free_equilibrium(void) {
         worst = fmax(worst, best);
     }
     CHECK_MSG(worst < 1e-6 * r.bbox_diagonal_mm, "a fused vertex lies %.3g mm off the written curves", worst);
+    /* the sheet is placed in the positive quadrant (the SVG viewBox starts at 0 0) */
+    double lo[2] = {INFINITY, INFINITY};
+    for (int32_t ci = 0; ci < r.curves.num_curves; ci++)
+        for (int32_t i = 0; i < r.curves.curves[ci].num_points; i++)
+            for (int k = 0; k < 2; k++) lo[k] = fmin(lo[k], r.curves.curves[ci].points[2 * (size_t)i + k]);
+    CHECK_NEAR(lo[0], 5.0, 1e-9);
+    CHECK_NEAR(lo[1], 5.0, 1e-9);
     infl_mesh_bvh_free(ctx, bvh);
     infl_design_result_free(ctx, &r);
     infl_mesh_free(ctx, &target);
