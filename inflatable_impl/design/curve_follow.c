@@ -2,9 +2,8 @@
    the rest deformation (piecewise linear on the sheet mesh it was optimized on), and the
    mesh vertices that split a curve segment (the mesher's Steiner points, each a design
    variable of its own) are inserted at their new positions. Without them curves.svg would
-   keep only the extracted points and lose the optimization's detail between them: on the
-   saddle, a free inflation of the re-meshed curves then ended at 0.53% / 3.5% from the
-   target against 0.09% / 0.73% for the optimized sheet mesh itself. */
+   keep only the extracted points and lose the optimization's detail between them, so it
+   would describe a different sheet than sheet.obj. */
 #include "design.h"
 #include <math.h>
 #include <stdlib.h>
