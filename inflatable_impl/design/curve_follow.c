@@ -69,10 +69,10 @@ static infl_status infl__cf_grid_build(infl_ctx *ctx, const infl_mesh *m, const 
 
 /* fused vertices inside segment a-b, by parameter: those on it (to rounding), and those of
    the same curve within tol of it (the mesher merges points closer than its merge
-   tolerance, which moves them off the segment) */
+   tolerance, which moves them off the segment); each vertex joins a curve once (taken) */
 static infl_status infl__cf_segment_hits(infl_ctx *ctx, const infl_mesh *m, const infl__cf_grid *g, const double *curve_of,
-                                        int32_t curve, const double *a, const double *b, double tol, infl__cf_hit **hits,
-                                        int32_t *count, int32_t *cap) {
+                                        int32_t curve, const double *a, const double *b, double tol, int32_t *taken,
+                                        infl__cf_hit **hits, int32_t *count, int32_t *cap) {
     double d[2] = { b[0] - a[0], b[1] - a[1] }, len2 = d[0] * d[0] + d[1] * d[1];
     *count = 0;
     if (!(len2 > 0)) return INFL_OK;
@@ -89,7 +89,8 @@ static infl_status infl__cf_segment_hits(infl_ctx *ctx, const infl_mesh *m, cons
                 double off = fabs((p[0] - a[0]) * d[1] - (p[1] - a[1]) * d[0]) / len, eps = 1e-9 * (1 + len);
                 int own = curve_of && curve_of[v] == (double)curve;
                 if (!(t > 0 && t < 1) || t * len <= eps || (1 - t) * len <= eps) continue;
-                if (!(off <= eps || (own && off <= tol))) continue;
+                if (!(off <= eps || (own && off <= tol)) || taken[v] == curve) continue;
+                taken[v] = curve;
                 if (*count == *cap) {
                     int32_t nc = *cap ? 2 * *cap : 16;
                     infl__cf_hit *nh = (infl__cf_hit *)infl__realloc(ctx, *hits, sizeof(infl__cf_hit) * (size_t)nc);
@@ -112,17 +113,20 @@ infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const
     infl__cf_hit *hits = NULL;
     int32_t nhits = 0, cap = 0;
     double *pts = NULL;
+    int32_t *taken = INFL__NEW(ctx, int32_t, (size_t)(old_sheet->num_vertices > 0 ? old_sheet->num_vertices : 1));
     const double *curve_of = NULL;
+    if (!taken) return infl__no_memory(ctx, "curves of the optimized sheet");
+    for (int32_t v = 0; v < old_sheet->num_vertices; v++) taken[v] = -1;
     for (int32_t k = 0; k < old_sheet->num_attributes; k++)
         if (strcmp(old_sheet->attributes[k].name, "curve") == 0 && old_sheet->attributes[k].domain == INFL_ATTR_VERTEX &&
             old_sheet->attributes[k].components == 1)
             curve_of = old_sheet->attributes[k].values;
     infl_status st = infl_mesh_bvh_build(ctx, old_sheet, &bvh);
-    if (st != INFL_OK) return st;
-    st = infl__cf_grid_build(ctx, old_sheet, fused, cell, &g);
+    memset(&g, 0, sizeof g);
+    if (st == INFL_OK) st = infl__cf_grid_build(ctx, old_sheet, fused, cell, &g);
     for (int32_t c = 0; c < curves->num_curves && st == INFL_OK; c++) {
         infl_curve *cv = &curves->curves[c];
-        int32_t np = cv->num_points, nseg = cv->closed ? np : np - 1, n = 0, room = np;
+        int32_t np = cv->num_points, nseg = cv->closed ? np : np - 1, n = 0, room = np > 0 ? np : 1;
         pts = INFL__NEW(ctx, double, 2 * (size_t)room);
         if (!pts) { st = infl__no_memory(ctx, "curves of the optimized sheet"); break; }
         for (int32_t i = 0; i < np && st == INFL_OK; i++) {
@@ -139,7 +143,7 @@ infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const
             nhits = 0;
             if (i < nseg)
                 st = infl__cf_segment_hits(ctx, old_sheet, &g, curve_of, c, cv->points + 2 * (size_t)i,
-                                           cv->points + 2 * (size_t)((i + 1) % np), tol, &hits, &nhits, &cap);
+                                           cv->points + 2 * (size_t)((i + 1) % np), tol, taken, &hits, &nhits, &cap);
             if (st != INFL_OK) break;
             if (n + 1 + nhits > room) {
                 room = 2 * (n + 1 + nhits);
@@ -161,6 +165,7 @@ infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const
         pts = NULL;
     }
     infl__free(ctx, pts);
+    infl__free(ctx, taken);
     infl__free(ctx, hits);
     infl__free(ctx, g.start);
     infl__free(ctx, g.vertex);

@@ -139,7 +139,7 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, co
     st = infl__flow_equilibrium(ctx, sheet, opts, out, weight / decay /* the last round's */, targets, 0, 1);
     if (st != INFL_OK) goto done;
     st = infl__curves_follow(ctx, &old, fused, rest_xy, out->mesh_max_edge_mm,
-                             fmax(4 * out->mesh_merge_tol_mm, 1e-6), &out->curves);
+                             fmax(2 * out->mesh_merge_tol_mm, 1e-6), &out->curves);
 done:
     if (so) infl__sopt_free(so);
     infl_mesh_free(ctx, &old);
