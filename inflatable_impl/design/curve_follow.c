@@ -114,13 +114,9 @@ infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const
     int32_t nhits = 0, cap = 0;
     double *pts = NULL;
     int32_t *taken = INFL__NEW(ctx, int32_t, (size_t)(old_sheet->num_vertices > 0 ? old_sheet->num_vertices : 1));
-    const double *curve_of = NULL;
+    const double *curve_of = infl__design_vertex_attribute(old_sheet, "curve");
     if (!taken) return infl__no_memory(ctx, "curves of the optimized sheet");
     for (int32_t v = 0; v < old_sheet->num_vertices; v++) taken[v] = -1;
-    for (int32_t k = 0; k < old_sheet->num_attributes; k++)
-        if (strcmp(old_sheet->attributes[k].name, "curve") == 0 && old_sheet->attributes[k].domain == INFL_ATTR_VERTEX &&
-            old_sheet->attributes[k].components == 1)
-            curve_of = old_sheet->attributes[k].values;
     infl_status st = infl_mesh_bvh_build(ctx, old_sheet, &bvh);
     memset(&g, 0, sizeof g);
     if (st == INFL_OK) st = infl__cf_grid_build(ctx, old_sheet, fused, cell, &g);

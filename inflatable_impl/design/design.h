@@ -32,6 +32,9 @@ typedef struct infl__design_topology {
    mesh is not an oriented 2-manifold (with or without boundary). */
 infl_status infl__design_topology_build(infl_ctx *ctx, const infl_mesh *mesh, infl__design_topology *topo);
 void infl__design_topology_free(infl_ctx *ctx, infl__design_topology *topo);
+/* values of the one-component vertex attribute of this name ("fused", "boundary", "curve"
+   of a sheet mesh), or NULL */
+const double *infl__design_vertex_attribute(const infl_mesh *mesh, const char *name);
 
 static inline int32_t infl__design_next(int32_t h) { return (h % 3 == 2) ? h - 2 : h + 1; }
 static inline int32_t infl__design_prev(int32_t h) { return (h % 3 == 0) ? h + 2 : h - 1; }

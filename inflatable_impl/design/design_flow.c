@@ -40,14 +40,6 @@ void infl_design_result_free(infl_ctx *ctx, infl_design_result *r) {
     memset(r, 0, sizeof *r);
 }
 
-static const double *infl__flow_fused(const infl_mesh *m) {
-    int32_t k;
-    for (k = 0; k < m->num_attributes; k++)
-        if (strcmp(m->attributes[k].name, "fused") == 0 && m->attributes[k].domain == INFL_ATTR_VERTEX)
-            return m->attributes[k].values;
-    return NULL;
-}
-
 /* Rotation R and translation t minimizing sum |R p_i + t - q_i|^2 (Kabsch, proper). */
 static void infl__flow_rigid_fit(int32_t n, const double *p, const double *q, double r[9], double t[3]) {
     double pc[3] = {0, 0, 0}, qc[3] = {0, 0, 0}, h[9] = {0}, hth[9], lam[3], vec[9], v[3][3], u[3][3];
@@ -266,7 +258,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     /* (iii) inflation, started from the target: each sheet point at its target point,
        the two sheets offset along the target normal away from fused points */
     t0 = infl__seconds();
-    fused = infl__flow_fused(&out->sheet);
+    fused = infl__design_vertex_attribute(&out->sheet, "fused");
     start_top = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     start_bottom = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     fused_sim = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);

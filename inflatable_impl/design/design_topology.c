@@ -15,6 +15,14 @@ static int infl__design_hkey_cmp(const void *pa, const void *pb) {
     return (a->half > b->half) - (a->half < b->half);
 }
 
+const double *infl__design_vertex_attribute(const infl_mesh *mesh, const char *name) {
+    for (int32_t k = 0; k < mesh->num_attributes; k++) {
+        const infl_mesh_attribute *a = &mesh->attributes[k];
+        if (strcmp(a->name, name) == 0 && a->domain == INFL_ATTR_VERTEX && a->components == 1) return a->values;
+    }
+    return NULL;
+}
+
 void infl__design_topology_free(infl_ctx *ctx, infl__design_topology *topo) {
     if (!topo) return;
     infl__free(ctx, topo->twin);

@@ -48,13 +48,9 @@ infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, co
                                       infl_design_result *out) {
     infl_mesh *sheet = &out->sheet;
     int32_t nv = sheet->num_vertices;
-    const double *outline = NULL;
+    const double *outline = infl__design_vertex_attribute(sheet, "boundary");
     infl__fit_targets fit;
     memset(&fit, 0, sizeof fit);
-    for (int32_t k = 0; k < sheet->num_attributes; k++)
-        if (strcmp(sheet->attributes[k].name, "boundary") == 0 && sheet->attributes[k].domain == INFL_ATTR_VERTEX &&
-            sheet->attributes[k].components == 1)
-            outline = sheet->attributes[k].values;
     double h = out->cell_size_mm;
     double *targets = INFL__NEW(ctx, double, 3 * (size_t)nv);
     double *rest_xy = INFL__NEW(ctx, double, 2 * (size_t)nv);
