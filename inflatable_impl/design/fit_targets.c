@@ -4,44 +4,33 @@
    boundary polyline for wall vertices on the sheet boundary). A rim point could otherwise
    overshoot the target's edge, or stay inside it, at no cost. */
 #include "design.h"
+#include "../geom/geom.h"
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
-static int infl__fit_key_cmp(const void *a, const void *b) {
-    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-    return (x > y) - (x < y);
-}
-
-/* the target's boundary edges (used by one triangle only) as segments, 6 doubles each */
+/* the target's boundary edges (halfedges without a twin) as segments, 6 doubles each */
 infl_status infl__fit_targets_init(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *bvh, infl__fit_targets *f) {
-    int64_t ne = 3 * (int64_t)target->num_triangles, nv = target->num_vertices;
+    infl__design_topology topo;
     memset(f, 0, sizeof *f);
     f->bvh = bvh;
-    int64_t *key = INFL__NEW(ctx, int64_t, (size_t)(ne > 0 ? ne : 1));
-    if (!key) return infl__no_memory(ctx, "shape optimization");
-    for (int64_t e = 0; e < ne; e++) {
-        int64_t a = target->triangles[e], b = target->triangles[e % 3 == 2 ? e - 2 : e + 1];
-        key[e] = a < b ? a * nv + b : b * nv + a;
-    }
-    qsort(key, (size_t)ne, sizeof *key, infl__fit_key_cmp);
+    infl_status st = infl__design_topology_build(ctx, target, &topo);
+    if (st != INFL_OK) return st;
     int32_t n = 0;
-    for (int64_t e = 0; e < ne;) {
-        int64_t g = e;
-        while (g < ne && key[g] == key[e]) g++;
-        if (g - e == 1) key[n++] = key[e];
-        e = g;
-    }
+    for (int32_t h = 0; h < 3 * topo.num_triangles; h++) n += topo.twin[h] < 0;
     if (n > 0) {
         f->rim = INFL__NEW(ctx, double, 6 * (size_t)n);
-        if (!f->rim) { infl__free(ctx, key); return infl__no_memory(ctx, "shape optimization"); }
-        for (int32_t i = 0; i < n; i++) {
-            memcpy(f->rim + 6 * (size_t)i, target->vertices + 3 * (key[i] / nv), 3 * sizeof(double));
-            memcpy(f->rim + 6 * (size_t)i + 3, target->vertices + 3 * (key[i] % nv), 3 * sizeof(double));
+        if (!f->rim) {
+            infl__design_topology_free(ctx, &topo);
+            return infl__no_memory(ctx, "shape optimization");
         }
-        f->num_rim = n;
+        for (int32_t h = 0; h < 3 * topo.num_triangles; h++) {
+            if (topo.twin[h] >= 0) continue;
+            double *seg = f->rim + 6 * (size_t)f->num_rim++;
+            memcpy(seg, target->vertices + 3 * (size_t)infl__design_tail(target->triangles, h), 3 * sizeof(double));
+            memcpy(seg + 3, target->vertices + 3 * (size_t)infl__design_head(target->triangles, h), 3 * sizeof(double));
+        }
     }
-    infl__free(ctx, key);
+    infl__design_topology_free(ctx, &topo);
     return INFL_OK;
 }
 
@@ -61,11 +50,8 @@ void infl__fit_targets_point(const infl__fit_targets *f, int on_outline, const d
     }
     double best = INFINITY;
     for (int32_t i = 0; i < f->num_rim; i++) {
-        const double *a = f->rim + 6 * (size_t)i, *b = a + 3;
-        double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        double t = dd > 0 ? ((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1] + (q[2] - a[2]) * d[2]) / dd : 0;
-        t = fmin(1, fmax(0, t));
-        double p[3] = { a[0] + t * d[0], a[1] + t * d[1], a[2] + t * d[2] };
+        double p[3];
+        (void)infl__closest_point_segment(q, f->rim + 6 * (size_t)i, f->rim + 6 * (size_t)i + 3, p);
         double dist = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
         if (dist < best) {
             best = dist;

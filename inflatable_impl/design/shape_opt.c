@@ -17,7 +17,6 @@
 #include "design.h"
 #include "../sim/sim.h"
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define INFL__SOPT_COLLAPSE_A 0.5
@@ -192,36 +191,25 @@ static double infl__sopt_fit(const infl__sopt *o, const double *x, double *gx) {
     return total;
 }
 
-static int infl__sopt_key_cmp(const void *a, const void *b) {
-    int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
-    return (x > y) - (x < y);
-}
-
 /* Line-integral weights of the fit (the issue's "line integral of squared distance of
    the inflated fused curves"): every rest edge joining two fused vertices on a triangle
    with air (a zero-width curve, the outline, a hole rim or the rim of a fused region)
    gives half its length to each end; edges inside fused regions give nothing. */
-static infl_status infl__sopt_line_weights(infl__sopt *o) {
+static infl_status infl__sopt_line_weights(infl__sopt *o, const infl_mesh *rest) {
     const infl__sim_sheet *s = &o->sheet;
-    int64_t nv = s->num_vertices, n = 0;
-    int64_t *key = INFL__NEW(o->ctx, int64_t, 3 * (size_t)(s->num_triangles > 0 ? s->num_triangles : 1));
-    if (!key) return infl__no_memory(o->ctx, "shape optimization");
-    for (int32_t t = 0; t < s->num_triangles; t++) {
-        if (s->wall[t]) continue;
-        for (int i = 0; i < 3; i++) {
-            int64_t a = s->triangles[3 * t + i], b = s->triangles[3 * t + (i + 1) % 3];
-            if (s->fused[a] && s->fused[b]) key[n++] = a < b ? a * nv + b : b * nv + a;
-        }
-    }
-    qsort(key, (size_t)n, sizeof *key, infl__sopt_key_cmp);
-    for (int64_t e = 0; e < n; e++) {
-        if (e > 0 && key[e] == key[e - 1]) continue;
-        int64_t a = key[e] / nv, b = key[e] % nv;
+    infl__design_topology topo;
+    infl_status st = infl__design_topology_build(o->ctx, rest, &topo);
+    if (st != INFL_OK) return st;
+    for (int32_t e = 0; e < topo.num_edges; e++) {
+        int32_t a = topo.edge_vertices[2 * e], b = topo.edge_vertices[2 * e + 1];
+        int32_t h0 = topo.edge_halfedge[2 * e], h1 = topo.edge_halfedge[2 * e + 1];
+        if (!s->fused[a] || !s->fused[b]) continue;
+        if (!((h0 >= 0 && !s->wall[h0 / 3]) || (h1 >= 0 && !s->wall[h1 / 3]))) continue;
         double half = 0.5 * hypot(s->rest[2 * a] - s->rest[2 * b], s->rest[2 * a + 1] - s->rest[2 * b + 1]);
         o->line_coef[s->reduced[0][a]] += half;
         o->line_coef[s->reduced[0][b]] += half;
     }
-    infl__free(o->ctx, key);
+    infl__design_topology_free(o->ctx, &topo);
     o->line_total = 0;
     for (int32_t r = 0; r < s->num_reduced; r++)
         if (o->fit_coef[r] > 0) o->line_total += o->line_coef[r];
@@ -475,7 +463,7 @@ infl_status infl__sopt_create(infl_ctx *ctx, const infl_mesh *rest, const infl__
         }
     }
     infl__sim_fit_springs(s, p->fit_weight, targets, o->fit_coef, o->fit_target);
-    st = infl__sopt_line_weights(o);
+    st = infl__sopt_line_weights(o, rest);
     if (st != INFL_OK) { infl__sopt_free(o); return st; }
     if (!(o->line_total > 0)) {
         infl__sopt_free(o);
