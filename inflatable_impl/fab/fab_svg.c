@@ -42,20 +42,16 @@ static void infl__fab_svg_build(const infl_curve_set *curves, const infl_sheet_i
     infl__buf_puts(b, " ");
     infl__buf_fixed(b, box[3] - box[1], 3);
     infl__buf_puts(b, "\"");
-    if (info && info->max_edge_mm > 0 && isfinite(info->max_edge_mm)) {
-        infl__buf_puts(b, " data-max-edge-mm=\"");
-        infl__buf_double(b, info->max_edge_mm);
-        infl__buf_puts(b, "\"");
-    }
-    if (info && info->merge_tol_mm > 0 && isfinite(info->merge_tol_mm)) {
-        infl__buf_puts(b, " data-merge-tol-mm=\"");
-        infl__buf_double(b, info->merge_tol_mm);
-        infl__buf_puts(b, "\"");
-    }
-    if (info && info->pressure_kpa > 0 && isfinite(info->pressure_kpa)) {
-        infl__buf_puts(b, " data-pressure-kpa=\"");
-        infl__buf_double(b, info->pressure_kpa);
-        infl__buf_puts(b, "\"");
+    if (info) {
+        /* simulation hints, the positive ones (infl_sheet_info) */
+        static const char *const hint[3] = {" data-max-edge-mm=\"", " data-merge-tol-mm=\"", " data-pressure-kpa=\""};
+        const double value[3] = {info->max_edge_mm, info->merge_tol_mm, info->pressure_kpa};
+        for (k = 0; k < 3; k++) {
+            if (!(value[k] > 0 && isfinite(value[k]))) continue;
+            infl__buf_puts(b, hint[k]);
+            infl__buf_double(b, value[k]);
+            infl__buf_puts(b, "\"");
+        }
     }
     infl__buf_puts(b, ">\n");
     infl__buf_printf(b, "<!-- inflatable %s sheet curves, mm: outline, fuse, hole -->\n", infl_version_string());
