@@ -46,14 +46,17 @@ int main(int argc, char **argv) {
                    "\"seconds_coarsened\":%.2f,\"seconds_stripes_extract_mesh\":%.2f,\"seconds_inflation\":%.2f,"
                    "\"seconds_shape_opt\":%.2f,\"released\":%d,\"shape_error_mean_rel_attracted\":%.5f,"
                    "\"shape_error_max_rel_attracted\":%.5f,\"release_newton_iterations\":%d,"
-                   "\"release_gradient_rel\":%.3g,\"seconds_release\":%.2f,\"cpu_seconds\":%.2f}\n",
+                   "\"release_gradient_rel\":%.3g,\"seconds_release\":%.2f,\"shape_error_mean_rel_remeshed\":%.5f,"
+                   "\"shape_error_max_rel_remeshed\":%.5f,\"remeshed_vertices\":%d,\"remeshed_iterations\":%d,"
+                   "\"remeshed_converged\":%d,\"seconds_remesh_check\":%.2f,\"cpu_seconds\":%.2f}\n",
                    kinds[k], target.num_vertices, r.sheet.num_vertices, r.cell_size_mm, r.shape_error_mean_rel_before,
                    r.shape_error_max_rel_before, r.shape_error_mean_rel, r.shape_error_max_rel, r.shape_opt_iterations,
                    r.shape_opt_evaluations, r.shape_opt_newton_iterations, r.sim.converged,
                    r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract + r.seconds.mesh,
                    r.seconds.simulate, r.seconds.shape_opt, r.released, r.shape_error_mean_rel_attracted,
                    r.shape_error_max_rel_attracted, r.released ? r.sim.iterations : 0, r.sim.gradient_rel,
-                   r.seconds.release, cpu);
+                   r.seconds.release, r.shape_error_mean_rel_remeshed, r.shape_error_max_rel_remeshed,
+                   (int)r.remeshed_vertices, r.remeshed_iterations, r.remeshed_converged, r.seconds.remesh_check, cpu);
             infl_design_result_free(ctx, &r);
         }
         fflush(stdout);

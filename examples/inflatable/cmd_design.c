@@ -128,6 +128,16 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_int(&j, "released", r->released);
     infl_cli_json_number(&j, "shape_error_mean_rel_attracted", r->shape_error_mean_rel_attracted);
     infl_cli_json_number(&j, "shape_error_max_rel_attracted", r->shape_error_max_rel_attracted);
+    if (r->remeshed) {
+        /* stage (vi): what re-simulating curves.svg gives (its mesh, from the design's state) */
+        infl_cli_json_object_begin(&j, "remesh_check");
+        infl_cli_json_number(&j, "shape_error_mean_rel", r->shape_error_mean_rel_remeshed);
+        infl_cli_json_number(&j, "shape_error_max_rel", r->shape_error_max_rel_remeshed);
+        infl_cli_json_int(&j, "vertices", r->remeshed_vertices);
+        infl_cli_json_int(&j, "iterations", r->remeshed_iterations);
+        infl_cli_json_bool(&j, "converged", r->remeshed_converged);
+        infl_cli_json_object_end(&j);
+    }
     infl_cli_json_number(&j, "bbox_diagonal_mm", r->bbox_diagonal_mm);
     infl_cli_json_number(&j, "cell_size_mm", r->cell_size_mm);
     infl_cli_json_number(&j, "pressure_kpa", r->pressure_kpa);
@@ -170,6 +180,7 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_number(&j, "simulate", r->seconds.simulate);
     infl_cli_json_number(&j, "shape_opt", r->seconds.shape_opt);
     infl_cli_json_number(&j, "release", r->seconds.release);
+    infl_cli_json_number(&j, "remesh_check", r->seconds.remesh_check);
     infl_cli_json_number(&j, "toolpath", r->seconds.toolpath);
     infl_cli_json_number(&j, "total", total);
     infl_cli_json_object_end(&j);
@@ -311,6 +322,11 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
                100 * r.shape_error_mean_rel, 100 * r.shape_error_max_rel, r.released ? " free" : "",
                100 * r.shape_error_mean_rel_attracted, 100 * r.shape_error_max_rel_attracted,
                100 * r.shape_error_mean_rel_before, 100 * r.shape_error_max_rel_before);
+        if (r.remeshed)
+            printf("  re-simulation check (curves.svg re-meshed, %d vertices): mean %.3f%%, max %.3f%% (%s after %d Newton "
+                   "steps)\n",
+                   (int)r.remeshed_vertices, 100 * r.shape_error_mean_rel_remeshed, 100 * r.shape_error_max_rel_remeshed,
+                   r.remeshed_converged ? "converged" : "not converged", r.remeshed_iterations);
         printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s, shape optimization %.1f s "
                "(%d iterations), free equilibrium %.1f s; equilibrium %s after %d Newton steps (relative gradient %.1e)\n",
                r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract, r.seconds.mesh,

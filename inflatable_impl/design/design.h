@@ -152,6 +152,18 @@ void infl__fit_targets_point(const infl__fit_targets *f, int on_outline, const d
    size for the search, about the mesh edge length (curve_follow.c) */
 infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const double *fused, const double *new_xy,
                                 double cell, double tol, infl_curve_set *curves);
+/* rigid alignment to the target (flow_fit.c): Kabsch fit p -> q; x -> R x + t; the fit to
+   seeds refined by `rounds` closest-point steps; fused vertices' mean / max distance to the
+   target over the diagonal */
+void infl__flow_rigid_fit(int32_t n, const double *p, const double *q, double r[9], double t[3]);
+void infl__flow_apply(const double r[9], const double t[3], int32_t n, const double *in, double *out);
+infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int32_t n, const double *p, const double *q,
+                             int rounds, double r[9], double t[3]);
+void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double *fused, const double *top, double diagonal,
+                      double *mean_rel, double *max_rel);
+/* stage (vi) of infl_design (flow_remesh_check.c) */
+infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
+                                    infl_design_result *out);
 /* stage (iv) of infl_design (flow_shape_opt.c) */
 infl_status infl__flow_shape_optimize(infl_ctx *ctx, const infl_mesh *target, const infl_mesh_bvh *target_bvh,
                                       const infl_design_opts *opts, double fit_weight, const double *fused,

@@ -19,6 +19,7 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->shape_opt_weight_decay = 0.1;
     opts->release_springs = 1;
     opts->release_max_iter = 400;
+    opts->remesh_check = 1;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);
@@ -40,72 +41,6 @@ void infl_design_result_free(infl_ctx *ctx, infl_design_result *r) {
     memset(r, 0, sizeof *r);
 }
 
-/* Rotation R and translation t minimizing sum |R p_i + t - q_i|^2 (Kabsch, proper). */
-static void infl__flow_rigid_fit(int32_t n, const double *p, const double *q, double r[9], double t[3]) {
-    double pc[3] = {0, 0, 0}, qc[3] = {0, 0, 0}, h[9] = {0}, hth[9], lam[3], vec[9], v[3][3], u[3][3];
-    int32_t i;
-    int a, b, c, order[3] = {0, 1, 2};
-    for (i = 0; i < n; i++)
-        for (a = 0; a < 3; a++) {
-            pc[a] += p[3 * (size_t)i + a] / n;
-            qc[a] += q[3 * (size_t)i + a] / n;
-        }
-    for (i = 0; i < n; i++)
-        for (a = 0; a < 3; a++)
-            for (b = 0; b < 3; b++) h[3 * a + b] += (p[3 * (size_t)i + a] - pc[a]) * (q[3 * (size_t)i + b] - qc[b]);
-    /* H = U S V'^T in the convention p -> q: R = sum_k w_k z_k^T with H^T H eigenvectors */
-    for (a = 0; a < 3; a++)
-        for (b = 0; b < 3; b++) {
-            double s = 0;
-            for (c = 0; c < 3; c++) s += h[3 * c + a] * h[3 * c + b];
-            hth[3 * a + b] = s;
-        }
-    infl__sd_sym3_eigen(hth, lam, vec);
-    /* sort eigenpairs descending */
-    for (a = 0; a < 3; a++)
-        for (b = a + 1; b < 3; b++)
-            if (lam[order[b]] > lam[order[a]]) { c = order[a]; order[a] = order[b]; order[b] = c; }
-    /* vec columns are eigenvectors (q[3*row + col]) */
-    for (a = 0; a < 2; a++) {
-        double s = sqrt(fmax(lam[order[a]], 0)), norm = 0;
-        for (b = 0; b < 3; b++) v[a][b] = vec[3 * b + order[a]];
-        for (b = 0; b < 3; b++) {
-            double sum = 0;
-            for (c = 0; c < 3; c++) sum += h[3 * b + c] * v[a][c];
-            u[a][b] = s > 0 ? sum / s : (b == a);
-            norm += u[a][b] * u[a][b];
-        }
-        norm = sqrt(norm);
-        for (b = 0; b < 3; b++) u[a][b] = norm > 0 ? u[a][b] / norm : (b == a);
-    }
-    /* right-handed completion: proper rotation */
-    v[2][0] = v[0][1] * v[1][2] - v[0][2] * v[1][1];
-    v[2][1] = v[0][2] * v[1][0] - v[0][0] * v[1][2];
-    v[2][2] = v[0][0] * v[1][1] - v[0][1] * v[1][0];
-    u[2][0] = u[0][1] * u[1][2] - u[0][2] * u[1][1];
-    u[2][1] = u[0][2] * u[1][0] - u[0][0] * u[1][2];
-    u[2][2] = u[0][0] * u[1][1] - u[0][1] * u[1][0];
-    /* H maps q-directions v_k to p-directions u_k: R = sum_k v_k u_k^T sends u_k to v_k */
-    for (a = 0; a < 3; a++)
-        for (b = 0; b < 3; b++) r[3 * a + b] = v[0][a] * u[0][b] + v[1][a] * u[1][b] + v[2][a] * u[2][b];
-    for (a = 0; a < 3; a++) t[a] = qc[a] - (r[3 * a] * pc[0] + r[3 * a + 1] * pc[1] + r[3 * a + 2] * pc[2]);
-}
-
-static void infl__flow_apply(const double r[9], const double t[3], int32_t n, const double *in, double *out) {
-    int32_t i;
-    for (i = 0; i < n; i++) {
-        const double *x = in + 3 * (size_t)i;
-        double y[3];
-        int a;
-        for (a = 0; a < 3; a++) y[a] = r[3 * a] * x[0] + r[3 * a + 1] * x[1] + r[3 * a + 2] * x[2] + t[a];
-        memcpy(out + 3 * (size_t)i, y, sizeof y);
-    }
-}
-
-/* The inflated sheet in the target's frame (identity with target springs, which hold the
-   frame; otherwise the rigid fit of the fused points to their target points, refined by
-   closest points) and the shape error: the fused vertices' distance to the target over
-   the bbox diagonal. */
 /* Translate the sheet (curves, rest mesh, flattening) so that the curves start at 5 mm
    from the origin: the SVG sheet writer's viewBox begins at 0 0, so curves at negative
    coordinates (the flattening is centred on the origin) would lie outside it in a viewer.
@@ -131,10 +66,14 @@ static void infl__flow_place_sheet(infl_design_result *out) {
             for (int k = 0; k < 2; k++) out->coarsened.flat_positions[2 * (size_t)v + k] += d[k];
 }
 
+/* The inflated sheet in the target's frame (identity with target springs, which hold the
+   frame; otherwise the rigid fit of the fused points to their target points, refined by
+   closest points) and the shape error: the fused vertices' distance to the target over
+   the bbox diagonal. */
 static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const double *fused, int32_t nfused,
                                       const double *fused_target, int held_frame, double *fused_sim,
                                       infl_design_result *out) {
-    double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, t[3] = {0, 0, 0}, sum = 0, mx = 0;
+    double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, t[3] = {0, 0, 0};
     int32_t i = 0, v, nv = out->sheet.num_vertices;
     for (v = 0; v < nv; v++)
         if (fused && fused[v] != 0) memcpy(fused_sim + 3 * (size_t)i++, out->sim.top + 3 * (size_t)v, 3 * sizeof(double));
@@ -142,34 +81,15 @@ static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target
     if (!out->inflated_bottom) out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)nv);
     if (!out->inflated_top || !out->inflated_bottom) return infl__no_memory(ctx, "design");
     if (!held_frame && nfused >= 3) {
-        /* rigid fit to the fused vertices' own target points, then a few closest-point
-           refinements (ICP): the free equilibrium's frame is arbitrary */
-        double *moved = INFL__NEW(ctx, double, 6 * (size_t)nfused), *closest;
-        if (!moved) return infl__no_memory(ctx, "design");
-        closest = moved + 3 * (size_t)nfused;
-        infl__flow_rigid_fit(nfused, fused_sim, fused_target, r, t);
-        for (int icp = 0; icp < 8; icp++) {
-            infl__flow_apply(r, t, nfused, fused_sim, moved);
-            for (i = 0; i < nfused; i++) {
-                infl_closest_point cp;
-                infl_mesh_bvh_closest(target_bvh, moved + 3 * (size_t)i, &cp);
-                memcpy(closest + 3 * (size_t)i, cp.point, 3 * sizeof(double));
-            }
-            infl__flow_rigid_fit(nfused, fused_sim, closest, r, t);
-        }
-        infl__free(ctx, moved);
+        /* the free equilibrium's frame is arbitrary: fit it to the fused vertices' own
+           target points, refined by closest points */
+        infl_status st = infl__flow_align(ctx, target_bvh, nfused, fused_sim, fused_target, 8, r, t);
+        if (st != INFL_OK) return st;
     }
     infl__flow_apply(r, t, nv, out->sim.top, out->inflated_top);
     infl__flow_apply(r, t, nv, out->sim.bottom, out->inflated_bottom);
-    for (v = 0; v < nv; v++) {
-        infl_closest_point cp;
-        if (!(fused && fused[v] != 0)) continue;
-        infl_mesh_bvh_closest(target_bvh, out->inflated_top + 3 * (size_t)v, &cp);
-        sum += cp.distance;
-        mx = fmax(mx, cp.distance);
-    }
-    out->shape_error_mean_rel = nfused ? sum / nfused / out->bbox_diagonal_mm : 0;
-    out->shape_error_max_rel = mx / out->bbox_diagonal_mm;
+    infl__flow_error(target_bvh, nv, fused, out->inflated_top, out->bbox_diagonal_mm, &out->shape_error_mean_rel,
+                     &out->shape_error_max_rel);
     return INFL_OK;
 }
 
@@ -352,6 +272,16 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
         out->seconds.release = infl__seconds() - t0;
     }
     infl__flow_place_sheet(out);
+
+    /* (vi) the re-simulation check: curves.svg re-meshed as `inflatable simulate` meshes it */
+    if (opts->remesh_check && out->released) {
+        t0 = infl__seconds();
+        st = infl__flow_remesh_check(ctx, target_bvh, opts, out);
+        if (st != INFL_OK) goto done;
+        out->seconds.remesh_check = infl__seconds() - t0;
+        st = infl__progress(ctx, "remesh check", 1.0);
+        if (st != INFL_OK) goto done;
+    }
 done:
     if (st != INFL_OK) infl_design_result_free(ctx, out);
     infl_material_model_free(ctx, model);

@@ -17,6 +17,8 @@
 #include "fit_targets.c"               /* fit points: closest target point, outline to the target rim (lead) */
 #include "shape_opt.c"                 /* full-scale shape optimization (lead) */
 #include "curve_follow.c"              /* the curves after the shape optimization (lead) */
+#include "flow_fit.c"                  /* design flow: rigid alignment to the target, shape error (lead) */
+#include "flow_remesh_check.c"         /* design flow stage (vi): re-simulation check (lead) */
 #include "flow_shape_opt.c"            /* design flow stage (iv): shape optimization (lead) */
 #include "design_flow.c"               /* the design flow (lead) */
 #include "demo_target.c"               /* the built-in demo target (lead) */

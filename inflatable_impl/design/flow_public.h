@@ -32,6 +32,10 @@ typedef struct infl_design_opts {
                                         shape_error_* are then that free equilibrium's, i.e. what re-simulating the
                                         sheet gives. 0: report the target-attracted equilibrium */
     int release_max_iter;            /* Newton iterations of the free equilibrium, default 400 (0: sim.max_iter) */
+    int remesh_check;                /* 1 (default): stage (vi), the re-simulation check: the final curves re-meshed as
+                                        `inflatable simulate curves.svg` meshes them (same mesher, edge length and merge
+                                        tolerance), the design's state transferred as start, the free equilibrium
+                                        solved (at most release_max_iter steps) and measured: shape_error_*_remeshed */
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);
 
@@ -39,6 +43,7 @@ void infl_design_defaults(infl_design_opts *opts);
 typedef struct infl_design_seconds {
     double flatten, coarsened, stripes, extract, mesh, simulate, shape_opt, toolpath;
     double release;                  /* the free equilibrium of stage (v) */
+    double remesh_check;             /* stage (vi) */
 } infl_design_seconds;
 
 typedef struct infl_design_result {
@@ -63,6 +68,13 @@ typedef struct infl_design_result {
     double shape_error_mean_rel_attracted, shape_error_max_rel_attracted; /* the target-attracted equilibrium */
     int attracted_iterations;        /* Newton iterations of the attracted equilibrium (all solves) */
     double attracted_gradient_rel;
+    /* stage (vi), the re-simulation check (remeshed = 1 when it ran): the free equilibrium of the
+       re-meshed curves, aligned like shape_error_*; it differs from shape_error_* by how much the
+       free shape moves with the triangulation (doc/design.md) */
+    int remeshed;
+    double shape_error_mean_rel_remeshed, shape_error_max_rel_remeshed;
+    int32_t remeshed_vertices;
+    int remeshed_iterations, remeshed_converged;
     infl_design_seconds seconds;
 } infl_design_result;
 void infl_design_result_free(infl_ctx *ctx, infl_design_result *r);

@@ -88,6 +88,31 @@ static void test_release_reports_the_free_equilibrium(void) {
             for (int k = 0; k < 2; k++) lo[k] = fmin(lo[k], r.curves.curves[ci].points[2 * (size_t)i + k]);
     CHECK_NEAR(lo[0], 5.0, 1e-9);
     CHECK_NEAR(lo[1], 5.0, 1e-9);
+    /* stage (vi) meshed what `inflatable simulate curves.svg` meshes: the SVG written with
+       its hints and read back gives a mesh of the same size; the check's figures are a
+       measured free equilibrium of that mesh */
+    REQUIRE(r.remeshed == 1);
+    {
+        char path[512];
+        infl_sheet_info info = {r.mesh_max_edge_mm, r.mesh_merge_tol_mm, r.pressure_kpa}, back;
+        infl_curve_set cs;
+        infl_sheet_mesh_opts mo;
+        infl_mesh m;
+        infl_test_path(path, sizeof path, "release_curves.svg");
+        CHECK_OK(infl_sheet_svg_write_info(ctx, path, &r.curves, &info));
+        CHECK_OK(infl_sheet_svg_read_info(ctx, path, &cs, &back));
+        infl_sheet_mesh_defaults(&mo);
+        mo.max_edge_length = back.max_edge_mm;
+        mo.merge_tol = back.merge_tol_mm;
+        CHECK_OK(infl_sheet_mesh(ctx, &cs, &mo, &m));
+        CHECK(m.num_vertices == r.remeshed_vertices);
+        infl_mesh_free(ctx, &m);
+        infl_curve_set_free(ctx, &cs);
+    }
+    CHECK(r.remeshed_iterations > 0);
+    CHECK(isfinite(r.shape_error_mean_rel_remeshed) && r.shape_error_mean_rel_remeshed > 0);
+    CHECK(r.shape_error_max_rel_remeshed >= r.shape_error_mean_rel_remeshed);
+    CHECK(r.shape_error_max_rel_remeshed < 0.2);
     infl_mesh_bvh_free(ctx, bvh);
     infl_design_result_free(ctx, &r);
     infl_mesh_free(ctx, &target);

@@ -1,0 +1,87 @@
+/* design — stage (vi) of the design flow: the re-simulation check. The design's own
+   sheet mesh is the one the shape optimization fitted; a user (or a checker) who
+   re-simulates curves.svg gets a fresh mesh of the same curves. Here the final curves
+   are meshed exactly as `inflatable simulate curves.svg` meshes them (the same curves:
+   the SVG writer's decimals read back to the same doubles; the same max edge and merge
+   tolerance, which curves.svg carries as hints), the design's inflated state is
+   transferred onto that mesh as the start, and the free equilibrium (rigid-motion pins)
+   is solved and measured like shape_error_*. The difference to shape_error_* is how far
+   the free shape moves with the triangulation (doc/design.md, "Re-simulating"). */
+#include "design.h"
+#include <math.h>
+#include <string.h>
+
+infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
+                                    infl_design_result *out) {
+    infl_sheet_mesh_opts mo;
+    infl_mesh mesh;
+    infl_sim_opts so;
+    infl_sim_result r;
+    double *start = NULL, *fused_start = NULL, *fused_sim = NULL, *aligned = NULL;
+    double rot[9], t[3];
+    const double *fused;
+    int32_t nv, nf = 0, v;
+    infl_status st;
+    memset(&mesh, 0, sizeof mesh);
+    memset(&r, 0, sizeof r);
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = out->mesh_max_edge_mm;
+    mo.merge_tol = out->mesh_merge_tol_mm;
+    st = infl_sheet_mesh(ctx, &out->curves, &mo, &mesh);
+    if (st != INFL_OK) return st;
+    nv = mesh.num_vertices;
+    fused = infl__design_vertex_attribute(&mesh, "fused");
+    start = INFL__NEW(ctx, double, 6 * (size_t)nv);
+    fused_start = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    fused_sim = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    aligned = INFL__NEW(ctx, double, 3 * (size_t)nv);
+    if (!start || !fused_start || !fused_sim || !aligned) {
+        st = infl__no_memory(ctx, "design: re-mesh check");
+        goto done;
+    }
+    /* the start: the design's state (target frame) carried over by rest position */
+    st = infl_sim_transfer(ctx, &out->sheet, out->inflated_top, out->inflated_bottom, &mesh, start, start + 3 * (size_t)nv);
+    if (st != INFL_OK) goto done;
+    so = opts->sim;
+    if (opts->release_max_iter > 0) so.max_iter = opts->release_max_iter;
+    so.pressure_kpa = out->pressure_kpa;
+    so.young_mpa = opts->young_mpa;
+    so.thickness_mm = opts->thickness_mm;
+    so.start_top = start;
+    so.start_bottom = start + 3 * (size_t)nv;
+    so.fit_weight = 0;
+    so.fit_targets = NULL;
+    st = infl_sheet_simulate(ctx, &mesh, &so, &r);
+    if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through remeshed_converged */
+    if (st != INFL_OK) goto done;
+    /* aligned to the target like the design's free state: seeded by the start's fused
+       points (the equilibrium moves little from there), refined by closest points */
+    for (v = 0; v < nv; v++)
+        if (fused && fused[v] != 0) {
+            memcpy(fused_start + 3 * (size_t)nf, start + 3 * (size_t)v, 3 * sizeof(double));
+            memcpy(fused_sim + 3 * (size_t)nf, r.top + 3 * (size_t)v, 3 * sizeof(double));
+            nf++;
+        }
+    if (nf < 3) {
+        st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "design: re-mesh check: the re-meshed sheet has %d fused vertices",
+                         (int)nf);
+        goto done;
+    }
+    st = infl__flow_align(ctx, target_bvh, nf, fused_sim, fused_start, 8, rot, t);
+    if (st != INFL_OK) goto done;
+    infl__flow_apply(rot, t, nv, r.top, aligned);
+    infl__flow_error(target_bvh, nv, fused, aligned, out->bbox_diagonal_mm, &out->shape_error_mean_rel_remeshed,
+                     &out->shape_error_max_rel_remeshed);
+    out->remeshed = 1;
+    out->remeshed_vertices = nv;
+    out->remeshed_iterations = r.iterations;
+    out->remeshed_converged = r.converged;
+done:
+    infl_sim_result_free(ctx, &r);
+    infl_mesh_free(ctx, &mesh);
+    infl__free(ctx, start);
+    infl__free(ctx, fused_start);
+    infl__free(ctx, fused_sim);
+    infl__free(ctx, aligned);
+    return st;
+}
