@@ -11,44 +11,62 @@
 #include <math.h>
 #include <string.h>
 
+/* The final curves meshed as `inflatable simulate curves.svg` meshes them, and the
+   design's inflated state (target frame) carried over by rest position: *top, *bottom
+   (3 per new vertex, caller frees). */
+static infl_status infl__flow_remesh_state(infl_ctx *ctx, const infl_design_result *out, infl_mesh *mesh, double **top,
+                                           double **bottom) {
+    infl_sheet_mesh_opts mo;
+    infl_status st;
+    *top = *bottom = NULL;
+    memset(mesh, 0, sizeof *mesh);
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = out->mesh_max_edge_mm;
+    mo.merge_tol = out->mesh_merge_tol_mm;
+    st = infl_sheet_mesh(ctx, &out->curves, &mo, mesh);
+    if (st != INFL_OK) return st;
+    *top = INFL__NEW(ctx, double, 3 * (size_t)mesh->num_vertices);
+    *bottom = INFL__NEW(ctx, double, 3 * (size_t)mesh->num_vertices);
+    if (!*top || !*bottom) st = infl__no_memory(ctx, "design: re-mesh");
+    else st = infl_sim_transfer(ctx, &out->sheet, out->inflated_top, out->inflated_bottom, mesh, *top, *bottom);
+    if (st != INFL_OK) {
+        infl__free(ctx, *top);
+        infl__free(ctx, *bottom);
+        *top = *bottom = NULL;
+        infl_mesh_free(ctx, mesh);
+    }
+    return st;
+}
+
 infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
                                     infl_design_result *out) {
-    infl_sheet_mesh_opts mo;
     infl_mesh mesh;
     infl_sim_opts so;
     infl_sim_result r;
-    double *start = NULL, *fused_start = NULL, *fused_sim = NULL, *aligned = NULL;
+    double *start = NULL, *start_bottom = NULL, *fused_start = NULL, *fused_sim = NULL, *aligned = NULL;
     double rot[9], t[3];
     const double *fused;
     int32_t nv, nf = 0, v;
     infl_status st;
-    memset(&mesh, 0, sizeof mesh);
     memset(&r, 0, sizeof r);
-    infl_sheet_mesh_defaults(&mo);
-    mo.max_edge_length = out->mesh_max_edge_mm;
-    mo.merge_tol = out->mesh_merge_tol_mm;
-    st = infl_sheet_mesh(ctx, &out->curves, &mo, &mesh);
+    st = infl__flow_remesh_state(ctx, out, &mesh, &start, &start_bottom);
     if (st != INFL_OK) return st;
     nv = mesh.num_vertices;
     fused = infl__design_vertex_attribute(&mesh, "fused");
-    start = INFL__NEW(ctx, double, 6 * (size_t)nv);
     fused_start = INFL__NEW(ctx, double, 3 * (size_t)nv);
     fused_sim = INFL__NEW(ctx, double, 3 * (size_t)nv);
     aligned = INFL__NEW(ctx, double, 3 * (size_t)nv);
-    if (!start || !fused_start || !fused_sim || !aligned) {
+    if (!fused_start || !fused_sim || !aligned) {
         st = infl__no_memory(ctx, "design: re-mesh check");
         goto done;
     }
-    /* the start: the design's state (target frame) carried over by rest position */
-    st = infl_sim_transfer(ctx, &out->sheet, out->inflated_top, out->inflated_bottom, &mesh, start, start + 3 * (size_t)nv);
-    if (st != INFL_OK) goto done;
     so = opts->sim;
     if (opts->release_max_iter > 0) so.max_iter = opts->release_max_iter;
     so.pressure_kpa = out->pressure_kpa;
     so.young_mpa = opts->young_mpa;
     so.thickness_mm = opts->thickness_mm;
     so.start_top = start;
-    so.start_bottom = start + 3 * (size_t)nv;
+    so.start_bottom = start_bottom;
     so.fit_weight = 0;
     so.fit_targets = NULL;
     st = infl_sheet_simulate(ctx, &mesh, &so, &r);
@@ -80,6 +98,7 @@ done:
     infl_sim_result_free(ctx, &r);
     infl_mesh_free(ctx, &mesh);
     infl__free(ctx, start);
+    infl__free(ctx, start_bottom);
     infl__free(ctx, fused_start);
     infl__free(ctx, fused_sim);
     infl__free(ctx, aligned);
