@@ -19,7 +19,9 @@ static const char *infl_cli_design_usage =
     "(dehomogenization), sheet mesh, inflation, full-scale shape optimization (N L-BFGS-B\n"
     "iterations, default 40; 0 skips it); then the welding program. Defaults: family\n"
     "cosine with its built-in database, cell size = bounding-box diagonal / 24, pressure from\n"
-    "the database's dimensionless pressure at that cell size. DIR (default inflatable-design/,\n"
+    "the database's dimensionless pressure at that cell size, sheet mesh edges h/10\n"
+    "(--mesh-edge). report.json's remesh_check is the shape error of curves.svg re-meshed\n"
+    "and re-inflated as `inflatable simulate` does it. DIR (default inflatable-design/,\n"
     "for demo inflatable-demo/) must not exist unless --force.\n"
     "Writes: target.obj curves.svg design.gcode sheet.obj inflated.obj flat.obj preview.png\n"
     "report.json\n";

@@ -11,7 +11,7 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->family = "cosine";
     opts->young_mpa = 300;
     opts->thickness_mm = 0.075;
-    opts->mesh_edge_fraction = 1.0 / 6.0;
+    opts->mesh_edge_fraction = 0.1; /* 1/6 fitted the mesh: a re-mesh of its curves moved the free shape 2.3x more (doc/design.md) */
     opts->start_offset_fraction = 0.15;
     opts->fit_weight_rel = 1e-2;
     opts->shape_opt_iterations = 40;

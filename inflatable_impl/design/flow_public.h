@@ -9,7 +9,7 @@ typedef struct infl_design_opts {
     double young_mpa, thickness_mm;  /* sheet material, defaults 300 MPa, 0.075 mm */
     double pressure_kpa;             /* 0 (default): from the database's Pi at this cell size; otherwise it
                                         must match (INFL_ERR_INVALID_ARGUMENT names the pressure that does) */
-    double mesh_edge_fraction;       /* sheet mesh edge length / h, default 1/6 */
+    double mesh_edge_fraction;       /* sheet mesh edge length / h, default 1/10 */
     double start_offset_fraction;    /* start of the inflation: sheets offset by this fraction of h along the
                                         target normal, default 0.15 */
     infl_coarsened_opts coarsened;

@@ -50,7 +50,7 @@ static void test_homogenize_example(void) {
     }
 }
 
-/* target OBJ to G-code (the whole flow, coarse: a 600 x 400 mm canopy at cell size 80 mm,
+/* target OBJ to G-code (the whole flow, coarse: a 600 x 400 mm canopy at cell size 130 mm,
    2 shape-optimization iterations to keep the test short) */
 static void test_design_to_gcode_example(void) {
     infl_ctx *ctx = NULL;
@@ -62,7 +62,7 @@ static void test_design_to_gcode_example(void) {
     CHECK_OK(infl_mesh_write(ctx, "build/test-tmp/ex_canopy.obj", &target));
     infl_mesh_free(ctx, &target);
     infl_ctx_destroy(ctx);
-    CHECK(run("%s/examples/design_to_gcode build/test-tmp/ex_canopy.obj %s/ex_canopy.gcode 80 2 > build/test-tmp/ex_design.txt",
+    CHECK(run("%s/examples/design_to_gcode build/test-tmp/ex_canopy.obj %s/ex_canopy.gcode 130 2 > build/test-tmp/ex_design.txt",
               "build/test-tmp") == 0);
     f = fopen("build/test-tmp/ex_design.txt", "r");
     REQUIRE(f != NULL);

@@ -21,6 +21,7 @@ static void test_release_reports_the_free_equilibrium(void) {
     infl_design_opts o;
     infl_design_defaults(&o);
     o.cell_size_mm = 100;
+    o.mesh_edge_fraction = 1.0 / 6.0; /* coarser than the default: a short test */
     o.shape_opt_iterations = 1;
     o.shape_opt_rounds = 1;
     o.release_max_iter = 60;
