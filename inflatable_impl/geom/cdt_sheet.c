@@ -35,6 +35,43 @@ static uint8_t infl__sh_flags(void *user, int32_t id) {
     return 0;
 }
 
+/* A triangle whose three vertices lie on curves is welded in the simulation (both sheets
+   share its vertices) although only its edges are welded: a sliver where a curve meets the
+   outline or another curve at a small angle, whose area changes with the triangulation.
+   Each unconstrained edge between two curve vertices (a chord) longer than min_len is split
+   at its midpoint by a free vertex. Legalizing only makes edges at the new vertex, so no new
+   chord appears and the loop ends. Returns 0 when out of memory. */
+static int infl__sh_on_curve(const infl__cdt *c, int32_t v) {
+    return c->vtype[v] == INFL__CDT_V_SEGMENT || (c->vtype[v] == INFL__CDT_V_INPUT && c->vdeg[v] > 0);
+}
+static int infl__sh_split_chords(infl__cdt *c, double min_len, int32_t *split) {
+    infl__cdt_stack st;
+    int32_t t;
+    int k, ok = 1;
+    memset(&st, 0, sizeof st);
+    *split = 0;
+    for (t = 0; t < c->nt && ok; t++) {
+        if (c->tdead[t]) continue;
+        for (k = 0; k < 3; k++) {
+            int32_t e = 3 * t + k, a = c->tv[3 * t + (k + 1) % 3], b = c->tv[3 * t + (k + 2) % 3], x;
+            const double *pa = c->xy + 2 * a, *pb = c->xy + 2 * b;
+            if (c->tc[e] || c->tn[e] < 0 || c->tdead[c->tn[e] / 3] || !infl__sh_on_curve(c, a) || !infl__sh_on_curve(c, b))
+                continue;
+            if (hypot(pb[0] - pa[0], pb[1] - pa[1]) < min_len) continue;
+            x = infl__cdt_add_vertex(c, 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), INFL__CDT_V_FREE);
+            if (x < 0 || !infl__cdt_split_edge(c, t, k, x, &st) || !infl__cdt_legalize(c, &st, NULL, NULL)) {
+                ok = 0;
+                break;
+            }
+            ++*split;
+            t--; /* t changed: look at it again */
+            break;
+        }
+    }
+    infl__free(c->ctx, st.a);
+    return ok;
+}
+
 static int infl__sh_attr(infl_ctx *ctx, infl_mesh_attribute *a, const char *name, int32_t nv) {
     memset(a, 0, sizeof *a);
     strncpy(a->name, name, sizeof a->name - 1);
@@ -117,6 +154,20 @@ infl_status infl_sheet_mesh_ex(infl_ctx *ctx, const infl_curve_set *cs, const in
     ro.max_steiner = opts->max_steiner > 0 ? opts->max_steiner : 20000000;
     st = infl__cdt_refine(&c, &ro);
     if (st) goto done;
+    /* no welded slivers; refining again restores the angle bound, and the segment splits
+       of that refinement can make new chords. Where two curves meet at a small angle every
+       round makes shorter ones: chords under a tenth of the edge length (or 1e-3 of the
+       sheet without one) stay, so a few rounds end it */
+    for (k = 0; !opts->keep_slivers && k < 12; k++) {
+        int32_t split;
+        double extent = fmax(c.bbox[2] - c.bbox[0], c.bbox[3] - c.bbox[1]);
+        double min_len = fmax(c.tol, opts->max_edge_length > 0 ? 0.1 * opts->max_edge_length : 1e-3 * extent);
+        if (!infl__sh_split_chords(&c, min_len, &split)) goto nomem;
+        if (!split) break;
+        c.report.steiner += split;
+        st = infl__cdt_refine(&c, &ro);
+        if (st) goto done;
+    }
     st = infl__cdt_extract(&c, infl__sh_flags, &dom, &m);
     if (st) goto done;
     /* into an infl_mesh */

@@ -41,6 +41,9 @@ typedef struct infl_sheet_mesh_opts {
     double max_edge_length;  /* mm; 0: none; curves are also resampled at this spacing */
     double merge_tol;        /* mm: points closer than this merge (default 1e-6) */
     int64_t max_steiner;     /* refinement cap (default 20e6): INFL_ERR_NOT_CONVERGED past it */
+    int keep_slivers;        /* 0 (default): an edge between two curve vertices that is not a curve
+                                segment is split by a free vertex, so that no triangle has all three
+                                vertices on curves (it would be welded in the simulation); 1: keep */
 } infl_sheet_mesh_opts;
 typedef struct infl_sheet_mesh_info {
     int32_t merged_points;       /* near-duplicate input points merged */
