@@ -108,6 +108,10 @@ int main(int argc, char **argv) {
         o.planar_fused = mirror;
         o.max_iter = 400; /* the library default is 200; the 100k sheet needs more */
         if (level > 0) o.tolerance = coarse_tol;
+        /* solver experiments: INFL_BENCH_CG / INFL_BENCH_REUSE override newton_cg_iter / factor_reuse_iter */
+        if (getenv("INFL_BENCH_CG")) o.newton_cg_iter = atoi(getenv("INFL_BENCH_CG"));
+        if (getenv("INFL_BENCH_REUSE")) o.factor_reuse_iter = atoi(getenv("INFL_BENCH_REUSE"));
+        if (getenv("INFL_BENCH_PATCH")) o.patch_solves = atoi(getenv("INFL_BENCH_PATCH"));
         double *start = NULL;
         if (prev.top) {
             start = malloc(6 * sizeof(double) * (size_t)rest.num_vertices);
@@ -152,13 +156,14 @@ int main(int argc, char **argv) {
         printf("{\"bench\":\"inflation\",\"case\":\"parallel_curves_%gmm_%gkPa_%s%s\",\"n\":%d,\"triangles\":%d,"
                "\"variables\":%d,\"threads\":%d,\"levels\":%d,\"iterations\":%d,\"factorizations\":%d,\"failed_factorizations\":%d,"
                "\"coarse_iterations\":%d,\"coarse_factorizations\":%d,"
+               "\"cg_iterations\":%d,\"reused_factors\":%d,\"patch_solves\":%d,\"patch_iterations\":%d,\"patch_factorizations\":%d,\"newton_cg_iter\":%d,\"factor_reuse_iter\":%d,"
                "\"converged\":%s,\"gradient_rel\":%.3e,\"energy\":%.12e,\"cpu_seconds\":%.2f,\"seconds\":%.3f,"
                "\"mesh_seconds\":%.3f,\"assembly_seconds\":%.3f,\"factor_seconds\":%.3f,"
                "\"solve_seconds\":%.3f,\"volume_mm3\":%.6g,\"max_strain\":%.5f,\"peak_rss_mb\":%.1f}\n",
                spacing, pressure, mirror ? "mirror" : "free", levels ? "_multilevel" : "", (int)rest.num_vertices,
                (int)rest.num_triangles, (int)r.num_variables, infl_ctx_num_threads(ctx), levels, r.iterations,
-               r.factorizations, r.failed_factorizations, coarse_iterations, coarse_factorizations,
-               r.converged ? "true" : "false", r.gradient_rel, r.energy, cpu_total, wall_total, mesh_s, asm_s, fac_s, sol_s,
+               r.factorizations, r.failed_factorizations, coarse_iterations, coarse_factorizations, r.cg_iterations,
+               r.reused_factors, r.patch_solves, r.patch_iterations, r.patch_factorizations, o.newton_cg_iter, o.factor_reuse_iter, r.converged ? "true" : "false", r.gradient_rel, r.energy, cpu_total, wall_total, mesh_s, asm_s, fac_s, sol_s,
                r.volume, r.max_strain, bench_infl_peak_mb());
         infl_sim_result_free(ctx, &r);
         infl_mesh_free(ctx, &rest);

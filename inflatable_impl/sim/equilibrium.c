@@ -342,7 +342,14 @@ static double infl__sim_force_norm(const infl__sim_energy *e, const double *a, i
 
 infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                              infl__sim_newton_stats *stats) {
+    return infl__sim_newton_cg(e, x, opts, NULL, stats);
+}
+
+infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
+                                const infl__sim_newton_cg_opts *cg, infl__sim_newton_stats *stats) {
     infl_ctx *ctx = e->ctx;
+    infl__sim_newton_cg_opts cgo = { 0, 0, 0, 0, NULL };
+    if (cg) cgo = *cg;
     int64_t nvar = 3 * (int64_t)e->sheet->num_reduced;
     int32_t nf = e->num_free;
     memset(stats, 0, sizeof *stats);
@@ -351,12 +358,17 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     double *xt = INFL__NEW(ctx, double, (size_t)nvar);
     double *step = INFL__NEW(ctx, double, (size_t)nvar);
     double *rhs = INFL__NEW(ctx, double, (size_t)(nf > 0 ? nf : 1));
+    int use_cg = cgo.cg_max_iter > 0 || cgo.reuse_max_iter > 0;
+    double *cg_d = use_cg ? INFL__NEW(ctx, double, (size_t)(nf > 0 ? nf : 1)) : NULL;
+    double *cg_work = use_cg ? INFL__NEW(ctx, double, 4 * (size_t)(nf > 0 ? nf : 1)) : NULL;
+    int have_factor = 0;
+    double cg_rtol = cgo.cg_rtol > 0 ? cgo.cg_rtol : 1e-3;
     infl_cholesky *chol = NULL;
     infl_status st = INFL_OK;
 #ifdef INFL__SIM_TRACE
     int8_t *trace_state = NULL;
 #endif
-    if (!g || !gext || !xt || !step || !rhs) { st = infl__no_memory(ctx, "Newton"); goto done; }
+    if (!g || !gext || !xt || !step || !rhs || (use_cg && (!cg_d || !cg_work))) { st = infl__no_memory(ctx, "Newton"); goto done; }
     if (nf == 0) { stats->converged = 1; stats->energy = infl__sim_energy_eval(e, x, NULL); goto done; }
     /* force scale: pressure and weight forces at the start */
     {
@@ -366,7 +378,8 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
     }
     double force_scale = infl__sim_force_norm(e, gext, nvar);
     if (!(force_scale > 0)) force_scale = 1;
-    double gtol = opts->tolerance * force_scale;
+    double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
+    int local_fail = 0, local_off = 0;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
     double last_alpha = 0;
@@ -384,6 +397,39 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
+        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger) {
+            /* the residual may sit on a few elements (the seam): Newton on that patch first */
+            int did = 0;
+            int32_t pv = 0;
+            infl__sim_newton_stats ps;
+            st = infl__sim_local_solve(e, x, g, cgo.local, fmax(0.5 * gtol, cgo.local->reduce * gnorm), &ps, &pv, &did);
+            if (st != INFL_OK) goto done;
+            if (did) {
+                stats->patch_solves++;
+                stats->patch_iterations += ps.iterations;
+                stats->patch_factorizations += ps.factorizations;
+                stats->assembly_seconds += ps.assembly_seconds;
+                stats->factor_seconds += ps.factor_seconds;
+                stats->solve_seconds += ps.solve_seconds;
+                energy = infl__sim_energy_eval(e, x, g);
+                double gn = infl__sim_force_norm(e, g, nvar);
+                if (opts->verbose)
+                    fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e\n", (int)pv,
+                            ps.iterations, ps.factorizations, gnorm / force_scale, gn / force_scale, energy);
+                if (gn > 0.5 * gnorm) {
+                    if (++local_fail >= 3) local_off = 1;
+                } else {
+                    local_fail = 0;
+                }
+                gnorm = gn;
+                stats->gradient_rel = gnorm / force_scale;
+                stats->energy = energy;
+                if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
+                if (gnorm <= gtol) { stats->converged = 1; break; }
+            } else if (opts->verbose) {
+                fprintf(stderr, "   no patch (%d vertices)\n", (int)pv);
+            }
+        }
         st = infl__progress(ctx, "simulate", fmin(1.0, -log10(fmax(gnorm / force_scale, 1e-300)) / -log10(opts->tolerance)));
         if (st != INFL_OK) goto done;
         double t0 = infl__seconds();
@@ -394,42 +440,81 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
         if (!chol) {
             st = infl_cholesky_analyze(ctx, &e->hessian, NULL, &chol);
             if (st != INFL_OK) goto done;
+            stats->factor_seconds += infl__seconds() - t0;
         }
         /* diagonal scale */
         double dscale = 0;
         for (int32_t j = 0; j < nf; j++) dscale += fabs(e->hessian.values[e->hessian.col_ptr[j]]);
         dscale = dscale > 0 ? dscale / nf : 1;
-        /* damping: tau starts at the Levenberg-Marquardt level lm (raised after short steps,
-           lowered after full ones); it damps the near-null hinge modes of fusing lines */
-        tau = lm;
-        /* warm shift: when the previous Hessian needed a shift above its damping level, start
-           from half that shift instead of retrying lm (saves the failed factorization that
-           retrying usually costs; measured -16% factorizations on three channel sheets) */
-        if (prev_shift > lm) {
-            tau = fmax(lm, prev_shift / 2);
-            beta = fmax(tau / 2, beta_min);
-        }
-        for (;;) {
-            st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
-            stats->factorizations++;
-            if (st == INFL_OK) break;
-            if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
-            tau = fmax(4 * tau, beta);
-            beta = fmax(tau / 2, beta_min);
-            stats->failed_factorizations++;
-            if (tau > 1e80) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: Hessian shift overflow"); goto done; }
-        }
-        if (tau == lm) beta = fmax(beta / 2, beta_min);
-        prev_shift = tau;
-        stats->factor_seconds += infl__seconds() - t0;
-        t0 = infl__seconds();
         for (int64_t i = 0; i < nvar; i++)
             if (e->free_index[i] >= 0) rhs[e->free_index[i]] = -g[i];
-        st = infl_cholesky_solve(ctx, chol, 1, rhs, rhs);
-        if (st != INFL_OK) goto done;
+        /* factor reuse: CG with the factor of an earlier iterate as the preconditioner; a
+           new factorization only when it does not converge in reuse_max_iter iterations
+           (or meets non-positive curvature) */
+        int reused = 0;
+        if (cgo.reuse_max_iter > 0 && have_factor) {
+            int cg_it = 0, cg_st = 0;
+            double cg_rel = 1;
+            t0 = infl__seconds();
+            st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.reuse_max_iter, cg_d,
+                               cg_work, &cg_it, &cg_st, &cg_rel);
+            if (st != INFL_OK) goto done;
+            stats->cg_iterations += cg_it;
+            stats->solve_seconds += infl__seconds() - t0;
+            if (opts->verbose) fprintf(stderr, "   reuse: cg %d its, status %d, rel %.2e\n", cg_it, cg_st, cg_rel);
+            if (cg_st == 0) {
+                reused = 1;
+                stats->reused_factors++;
+                memcpy(rhs, cg_d, sizeof(double) * (size_t)nf);
+                tau = lm;
+            }
+        }
+        if (!reused) {
+            t0 = infl__seconds();
+            /* damping: tau starts at the Levenberg-Marquardt level lm (raised after short steps,
+               lowered after full ones); it damps the near-null hinge modes of fusing lines */
+            tau = lm;
+            /* warm shift: when the previous Hessian needed a shift above its damping level, start
+               from half that shift instead of retrying lm (saves the failed factorization that
+               retrying usually costs; measured -16% factorizations on three channel sheets) */
+            if (prev_shift > lm) {
+                tau = fmax(lm, prev_shift / 2);
+                beta = fmax(tau / 2, beta_min);
+            }
+            have_factor = 0;
+            for (;;) {
+                st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
+                stats->factorizations++;
+                if (st == INFL_OK) break;
+                if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
+                tau = fmax(4 * tau, beta);
+                beta = fmax(tau / 2, beta_min);
+                stats->failed_factorizations++;
+                if (tau > 1e80) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: Hessian shift overflow"); goto done; }
+            }
+            have_factor = 1;
+            if (tau == lm) beta = fmax(beta / 2, beta_min);
+            prev_shift = tau;
+            stats->factor_seconds += infl__seconds() - t0;
+            t0 = infl__seconds();
+            if (cgo.cg_max_iter > 0 && tau > lm) {
+                /* undo the shift on the soft modes: CG on (H + lm s I) d = -g with the shifted factor */
+                int cg_it = 0, cg_st = 0;
+                double cg_rel = 1;
+                st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.cg_max_iter, cg_d,
+                                   cg_work, &cg_it, &cg_st, &cg_rel);
+                if (st != INFL_OK) goto done;
+                stats->cg_iterations += cg_it;
+                if (opts->verbose) fprintf(stderr, "   cg %d its, status %d, rel %.2e\n", cg_it, cg_st, cg_rel);
+                memcpy(rhs, cg_d, sizeof(double) * (size_t)nf);
+            } else {
+                st = infl_cholesky_solve(ctx, chol, 1, rhs, rhs);
+                if (st != INFL_OK) goto done;
+            }
+            stats->solve_seconds += infl__seconds() - t0;
+        }
         for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? rhs[e->free_index[i]] : 0;
-        stats->solve_seconds += infl__seconds() - t0;
-        if (opts->negative_curvature && tau > 0 && tau > lm) {
+        if (opts->negative_curvature && !reused && tau > 0 && tau > lm) {
             /* the Hessian was indefinite: a few inverse iterations with the shifted factor
                find the most negative curvature direction v (its eigenvalue dominates
                (H + tau D)^-1); when v^T H v < 0 the step also moves along v, oriented
@@ -531,5 +616,7 @@ done:
     infl__free(ctx, xt);
     infl__free(ctx, step);
     infl__free(ctx, rhs);
+    infl__free(ctx, cg_d);
+    infl__free(ctx, cg_work);
     return st;
 }

@@ -121,15 +121,50 @@ typedef struct infl__sim_newton_opts {
     int verbose;
     int negative_curvature;    /* 1: add the negative-curvature direction after a shifted factorization */
 } infl__sim_newton_opts;
+/* Patch solves (local_solve.c): Newton on the vertices carrying the bulk of the residual */
+typedef struct infl__sim_local_opts {
+    double trigger;            /* try a patch solve when |g|/F is below this (e.g. 0.1) */
+    double share;              /* seed: the largest-force vertices carrying this share of |g|^2 */
+    int rings;                 /* grown by this many rings of neighbours */
+    double max_fraction;       /* no patch solve when the patch has more than this fraction of the vertices */
+    double reduce;             /* patch target: |g_patch| <= reduce * |g| */
+    int max_iter;              /* patch Newton iterations */
+    int cg_max_iter;           /* the patch driver's cg_max_iter */
+    int negative_curvature;
+} infl__sim_local_opts;
+/* CG options of infl__sim_newton_cg (0 = off) */
+typedef struct infl__sim_newton_cg_opts {
+    int cg_max_iter;           /* > 0: after a factorization shifted above the damping level, CG on
+                                  (H + lm s I) d = -g preconditioned by it (newton_cg.c), at most this many iterations */
+    int reuse_max_iter;        /* > 0: first try CG with the last factor (no new factorization) for at
+                                  most this many iterations; factor when it does not converge */
+    double cg_rtol;            /* relative residual of both CG solves (0: 1e-3) */
+    double abs_tolerance;      /* > 0: converged when the force norm is below this (instead of tolerance * F) */
+    const infl__sim_local_opts *local; /* patch solves (NULL: none) */
+} infl__sim_newton_cg_opts;
 typedef struct infl__sim_newton_stats {
     int iterations, converged, failed_factorizations, curvature_steps;
     int factorizations;        /* all numeric factorizations, failed ones included */
     double gradient_rel, energy;
     double assembly_seconds, factor_seconds, solve_seconds;
     int64_t nnz_l;
+    int cg_iterations;         /* CG iterations (matrix-vector products with H), both uses */
+    int reused_factors;        /* Newton steps solved with an earlier factor (no factorization) */
+    int patch_solves, patch_iterations, patch_factorizations; /* patch solves and their Newton work */
 } infl__sim_newton_stats;
+infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *g, const infl__sim_local_opts *lo,
+                                  double tol_abs, infl__sim_newton_stats *patch_stats, int32_t *patch_vertices,
+                                  int *did);
+/* PCG on (H + shift I) d = b with a Cholesky factor as the preconditioner (newton_cg.c);
+   work 4 n; status 0 converged (||r|| <= rtol ||b||), 1 iteration limit, 2 non-positive curvature */
+infl_status infl__sim_pcg(infl_ctx *ctx, const infl_sparse *h, double shift, const infl_cholesky *chol,
+                          const double *b, double rtol, int max_it, double *d, double *work, int *out_iters,
+                          int *out_status, double *out_rel);
 infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                              infl__sim_newton_stats *stats);
+/* The same with the CG options (cg NULL: off, i.e. infl__sim_newton). */
+infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
+                                const infl__sim_newton_cg_opts *cg, infl__sim_newton_stats *stats);
 /* A start: top +z, bottom -z bump shaped like circular tubes of the local channel width
    (scale 1: the circular cross-section); contract = 1 also moves the sheet in-plane as the
    tubes would (least-squares fit of the tube model's in-plane contraction). */

@@ -191,11 +191,15 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         energy.fit_target = fit_target;
     }
     infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
+    infl__sim_newton_cg_opts cgopts = { opts.newton_cg_iter > 0 ? opts.newton_cg_iter : 0,
+                                        opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, NULL };
+    infl__sim_local_opts lopts = { 0.1, 0.9, 3, 0.1, 0.05, 50, cgopts.cg_max_iter, opts.negative_curvature };
+    if (opts.patch_solves) cgopts.local = &lopts;
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif
     infl__sim_newton_stats stats;
-    st = infl__sim_newton(&energy, x, &nopts, &stats);
+    st = infl__sim_newton_cg(&energy, x, &nopts, &cgopts, &stats);
     if (st != INFL_OK) goto done;
     if (par.mirror) {
         /* back to the two-sheet model for the result (states and strains of both sheets) */
@@ -252,6 +256,11 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.solve_seconds = stats.solve_seconds;
     r.factorizations = stats.factorizations;
     r.failed_factorizations = stats.failed_factorizations;
+    r.cg_iterations = stats.cg_iterations;
+    r.reused_factors = stats.reused_factors;
+    r.patch_solves = stats.patch_solves;
+    r.patch_iterations = stats.patch_iterations;
+    r.patch_factorizations = stats.patch_factorizations;
     r.seconds = infl__seconds() - t_start;
     if (!r.converged)
         st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,

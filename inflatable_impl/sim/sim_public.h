@@ -58,6 +58,16 @@ typedef struct infl_sim_opts {
                                    mirror image z -> -z (half the unknowns, no antisymmetric modes;
                                    the same equilibrium when the two-sheet solution is symmetric,
                                    as measured on the channel sheets); 0: both sheets free */
+    int newton_cg_iter;         /* > 0: when the Hessian needed a shift above Newton's damping level,
+                                   the step solves the damped Newton system by conjugate gradients
+                                   preconditioned with the shifted factor (at most this many
+                                   iterations; recovers the soft modes the shift suppresses);
+                                   0: the shifted step. Default set by infl_sim_defaults */
+    int factor_reuse_iter;      /* > 0: each step first tries CG with the last factor (at most this many
+                                   iterations) and factors only when that does not converge; 0: off */
+    int patch_solves;           /* 1: when the residual force concentrates on a small patch (< 10% of
+                                   the vertices carry 90% of |g|^2, grown by 3 rings), Newton runs
+                                   on that patch first (the rest held); 0: off */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
@@ -79,6 +89,9 @@ typedef struct infl_sim_result {
     double fit_energy;          /* the target springs' part of energy (0 without fit_weight) */
     int factorizations;         /* Newton's numeric factorizations, failed (indefinite) ones included */
     int failed_factorizations;  /* factorizations that found the shifted Hessian indefinite */
+    int cg_iterations;          /* CG iterations of newton_cg_iter / factor_reuse_iter */
+    int reused_factors;         /* Newton steps solved with an earlier factor (no factorization) */
+    int patch_solves, patch_iterations, patch_factorizations; /* patch_solves: solves, their Newton work */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);
