@@ -5,6 +5,7 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
+#include <stdlib.h> /* EXPERIMENT */
 
 /* ---- automatic start: top +z, bottom -z, shaped like the circular tube of the local
    channel half-width D (flat distance to the nearest fused vertex d, D the largest d
@@ -348,7 +349,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
 infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                                 const infl__sim_newton_cg_opts *cg, infl__sim_newton_stats *stats) {
     infl_ctx *ctx = e->ctx;
-    infl__sim_newton_cg_opts cgo = { 0, 0, 0, 0, NULL };
+    infl__sim_newton_cg_opts cgo = { 0, 0, 0, 0, 0, NULL, 0 };
     if (cg) cgo = *cg;
     int64_t nvar = 3 * (int64_t)e->sheet->num_reduced;
     int32_t nf = e->num_free;
@@ -363,6 +364,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double *cg_work = use_cg ? INFL__NEW(ctx, double, 4 * (size_t)(nf > 0 ? nf : 1)) : NULL;
     int have_factor = 0;
     double cg_rtol = cgo.cg_rtol > 0 ? cgo.cg_rtol : 1e-3;
+    double cg_radius = cgo.cg_radius > 0 ? cgo.cg_radius : 4;
+    if (getenv("INFL_X_RADIUS")) cg_radius = atof(getenv("INFL_X_RADIUS")); /* EXPERIMENT */
     infl_cholesky *chol = NULL;
     infl_status st = INFL_OK;
 #ifdef INFL__SIM_TRACE
@@ -379,7 +382,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double force_scale = infl__sim_force_norm(e, gext, nvar);
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
-    int local_fail = 0, local_off = 0;
+    int local_fail = 0, local_off = 0, hess_current = 0;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
     double last_alpha = 0;
@@ -412,6 +415,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 stats->factor_seconds += ps.factor_seconds;
                 stats->solve_seconds += ps.solve_seconds;
                 energy = infl__sim_energy_eval(e, x, g);
+                hess_current = 0;
                 double gn = infl__sim_force_norm(e, g, nvar);
                 if (opts->verbose)
                     fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e\n", (int)pv,
@@ -433,8 +437,11 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         st = infl__progress(ctx, "simulate", fmin(1.0, -log10(fmax(gnorm / force_scale, 1e-300)) / -log10(opts->tolerance)));
         if (st != INFL_OK) goto done;
         double t0 = infl__seconds();
-        st = infl__sim_energy_hessian(e, x);
-        if (st != INFL_OK) goto done;
+        if (!hess_current) {
+            st = infl__sim_energy_hessian(e, x);
+            if (st != INFL_OK) goto done;
+        }
+        hess_current = 0;
         stats->assembly_seconds += infl__seconds() - t0;
         t0 = infl__seconds();
         if (!chol) {
@@ -456,7 +463,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             int cg_it = 0, cg_st = 0;
             double cg_rel = 1;
             t0 = infl__seconds();
-            st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.reuse_max_iter, cg_d,
+            st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.reuse_max_iter, cg_radius, cg_d,
                                cg_work, &cg_it, &cg_st, &cg_rel);
             if (st != INFL_OK) goto done;
             stats->cg_iterations += cg_it;
@@ -501,7 +508,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 /* undo the shift on the soft modes: CG on (H + lm s I) d = -g with the shifted factor */
                 int cg_it = 0, cg_st = 0;
                 double cg_rel = 1;
-                st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.cg_max_iter, cg_d,
+                st = infl__sim_pcg(ctx, &e->hessian, lm * dscale, chol, rhs, cg_rtol, cgo.cg_max_iter, cg_radius, cg_d,
                                    cg_work, &cg_it, &cg_st, &cg_rel);
                 if (st != INFL_OK) goto done;
                 stats->cg_iterations += cg_it;
@@ -560,6 +567,17 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? -g[i] * (sn / gu) : 0;
             slope = -sn * gu;
         }
+        if (opts->verbose) {
+            double big = 0;
+            int32_t bv = 0;
+            for (int32_t v = 0; v < e->sheet->num_vertices; v++) {
+                const double *d = step + 3 * (int64_t)e->sheet->reduced[0][v];
+                double m2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if (m2 > big) { big = m2; bv = v; }
+            }
+            fprintf(stderr, "   full step: |d| %.3e, max vertex move %.3e at (%.1f, %.1f)%s\n", sqrt(infl__sim_free_dot(e, step, step, nvar)),
+                    sqrt(big), e->sheet->rest[2 * bv], e->sheet->rest[2 * bv + 1], e->sheet->fused[bv] ? " fused" : "");
+        }
         /* backtracking Armijo */
         double alpha = 1, new_energy = energy;
         int accepted = 0;
@@ -571,6 +589,37 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             if (fabs(1e-2 * alpha * slope) < 1e-12 * fabs(energy) && new_energy - energy < 1e-11 * fabs(energy)) {
                 accepted = 1;
                 break;
+            }
+            if (bt == 0 && cgo.local && cgo.local->correct && !local_off) {
+                /* the full step failed: settle the patch carrying the residual at the trial point
+                   (a nonlinear correction of the step's fast part, e.g. the outline seam) and test
+                   the corrected point against the same Armijo bound */
+                double *gt = gext;
+                (void)infl__sim_energy_eval(e, xt, gt);
+                int did = 0;
+                int32_t pv = 0;
+                infl__sim_newton_stats ps;
+                double gn = infl__sim_force_norm(e, gt, nvar);
+                st = infl__sim_local_solve(e, xt, gt, cgo.local, fmax(0.5 * gtol, cgo.local->reduce * gn), &ps, &pv, &did);
+                if (st != INFL_OK) goto done;
+                if (did) {
+                    stats->patch_solves++;
+                    stats->patch_iterations += ps.iterations;
+                    stats->patch_factorizations += ps.factorizations;
+                    stats->assembly_seconds += ps.assembly_seconds;
+                    stats->factor_seconds += ps.factor_seconds;
+                    stats->solve_seconds += ps.solve_seconds;
+                    double corrected = infl__sim_energy_eval(e, xt, NULL);
+                    if (opts->verbose)
+                        fprintf(stderr, "   step correction: patch %d vertices, %d its: E %.12e -> %.12e (bound %.12e)\n", (int)pv,
+                                ps.iterations, new_energy, corrected, energy + 1e-2 * slope);
+                    if (isfinite(corrected) && corrected <= energy + 1e-2 * alpha * slope) {
+                        new_energy = corrected;
+                        accepted = 1;
+                        stats->corrected_steps++;
+                        break;
+                    }
+                }
             }
         }
         if (!accepted) {
@@ -588,10 +637,30 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             gd_fallbacks = 0;
         }
         last_alpha = alpha;
+        {
+            static int xmode = -1; /* EXPERIMENT */
+            if (xmode < 0) xmode = getenv("INFL_X_LM") ? atoi(getenv("INFL_X_LM")) : 0;
+            if (xmode == 1) lm = 0;
+            else if (xmode == 2) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4; else if (alpha < 0.2) lm = fmax(4 * lm, 1e-8); }
+            else if (xmode == 3) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4; else lm = fmax(2 * lm, 1e-8); }
+            else if (xmode == 4) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 8; else lm = fmax(2 * lm, 1e-8); }
+            else {
         if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
         else lm = fmax(4 * lm, 1e-8);
+            }
+        }
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
-        energy = infl__sim_energy_eval(e, x, g);
+        if (cgo.one_pass) {
+            /* the next iteration's Hessian with the gradient (one element pass instead of two;
+               one Hessian too many at the end) */
+            t0 = infl__seconds();
+            st = infl__sim_energy_hessian_grad(e, x, g, &energy);
+            if (st != INFL_OK) goto done;
+            hess_current = 1;
+            stats->assembly_seconds += infl__seconds() - t0;
+        } else {
+            energy = infl__sim_energy_eval(e, x, g);
+        }
 #ifdef INFL__SIM_TRACE
         if (opts->verbose) {
             if (!trace_state) trace_state = INFL__NEW(ctx, int8_t, (size_t)e->num_elements);

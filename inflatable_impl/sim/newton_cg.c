@@ -12,7 +12,10 @@
    The same routine solves with a factor of an earlier iterate (factor reuse): then the
    spectrum is that of the Hessian change. CG stops at the first direction of
    non-positive curvature (truncated CG: every iterate before it lowers the quadratic
-   model, so it is a descent direction). */
+   model, so it is a descent direction), and at a radius: a multiple of the length of the
+   preconditioned step M^-1 b (Steihaug's truncation at the trust-region boundary). Without
+   the radius a 20-iteration CG on the 28k channel sheet stepped into the region where the
+   potential is unbounded below (inflation beyond the neo-Hookean limit point; energy -> -1e93). */
 #include "sim.h"
 #include <math.h>
 #include <string.h>
@@ -33,11 +36,13 @@ static void infl__simcg_apply(const infl_sparse *h, double shift, const double *
 /* Solve (H + shift I) d = b by PCG from d = 0 with M = chol (a factor of some H' + shift' I).
    Stops when ||r|| <= rtol ||b||, after max_it iterations, or at non-positive curvature.
    work: 4 n doubles. Returns the outcome in *out_iters (iterations done) and *out_status
-   (0 converged, 1 iteration limit, 2 non-positive curvature). d is the last iterate (on
-   non-positive curvature in the first iteration: the preconditioned residual M^-1 b). */
+   (0 converged, 1 iteration limit, 2 non-positive curvature, 3 radius). d is the last iterate
+   (on non-positive curvature in the first iteration: the preconditioned residual M^-1 b; at
+   the radius: the point where the CG path leaves the ball ||d|| <= radius_factor ||M^-1 b||,
+   radius_factor <= 0: no radius). */
 infl_status infl__sim_pcg(infl_ctx *ctx, const infl_sparse *h, double shift, const infl_cholesky *chol,
-                          const double *b, double rtol, int max_it, double *d, double *work, int *out_iters,
-                          int *out_status, double *out_rel) {
+                          const double *b, double rtol, int max_it, double radius_factor, double *d, double *work,
+                          int *out_iters, int *out_status, double *out_rel) {
     int32_t n = h->num_rows;
     double *r = work, *z = work + n, *p = work + 2 * (int64_t)n, *q = work + 3 * (int64_t)n;
     memcpy(r, b, sizeof(double) * (size_t)n);
@@ -51,6 +56,7 @@ infl_status infl__sim_pcg(infl_ctx *ctx, const infl_sparse *h, double shift, con
     if (st != INFL_OK) return st;
     memcpy(p, z, sizeof(double) * (size_t)n);
     double rz = infl__simcg_dot(r, z, n);
+    double radius = radius_factor > 0 ? radius_factor * sqrt(infl__simcg_dot(z, z, n)) : INFINITY;
     for (int k = 0; k < max_it; k++) {
         infl__simcg_apply(h, shift, p, q);
         double pq = infl__simcg_dot(p, q, n);
@@ -60,6 +66,19 @@ infl_status infl__sim_pcg(infl_ctx *ctx, const infl_sparse *h, double shift, con
             return INFL_OK;
         }
         double a = rz / pq;
+        if (isfinite(radius)) {
+            /* ||d + a p|| > radius: stop on the sphere, d + s p with s in (0, a] */
+            double dd = infl__simcg_dot(d, d, n), dp = infl__simcg_dot(d, p, n), pp = infl__simcg_dot(p, p, n);
+            if (dd + 2 * a * dp + a * a * pp > radius * radius) {
+                double disc = dp * dp + pp * (radius * radius - dd);
+                double sp = (-dp + sqrt(fmax(disc, 0))) / pp;
+                if (!(sp > 0) || sp > a) sp = a;
+                for (int32_t i = 0; i < n; i++) d[i] += sp * p[i];
+                *out_iters = k + 1;
+                *out_status = 3;
+                return INFL_OK;
+            }
+        }
         for (int32_t i = 0; i < n; i++) {
             d[i] += a * p[i];
             r[i] -= a * q[i];

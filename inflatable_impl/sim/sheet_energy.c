@@ -242,9 +242,8 @@ static infl_status infl__sim_ensure_hessian(infl__sim_energy *e) {
     return infl__sim_build_hessian_pattern(e);
 }
 
-double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad) {
-    infl__sim_elem_job job = { e, x, grad != NULL, 0 };
-    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+/* sums of the element pass: energy, volume, gathered gradient (grad may be NULL), springs */
+static double infl__sim_energy_finish(infl__sim_energy *e, const double *x, double *grad) {
     infl__sd_ksum total = { 0, 0 }, vol = { 0, 0 };
     for (int64_t el = 0; el < e->num_elements; el++) {
         infl__sd_ksum_add(&total, e->elem_energy[el]);
@@ -274,12 +273,13 @@ double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad)
     return isfinite(value) ? value : INFINITY;
 }
 
-/* Hessian values (free variables) at x; returns non-OK only on allocation failure */
-infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
-    infl_status st = infl__sim_ensure_hessian(e);
-    if (st != INFL_OK) return st;
-    infl__sim_elem_job job = { e, x, 1, 1 };
+double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad) {
+    infl__sim_elem_job job = { e, x, grad != NULL, 0 };
     infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+    return infl__sim_energy_finish(e, x, grad);
+}
+
+static void infl__sim_hessian_gather(infl__sim_energy *e) {
     infl__sim_gather_job g = { e->hess_ptr, e->hess_src, e->elem_hess, e->hessian.values };
     infl__parallel_for(e->ctx, e->hessian.col_ptr[e->num_free], 4096, infl__sim_gather_range, &g);
     if (e->fit_coef) /* the springs' Hessian: c_i I on the diagonal (stored first in each column) */
@@ -287,6 +287,27 @@ infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
             int32_t j = e->free_index[i];
             if (j >= 0) e->hessian.values[e->hessian.col_ptr[j]] += e->fit_coef[i / 3];
         }
+}
+
+/* Hessian values (free variables) at x; returns non-OK only on allocation failure */
+infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
+    infl_status st = infl__sim_ensure_hessian(e);
+    if (st != INFL_OK) return st;
+    infl__sim_elem_job job = { e, x, 1, 1 };
+    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+    infl__sim_hessian_gather(e);
+    return INFL_OK;
+}
+
+/* The Hessian, the potential (*value) and its gradient from one element pass (the same
+   numbers as infl__sim_energy_eval and infl__sim_energy_hessian) */
+infl_status infl__sim_energy_hessian_grad(infl__sim_energy *e, const double *x, double *grad, double *value) {
+    infl_status st = infl__sim_ensure_hessian(e);
+    if (st != INFL_OK) return st;
+    infl__sim_elem_job job = { e, x, 1, 1 };
+    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
+    infl__sim_hessian_gather(e);
+    *value = infl__sim_energy_finish(e, x, grad);
     return INFL_OK;
 }
 

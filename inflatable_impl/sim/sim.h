@@ -111,6 +111,8 @@ void infl__sim_energy_free(infl__sim_energy *e);
 double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad);
 /* Hessian over the free variables into e->hessian (values; pattern built on the first call). */
 infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x);
+/* Both in one element pass: Hessian values, the potential (*value) and grad (non-NULL). */
+infl_status infl__sim_energy_hessian_grad(infl__sim_energy *e, const double *x, double *grad, double *value);
 /* Enclosed volume of x (air triangles of both sheets). */
 double infl__sim_volume(const infl__sim_sheet *s, const double *x);
 
@@ -131,6 +133,7 @@ typedef struct infl__sim_local_opts {
     int max_iter;              /* patch Newton iterations */
     int cg_max_iter;           /* the patch driver's cg_max_iter */
     int negative_curvature;
+    int correct;               /* 1: a failed full Newton step is first corrected by a patch solve at the trial point */
 } infl__sim_local_opts;
 /* CG options of infl__sim_newton_cg (0 = off) */
 typedef struct infl__sim_newton_cg_opts {
@@ -139,8 +142,10 @@ typedef struct infl__sim_newton_cg_opts {
     int reuse_max_iter;        /* > 0: first try CG with the last factor (no new factorization) for at
                                   most this many iterations; factor when it does not converge */
     double cg_rtol;            /* relative residual of both CG solves (0: 1e-3) */
+    double cg_radius;          /* CG steps at most this multiple of the shifted step's length (0: 4) */
     double abs_tolerance;      /* > 0: converged when the force norm is below this (instead of tolerance * F) */
     const infl__sim_local_opts *local; /* patch solves (NULL: none) */
+    int one_pass;              /* 1: after a step, the Hessian, gradient and energy from one element pass */
 } infl__sim_newton_cg_opts;
 typedef struct infl__sim_newton_stats {
     int iterations, converged, failed_factorizations, curvature_steps;
@@ -151,6 +156,7 @@ typedef struct infl__sim_newton_stats {
     int cg_iterations;         /* CG iterations (matrix-vector products with H), both uses */
     int reused_factors;        /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch solves and their Newton work */
+    int corrected_steps;       /* full steps accepted after a patch correction */
 } infl__sim_newton_stats;
 infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *g, const infl__sim_local_opts *lo,
                                   double tol_abs, infl__sim_newton_stats *patch_stats, int32_t *patch_vertices,
@@ -158,8 +164,8 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
 /* PCG on (H + shift I) d = b with a Cholesky factor as the preconditioner (newton_cg.c);
    work 4 n; status 0 converged (||r|| <= rtol ||b||), 1 iteration limit, 2 non-positive curvature */
 infl_status infl__sim_pcg(infl_ctx *ctx, const infl_sparse *h, double shift, const infl_cholesky *chol,
-                          const double *b, double rtol, int max_it, double *d, double *work, int *out_iters,
-                          int *out_status, double *out_rel);
+                          const double *b, double rtol, int max_it, double radius_factor, double *d, double *work,
+                          int *out_iters, int *out_status, double *out_rel);
 infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                              infl__sim_newton_stats *stats);
 /* The same with the CG options (cg NULL: off, i.e. infl__sim_newton). */

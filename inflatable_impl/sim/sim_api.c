@@ -2,6 +2,7 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
+#include <stdlib.h> /* EXPERIMENT */
 
 void infl_sim_defaults(infl_sim_opts *o) {
     memset(o, 0, sizeof *o);
@@ -192,8 +193,11 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     }
     infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
     infl__sim_newton_cg_opts cgopts = { opts.newton_cg_iter > 0 ? opts.newton_cg_iter : 0,
-                                        opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, NULL };
-    infl__sim_local_opts lopts = { 0.1, 0.9, 3, 0.1, 0.05, 50, cgopts.cg_max_iter, opts.negative_curvature };
+                                        opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
+    infl__sim_local_opts lopts = { 0.1, 0.9, 3, 0.1, 0.05, 50, cgopts.cg_max_iter, opts.negative_curvature, opts.patch_solves >= 2 };
+    if (getenv("INFL_X_PFRAC")) lopts.max_fraction = atof(getenv("INFL_X_PFRAC")); /* EXPERIMENT */
+    if (getenv("INFL_X_PIT")) lopts.max_iter = atoi(getenv("INFL_X_PIT"));
+    if (getenv("INFL_X_PTRIG")) lopts.trigger = atof(getenv("INFL_X_PTRIG"));
     if (opts.patch_solves) cgopts.local = &lopts;
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
