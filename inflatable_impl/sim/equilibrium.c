@@ -5,7 +5,6 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
-#include <stdlib.h> /* EXPERIMENT */
 
 /* ---- automatic start: top +z, bottom -z, shaped like the circular tube of the local
    channel half-width D (flat distance to the nearest fused vertex d, D the largest d
@@ -364,8 +363,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double *cg_work = use_cg ? INFL__NEW(ctx, double, 4 * (size_t)(nf > 0 ? nf : 1)) : NULL;
     int have_factor = 0;
     double cg_rtol = cgo.cg_rtol > 0 ? cgo.cg_rtol : 1e-3;
-    double cg_radius = cgo.cg_radius > 0 ? cgo.cg_radius : 4;
-    if (getenv("INFL_X_RADIUS")) cg_radius = atof(getenv("INFL_X_RADIUS")); /* EXPERIMENT */
+    double cg_radius = cgo.cg_radius > 0 ? cgo.cg_radius : 10;
     infl_cholesky *chol = NULL;
     infl_status st = INFL_OK;
 #ifdef INFL__SIM_TRACE
@@ -382,7 +380,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double force_scale = infl__sim_force_norm(e, gext, nvar);
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
-    int local_fail = 0, local_off = 0, hess_current = 0;
+    int local_fail = 0, local_off = 0, hess_current = 0, patch_stall = 0;
+    double patch_best = INFINITY;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
     double last_alpha = 0;
@@ -400,6 +399,18 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
+        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger) {
+            /* progress monitor: patches stop when 8 patch solves in a row have not halved the best
+               force norm seen before a patch (a patch of a few chattering elements can otherwise
+               cycle with the global step: the global step disturbs it, the patch restores it) */
+            if (gnorm <= 0.5 * patch_best) {
+                patch_best = gnorm;
+                patch_stall = 0;
+            } else if (++patch_stall >= 8) {
+                local_off = 1;
+            }
+            patch_best = fmin(patch_best, gnorm);
+        }
         if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger) {
             /* the residual may sit on a few elements (the seam): Newton on that patch first */
             int did = 0;
@@ -590,37 +601,6 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 accepted = 1;
                 break;
             }
-            if (bt == 0 && cgo.local && cgo.local->correct && !local_off) {
-                /* the full step failed: settle the patch carrying the residual at the trial point
-                   (a nonlinear correction of the step's fast part, e.g. the outline seam) and test
-                   the corrected point against the same Armijo bound */
-                double *gt = gext;
-                (void)infl__sim_energy_eval(e, xt, gt);
-                int did = 0;
-                int32_t pv = 0;
-                infl__sim_newton_stats ps;
-                double gn = infl__sim_force_norm(e, gt, nvar);
-                st = infl__sim_local_solve(e, xt, gt, cgo.local, fmax(0.5 * gtol, cgo.local->reduce * gn), &ps, &pv, &did);
-                if (st != INFL_OK) goto done;
-                if (did) {
-                    stats->patch_solves++;
-                    stats->patch_iterations += ps.iterations;
-                    stats->patch_factorizations += ps.factorizations;
-                    stats->assembly_seconds += ps.assembly_seconds;
-                    stats->factor_seconds += ps.factor_seconds;
-                    stats->solve_seconds += ps.solve_seconds;
-                    double corrected = infl__sim_energy_eval(e, xt, NULL);
-                    if (opts->verbose)
-                        fprintf(stderr, "   step correction: patch %d vertices, %d its: E %.12e -> %.12e (bound %.12e)\n", (int)pv,
-                                ps.iterations, new_energy, corrected, energy + 1e-2 * slope);
-                    if (isfinite(corrected) && corrected <= energy + 1e-2 * alpha * slope) {
-                        new_energy = corrected;
-                        accepted = 1;
-                        stats->corrected_steps++;
-                        break;
-                    }
-                }
-            }
         }
         if (!accepted) {
             if (++gd_fallbacks > 3) break;
@@ -637,18 +617,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             gd_fallbacks = 0;
         }
         last_alpha = alpha;
-        {
-            static int xmode = -1; /* EXPERIMENT */
-            if (xmode < 0) xmode = getenv("INFL_X_LM") ? atoi(getenv("INFL_X_LM")) : 0;
-            if (xmode == 1) lm = 0;
-            else if (xmode == 2) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4; else if (alpha < 0.2) lm = fmax(4 * lm, 1e-8); }
-            else if (xmode == 3) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4; else lm = fmax(2 * lm, 1e-8); }
-            else if (xmode == 4) { if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 8; else lm = fmax(2 * lm, 1e-8); }
-            else {
         if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
         else lm = fmax(4 * lm, 1e-8);
-            }
-        }
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         if (cgo.one_pass) {
             /* the next iteration's Hessian with the gradient (one element pass instead of two;

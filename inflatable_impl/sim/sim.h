@@ -133,7 +133,6 @@ typedef struct infl__sim_local_opts {
     int max_iter;              /* patch Newton iterations */
     int cg_max_iter;           /* the patch driver's cg_max_iter */
     int negative_curvature;
-    int correct;               /* 1: a failed full Newton step is first corrected by a patch solve at the trial point */
 } infl__sim_local_opts;
 /* CG options of infl__sim_newton_cg (0 = off) */
 typedef struct infl__sim_newton_cg_opts {
@@ -142,7 +141,7 @@ typedef struct infl__sim_newton_cg_opts {
     int reuse_max_iter;        /* > 0: first try CG with the last factor (no new factorization) for at
                                   most this many iterations; factor when it does not converge */
     double cg_rtol;            /* relative residual of both CG solves (0: 1e-3) */
-    double cg_radius;          /* CG steps at most this multiple of the shifted step's length (0: 4) */
+    double cg_radius;          /* CG steps at most this multiple of the shifted step's length (0: 10) */
     double abs_tolerance;      /* > 0: converged when the force norm is below this (instead of tolerance * F) */
     const infl__sim_local_opts *local; /* patch solves (NULL: none) */
     int one_pass;              /* 1: after a step, the Hessian, gradient and energy from one element pass */
@@ -156,7 +155,6 @@ typedef struct infl__sim_newton_stats {
     int cg_iterations;         /* CG iterations (matrix-vector products with H), both uses */
     int reused_factors;        /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch solves and their Newton work */
-    int corrected_steps;       /* full steps accepted after a patch correction */
 } infl__sim_newton_stats;
 infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *g, const infl__sim_local_opts *lo,
                                   double tol_abs, infl__sim_newton_stats *patch_stats, int32_t *patch_vertices,

@@ -2,7 +2,6 @@
 #include "sim.h"
 #include <math.h>
 #include <string.h>
-#include <stdlib.h> /* EXPERIMENT */
 
 void infl_sim_defaults(infl_sim_opts *o) {
     memset(o, 0, sizeof *o);
@@ -21,6 +20,9 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->wall_tension_field = 1;
     o->negative_curvature = 1;
     o->mirror_solve = 1;
+    o->newton_cg_iter = -1;
+    o->factor_reuse_iter = 0;
+    o->patch_solves = -1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -192,13 +194,16 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         energy.fit_target = fit_target;
     }
     infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
-    infl__sim_newton_cg_opts cgopts = { opts.newton_cg_iter > 0 ? opts.newton_cg_iter : 0,
-                                        opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
-    infl__sim_local_opts lopts = { 0.1, 0.9, 3, 0.1, 0.05, 50, cgopts.cg_max_iter, opts.negative_curvature, opts.patch_solves >= 2 };
-    if (getenv("INFL_X_PFRAC")) lopts.max_fraction = atof(getenv("INFL_X_PFRAC")); /* EXPERIMENT */
-    if (getenv("INFL_X_PIT")) lopts.max_iter = atoi(getenv("INFL_X_PIT"));
-    if (getenv("INFL_X_PTRIG")) lopts.trigger = atof(getenv("INFL_X_PTRIG"));
-    if (opts.patch_solves) cgopts.local = &lopts;
+    /* CG direction and patch solves: by default (-1) in mirror solves, where they were measured
+       (doc/simulation.md: 28k channel sheet 80 -> 33 iterations); off elsewhere (the design flow's
+       free sheets with target springs keep the plain shifted Newton) */
+    int cg_iter = opts.newton_cg_iter < 0 ? (par.mirror ? 10 : 0) : opts.newton_cg_iter;
+    int patches = opts.patch_solves < 0 ? par.mirror : opts.patch_solves > 0;
+    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
+    /* patches: the vertices carrying 99% of |g|^2 grown by 3 rings, at most 20% of the sheet,
+       solved to 5% of the current force norm, when |g|/F < 0.1 */
+    infl__sim_local_opts lopts = { 0.1, 0.99, 3, 0.2, 0.05, 50, cg_iter, opts.negative_curvature };
+    if (patches) cgopts.local = &lopts;
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif

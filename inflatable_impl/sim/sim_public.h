@@ -61,13 +61,16 @@ typedef struct infl_sim_opts {
     int newton_cg_iter;         /* > 0: when the Hessian needed a shift above Newton's damping level,
                                    the step solves the damped Newton system by conjugate gradients
                                    preconditioned with the shifted factor (at most this many
-                                   iterations; recovers the soft modes the shift suppresses);
-                                   0: the shifted step. Default set by infl_sim_defaults */
+                                   iterations, at most 10x the shifted step's length; recovers the
+                                   soft modes the shift suppresses); 0: the shifted step;
+                                   -1 (default): 10 in mirror solves, 0 otherwise */
     int factor_reuse_iter;      /* > 0: each step first tries CG with the last factor (at most this many
-                                   iterations) and factors only when that does not converge; 0: off */
-    int patch_solves;           /* 1: when the residual force concentrates on a small patch (< 10% of
-                                   the vertices carry 90% of |g|^2, grown by 3 rings), Newton runs
-                                   on that patch first (the rest held); 0: off */
+                                   iterations) and factors only when that does not converge;
+                                   0 (default): off */
+    int patch_solves;           /* 1: when |g|/F < 0.1 and the vertices carrying 99% of |g|^2, grown by
+                                   3 rings, are at most 20% of the sheet, Newton runs on that patch
+                                   first (the rest held) until its force norm is 5% of |g|; 0: off;
+                                   -1 (default): on in mirror solves, off otherwise */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
