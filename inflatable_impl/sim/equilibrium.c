@@ -399,19 +399,21 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
-        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger) {
-            /* progress monitor: patches stop when 8 patch solves in a row have not halved the best
+        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger &&
+            gnorm / force_scale >= cgo.local->trigger_low) {
+            /* progress monitor: patches stop when 25 patch solves in a row have not halved the best
                force norm seen before a patch (a patch of a few chattering elements can otherwise
                cycle with the global step: the global step disturbs it, the patch restores it) */
             if (gnorm <= 0.5 * patch_best) {
                 patch_best = gnorm;
                 patch_stall = 0;
-            } else if (++patch_stall >= 8) {
+            } else if (++patch_stall >= 25) {
                 local_off = 1;
             }
             patch_best = fmin(patch_best, gnorm);
         }
-        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger) {
+        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger &&
+            gnorm / force_scale >= cgo.local->trigger_low) {
             /* the residual may sit on a few elements (the seam): Newton on that patch first */
             int did = 0;
             int32_t pv = 0;

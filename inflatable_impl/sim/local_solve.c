@@ -119,24 +119,32 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
     }
     if (!(total > 0)) goto done;
     qsort(key, (size_t)nv, sizeof *key, infl__simloc_key_desc);
+    /* the seed share: lo->share, or lo->share_fallback when that patch is too large (on the
+       28k channel sheet 99% of |g|^2 makes the better patches; on the 128k sheet such a patch
+       spans most of the seam and only 90% fits) */
     int32_t count = 0;
-    double acc = 0;
-    for (int32_t i = 0; i < nv && acc < lo->share * total; i++) {
-        in[key[i].vertex] = 1;
-        acc += key[i].value;
-        count++;
-    }
-    /* grow by rings of neighbours */
-    for (int r = 0; r < lo->rings; r++) {
-        memcpy(next, in, (size_t)nv);
-        for (int32_t t = 0; t < s->num_triangles; t++) {
-            const int32_t *tri = s->triangles + 3 * t;
-            if (in[tri[0]] || in[tri[1]] || in[tri[2]]) next[tri[0]] = next[tri[1]] = next[tri[2]] = 1;
+    for (int attempt = 0; attempt < 2; attempt++) {
+        double share = attempt == 0 ? lo->share : lo->share_fallback;
+        if (attempt == 1 && !(share > 0 && share < lo->share)) break;
+        memset(in, 0, (size_t)nv);
+        double acc = 0;
+        for (int32_t i = 0; i < nv && acc < share * total; i++) {
+            in[key[i].vertex] = 1;
+            acc += key[i].value;
         }
-        memcpy(in, next, (size_t)nv);
+        /* grow by rings of neighbours */
+        for (int r = 0; r < lo->rings; r++) {
+            memcpy(next, in, (size_t)nv);
+            for (int32_t t = 0; t < s->num_triangles; t++) {
+                const int32_t *tri = s->triangles + 3 * t;
+                if (in[tri[0]] || in[tri[1]] || in[tri[2]]) next[tri[0]] = next[tri[1]] = next[tri[2]] = 1;
+            }
+            memcpy(in, next, (size_t)nv);
+        }
+        count = 0;
+        for (int32_t v = 0; v < nv; v++) count += in[v];
+        if (count <= lo->max_fraction * nv) break;
     }
-    count = 0;
-    for (int32_t v = 0; v < nv; v++) count += in[v];
     *patch_vertices = count;
     if (count > lo->max_fraction * nv) goto done;
     st = infl__simloc_patch_sheet(ctx, s, in, local, &patch);

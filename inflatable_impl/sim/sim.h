@@ -126,7 +126,9 @@ typedef struct infl__sim_newton_opts {
 /* Patch solves (local_solve.c): Newton on the vertices carrying the bulk of the residual */
 typedef struct infl__sim_local_opts {
     double trigger;            /* try a patch solve when |g|/F is below this (e.g. 0.1) */
+    double trigger_low;        /* ... and not below this (e.g. 1e-3: the final Newton steps are global) */
     double share;              /* seed: the largest-force vertices carrying this share of |g|^2 */
+    double share_fallback;     /* the share when that patch exceeds max_fraction (0: none) */
     int rings;                 /* grown by this many rings of neighbours */
     double max_fraction;       /* no patch solve when the patch has more than this fraction of the vertices */
     double reduce;             /* patch target: |g_patch| <= reduce * |g| */

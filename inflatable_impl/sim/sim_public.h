@@ -67,10 +67,11 @@ typedef struct infl_sim_opts {
     int factor_reuse_iter;      /* > 0: each step first tries CG with the last factor (at most this many
                                    iterations) and factors only when that does not converge;
                                    0 (default): off */
-    int patch_solves;           /* 1: when |g|/F < 0.1 and the vertices carrying 99% of |g|^2, grown by
-                                   3 rings, are at most 20% of the sheet, Newton runs on that patch
-                                   first (the rest held) until its force norm is 5% of |g|; 0: off;
-                                   -1 (default): on in mirror solves, off otherwise */
+    int patch_solves;           /* 1: when 1e-3 <= |g|/F < 0.1 and the vertices carrying 99% (else
+                                   90%) of |g|^2, grown by 3 rings, are at most 20% of the sheet,
+                                   Newton runs on that patch first (the rest held) until its force
+                                   norm is 5% of |g|; 0: off; -1 (default): on in mirror solves,
+                                   off otherwise */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
