@@ -121,8 +121,10 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
     qsort(key, (size_t)nv, sizeof *key, infl__simloc_key_desc);
     /* the seed share: lo->share, or lo->share_fallback when that patch is too large (on the
        28k channel sheet 99% of |g|^2 makes the better patches; on the 128k sheet such a patch
-       spans most of the seam and only 90% fits) */
+       spans most of the seam and only 90% fits, within max_fraction_fallback: larger 90%
+       patches there did not converge in 50 iterations and turned the patches off) */
     int32_t count = 0;
+    double limit = lo->max_fraction;
     for (int attempt = 0; attempt < 2; attempt++) {
         double share = attempt == 0 ? lo->share : lo->share_fallback;
         if (attempt == 1 && !(share > 0 && share < lo->share)) break;
@@ -143,10 +145,11 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
         }
         count = 0;
         for (int32_t v = 0; v < nv; v++) count += in[v];
-        if (count <= lo->max_fraction * nv) break;
+        limit = attempt == 0 ? lo->max_fraction : lo->max_fraction_fallback;
+        if (count <= limit * nv) break;
     }
     *patch_vertices = count;
-    if (count > lo->max_fraction * nv) goto done;
+    if (count > limit * nv) goto done;
     st = infl__simloc_patch_sheet(ctx, s, in, local, &patch);
     if (st != INFL_OK) goto done;
     /* free: the globally free variables of patch vertices */

@@ -131,6 +131,7 @@ typedef struct infl__sim_local_opts {
     double share_fallback;     /* the share when that patch exceeds max_fraction (0: none) */
     int rings;                 /* grown by this many rings of neighbours */
     double max_fraction;       /* no patch solve when the patch has more than this fraction of the vertices */
+    double max_fraction_fallback; /* the same for the fallback share */
     double reduce;             /* patch target: |g_patch| <= reduce * |g| */
     int max_iter;              /* patch Newton iterations */
     int cg_max_iter;           /* the patch driver's cg_max_iter */

@@ -200,9 +200,9 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     int cg_iter = opts.newton_cg_iter < 0 ? (par.mirror ? 10 : 0) : opts.newton_cg_iter;
     int patches = opts.patch_solves < 0 ? par.mirror : opts.patch_solves > 0;
     infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
-    /* patches: the vertices carrying 99% (else 90%) of |g|^2 grown by 3 rings, at most 20% of the
-       sheet, solved to 5% of the current force norm, when 1e-3 <= |g|/F < 0.1 */
-    infl__sim_local_opts lopts = { 0.1, 1e-3, 0.99, 0.9, 3, 0.2, 0.05, 50, cg_iter, opts.negative_curvature };
+    /* patches: the vertices carrying 99% of |g|^2 grown by 3 rings, at most 20% of the sheet
+       (else 90%, at most 10%), solved to 5% of the current force norm, when 1e-3 <= |g|/F < 0.1 */
+    infl__sim_local_opts lopts = { 0.1, 1e-3, 0.99, 0.9, 3, 0.2, 0.1, 0.05, 50, cg_iter, opts.negative_curvature };
     if (patches) cgopts.local = &lopts;
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;

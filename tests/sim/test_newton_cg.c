@@ -226,7 +226,7 @@ static void test_patch_returns_to_equilibrium(void) {
     CHECK(moved >= 5);
     double e_pert = infl__sim_energy_eval(&e, x, gr);
     CHECK(e_pert > e_star);
-    infl__sim_local_opts lo = { 1.0, 0, 0.999, 0, 2, 0.5, 1e-9, 50, 10, 1 };
+    infl__sim_local_opts lo = { 1.0, 0, 0.999, 0, 2, 0.5, 0, 1e-9, 50, 10, 1 };
     infl__sim_newton_stats ps;
     int32_t patch_vertices = 0;
     int did = 0;
