@@ -381,6 +381,9 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
     int local_fail = 0, local_off = 0, hess_current = 0, patch_stall = 0;
+    infl__sim_local_opts local_cur;
+    memset(&local_cur, 0, sizeof local_cur);
+    if (cgo.local) local_cur = *cgo.local;
     double patch_best = INFINITY;
     double beta = 1e-4, beta_min = 1e-10, tau = 0, lm = 0;
     int gd_fallbacks = 0;
@@ -418,7 +421,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             int did = 0;
             int32_t pv = 0;
             infl__sim_newton_stats ps;
-            st = infl__sim_local_solve(e, x, g, cgo.local, fmax(0.5 * gtol, cgo.local->reduce * gnorm), &ps, &pv, &did);
+            st = infl__sim_local_solve(e, x, g, &local_cur, fmax(0.5 * gtol, local_cur.reduce * gnorm), &ps, &pv, &did);
             if (st != INFL_OK) goto done;
             if (did) {
                 stats->patch_solves++;
@@ -434,7 +437,15 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                     fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e\n", (int)pv,
                             ps.iterations, ps.factorizations, gnorm / force_scale, gn / force_scale, energy);
                 if (gn > 0.5 * gnorm) {
-                    if (++local_fail >= 3) local_off = 1;
+                    /* a patch that did not halve |g|: the next patches are smaller (the large
+                       99% patches of the 128k sheet do not converge in 50 iterations); three
+                       failures in a row at the smallest size turn the patches off */
+                    if (local_cur.max_fraction > local_cur.max_fraction_fallback) {
+                        local_cur.max_fraction = fmax(0.5 * local_cur.max_fraction, local_cur.max_fraction_fallback);
+                        local_fail = 0;
+                    } else if (++local_fail >= 3) {
+                        local_off = 1;
+                    }
                 } else {
                     local_fail = 0;
                 }
