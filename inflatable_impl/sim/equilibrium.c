@@ -404,8 +404,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (it >= opts->max_iter) break;
         if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger &&
             gnorm / force_scale >= cgo.local->trigger_low) {
-            /* progress monitor: patches stop when 25 patch solves in a row have not halved the best
-               force norm seen before a patch (a patch of a few chattering elements can otherwise
+            /* progress monitor: patches stop after 25 iterations in a row in the patch window that
+               have not halved the best force norm seen there (a patch of a few chattering elements can otherwise
                cycle with the global step: the global step disturbs it, the patch restores it) */
             if (gnorm <= 0.5 * patch_best) {
                 patch_best = gnorm;
@@ -458,7 +458,12 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 fprintf(stderr, "   no patch (%d vertices)\n", (int)pv);
             }
         }
-        st = infl__progress(ctx, "simulate", fmin(1.0, -log10(fmax(gnorm / force_scale, 1e-300)) / -log10(opts->tolerance)));
+        {
+            /* (patch solves run with an absolute tolerance and tolerance 1: no meaningful fraction,
+               but the call stays a cancellation point) */
+            double frac = fmin(1.0, -log10(fmax(gnorm / force_scale, 1e-300)) / -log10(opts->tolerance));
+            st = infl__progress(ctx, "simulate", cgo.abs_tolerance > 0 || !(frac >= 0) ? 0.0 : frac);
+        }
         if (st != INFL_OK) goto done;
         double t0 = infl__seconds();
         if (!hess_current) {
