@@ -20,6 +20,9 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->wall_tension_field = 1;
     o->negative_curvature = 1;
     o->mirror_solve = 1;
+    o->newton_cg_iter = -1;
+    o->factor_reuse_iter = 0;
+    o->patch_solves = -1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -191,11 +194,21 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         energy.fit_target = fit_target;
     }
     infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
+    /* CG direction and patch solves: by default (-1) in mirror solves, where they were measured
+       (doc/simulation.md: 28k channel sheet 80 -> 33 iterations); off elsewhere (the design flow's
+       free sheets with target springs keep the plain shifted Newton) */
+    int cg_iter = opts.newton_cg_iter < 0 ? (par.mirror ? 10 : 0) : opts.newton_cg_iter;
+    int patches = opts.patch_solves < 0 ? par.mirror : opts.patch_solves > 0;
+    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
+    /* patches: the vertices carrying 99% of |g|^2 grown by 3 rings, at most 20% of the sheet
+       (else 90%, at most 10%), solved to 5% of the current force norm, when 1e-3 <= |g|/F < 0.1 */
+    infl__sim_local_opts lopts = { 0.1, 1e-3, 0.99, 0.9, 3, 0.2, 0.1, 0.05, 50, cg_iter, opts.negative_curvature };
+    if (patches) cgopts.local = &lopts;
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif
     infl__sim_newton_stats stats;
-    st = infl__sim_newton(&energy, x, &nopts, &stats);
+    st = infl__sim_newton_cg(&energy, x, &nopts, &cgopts, &stats);
     if (st != INFL_OK) goto done;
     if (par.mirror) {
         /* back to the two-sheet model for the result (states and strains of both sheets) */
@@ -252,6 +265,11 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.solve_seconds = stats.solve_seconds;
     r.factorizations = stats.factorizations;
     r.failed_factorizations = stats.failed_factorizations;
+    r.cg_iterations = stats.cg_iterations;
+    r.reused_factors = stats.reused_factors;
+    r.patch_solves = stats.patch_solves;
+    r.patch_iterations = stats.patch_iterations;
+    r.patch_factorizations = stats.patch_factorizations;
     r.seconds = infl__seconds() - t_start;
     if (!r.converged)
         st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,

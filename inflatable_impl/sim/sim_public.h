@@ -58,6 +58,20 @@ typedef struct infl_sim_opts {
                                    mirror image z -> -z (half the unknowns, no antisymmetric modes;
                                    the same equilibrium when the two-sheet solution is symmetric,
                                    as measured on the channel sheets); 0: both sheets free */
+    int newton_cg_iter;         /* > 0: when the Hessian needed a shift above Newton's damping level,
+                                   the step solves the damped Newton system by conjugate gradients
+                                   preconditioned with the shifted factor (at most this many
+                                   iterations, at most 10x the shifted step's length; recovers the
+                                   soft modes the shift suppresses); 0: the shifted step;
+                                   -1 (default): 10 in mirror solves, 0 otherwise */
+    int factor_reuse_iter;      /* > 0: each step first tries CG with the last factor (at most this many
+                                   iterations) and factors only when that does not converge;
+                                   0 (default): off */
+    int patch_solves;           /* 1: when 1e-3 <= |g|/F < 0.1 and the vertices carrying 99% (else
+                                   90%) of |g|^2, grown by 3 rings, are at most 20% of the sheet,
+                                   Newton runs on that patch first (the rest held) until its force
+                                   norm is 5% of |g|; 0: off; -1 (default): on in mirror solves,
+                                   off otherwise */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
@@ -79,6 +93,9 @@ typedef struct infl_sim_result {
     double fit_energy;          /* the target springs' part of energy (0 without fit_weight) */
     int factorizations;         /* Newton's numeric factorizations, failed (indefinite) ones included */
     int failed_factorizations;  /* factorizations that found the shifted Hessian indefinite */
+    int cg_iterations;          /* CG iterations of newton_cg_iter / factor_reuse_iter */
+    int reused_factors;         /* Newton steps solved with an earlier factor (no factorization) */
+    int patch_solves, patch_iterations, patch_factorizations; /* patch_solves: solves, their Newton work */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);
