@@ -302,11 +302,8 @@ infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x) {
 /* The Hessian, the potential (*value) and its gradient from one element pass (the same
    numbers as infl__sim_energy_eval and infl__sim_energy_hessian) */
 infl_status infl__sim_energy_hessian_grad(infl__sim_energy *e, const double *x, double *grad, double *value) {
-    infl_status st = infl__sim_ensure_hessian(e);
+    infl_status st = infl__sim_energy_hessian(e, x);
     if (st != INFL_OK) return st;
-    infl__sim_elem_job job = { e, x, 1, 1 };
-    infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
-    infl__sim_hessian_gather(e);
     *value = infl__sim_energy_finish(e, x, grad);
     return INFL_OK;
 }

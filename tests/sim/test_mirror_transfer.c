@@ -9,28 +9,6 @@
 #include "sim/sim.h"
 #include "sim_test_meshes.h"
 
-/* a 2-channel pillow: grid 30 x 20 mm, fused column in the middle */
-static void test_mirror_grid(test_grid *g, infl_mesh *m, infl_mesh_attribute *at, double *fused_vals, int nx, int ny) {
-    *g = test_grid_make(0, 0, 30, 20, nx, ny);
-    memset(m, 0, sizeof *m);
-    m->num_vertices = g->nv;
-    m->num_triangles = g->nt;
-    m->vertices = g->xyz;
-    m->triangles = g->tris;
-    for (int v = 0; v < g->nv; v++) {
-        int i = v % (nx + 1), j = v / (nx + 1);
-        fused_vals[v] = (i == nx / 2 && j >= 2 && j <= ny - 2) ? 1 : 0;
-        g->fused[v] = (uint8_t)fused_vals[v];
-    }
-    memset(at, 0, sizeof *at);
-    strcpy(at->name, "fused");
-    at->domain = INFL_ATTR_VERTEX;
-    at->components = 1;
-    at->values = fused_vals;
-    m->num_attributes = 1;
-    m->attributes = at;
-}
-
 static void test_mirror_energy_chain_rule(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
@@ -38,7 +16,7 @@ static void test_mirror_energy_chain_rule(void) {
     infl_mesh m;
     infl_mesh_attribute at;
     double fv[16 * 11];
-    test_mirror_grid(&g, &m, &at, fv, 15, 10);
+    test_center_line_grid(&g, &m, &at, fv, 15, 10);
     infl__sim_sheet s;
     REQUIRE(infl__sim_sheet_create(ctx, g.nv, g.xyz, g.nt, g.tris, g.fused, &s) == INFL_OK);
     int64_t n = 3 * (int64_t)s.num_reduced;
@@ -130,7 +108,7 @@ static void test_mirror_solve_is_two_sheet_equilibrium(void) {
     infl_mesh m;
     infl_mesh_attribute at;
     double fv[21 * 15];
-    test_mirror_grid(&g, &m, &at, fv, 20, 14);
+    test_center_line_grid(&g, &m, &at, fv, 20, 14);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 30;

@@ -99,29 +99,6 @@ static void test_pcg_shifted_factor(void) {
     infl_ctx_destroy(ctx);
 }
 
-/* a 2-channel pillow: grid 30 x 20 mm, fused column in the middle from j0 to ny - j0 (j0 = 2 as
-   test_mirror_transfer: the channels connect; j0 = 0: two separate pillows) */
-static void test_cg_grid(test_grid *g, infl_mesh *m, infl_mesh_attribute *at, double *fused_vals, int nx, int ny, int j0) {
-    *g = test_grid_make(0, 0, 30, 20, nx, ny);
-    memset(m, 0, sizeof *m);
-    m->num_vertices = g->nv;
-    m->num_triangles = g->nt;
-    m->vertices = g->xyz;
-    m->triangles = g->tris;
-    for (int v = 0; v < g->nv; v++) {
-        int i = v % (nx + 1), j = v / (nx + 1);
-        fused_vals[v] = (i == nx / 2 && j >= j0 && j <= ny - j0) ? 1 : 0;
-        g->fused[v] = (uint8_t)fused_vals[v];
-    }
-    memset(at, 0, sizeof *at);
-    strcpy(at->name, "fused");
-    at->domain = INFL_ATTR_VERTEX;
-    at->components = 1;
-    at->values = fused_vals;
-    m->num_attributes = 1;
-    m->attributes = at;
-}
-
 static void test_cg_and_patches_same_equilibrium(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
@@ -129,7 +106,7 @@ static void test_cg_and_patches_same_equilibrium(void) {
     infl_mesh m;
     infl_mesh_attribute at;
     double fv[21 * 15];
-    test_cg_grid(&g, &m, &at, fv, 20, 14, 2);
+    test_center_line_grid(&g, &m, &at, fv, 20, 14);
     for (int mirror = 0; mirror < 2; mirror++) {
         infl_sim_opts o;
         infl_sim_defaults(&o);
@@ -184,7 +161,7 @@ static void test_patch_returns_to_equilibrium(void) {
     infl_mesh m;
     infl_mesh_attribute at;
     double fv[31 * 21];
-    test_cg_grid(&g, &m, &at, fv, 30, 20, 2);
+    test_center_line_grid(&g, &m, &at, fv, 30, 20);
     infl__sim_sheet s;
     REQUIRE(infl__sim_sheet_create(ctx, g.nv, g.xyz, g.nt, g.tris, g.fused, &s) == INFL_OK);
     int64_t n = 3 * (int64_t)s.num_reduced;
