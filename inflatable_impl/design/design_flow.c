@@ -277,7 +277,8 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     if (opts->remesh_check && out->released) {
         t0 = infl__seconds();
         st = infl__flow_remesh_check(ctx, target_bvh, opts, out);
-        if (st != INFL_OK) goto done;
+        if (st == INFL_ERR_CANCELLED || st == INFL_ERR_NO_MEMORY) goto done;
+        st = INFL_OK; /* a check that could not run (remeshed stays 0) does not undo the design */
         out->seconds.remesh_check = infl__seconds() - t0;
         st = infl__progress(ctx, "remesh check", 1.0);
         if (st != INFL_OK) goto done;

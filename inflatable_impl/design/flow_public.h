@@ -68,7 +68,8 @@ typedef struct infl_design_result {
     double shape_error_mean_rel_attracted, shape_error_max_rel_attracted; /* the target-attracted equilibrium */
     int attracted_iterations;        /* Newton iterations of the attracted equilibrium (all solves) */
     double attracted_gradient_rel;
-    /* stage (vi), the re-simulation check (remeshed = 1 when it ran): the free equilibrium of the
+    /* stage (vi), the re-simulation check (remeshed = 1 when it ran; 0 also when the curves could
+       not be re-meshed, the design itself then stands): the free equilibrium of the
        re-meshed curves, aligned like shape_error_*; it differs from shape_error_* by how much the
        free shape moves with the triangulation (doc/design.md) */
     int remeshed;
