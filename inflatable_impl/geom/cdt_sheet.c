@@ -158,10 +158,10 @@ infl_status infl_sheet_mesh_ex(infl_ctx *ctx, const infl_curve_set *cs, const in
        of that refinement can make new chords. Where two curves meet at a small angle every
        round makes shorter ones: chords under a tenth of the edge length (or 1e-3 of the
        sheet without one) stay, so a few rounds end it */
+    double min_len = fmax(c.tol, opts->max_edge_length > 0 ? 0.1 * opts->max_edge_length
+                                                          : 1e-3 * fmax(c.bbox[2] - c.bbox[0], c.bbox[3] - c.bbox[1]));
     for (k = 0; !opts->keep_slivers && k < 12; k++) {
         int32_t split;
-        double extent = fmax(c.bbox[2] - c.bbox[0], c.bbox[3] - c.bbox[1]);
-        double min_len = fmax(c.tol, opts->max_edge_length > 0 ? 0.1 * opts->max_edge_length : 1e-3 * extent);
         if (!infl__sh_split_chords(&c, min_len, &split)) goto nomem;
         if (!split) break;
         c.report.steiner += split;
