@@ -161,6 +161,12 @@ infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int
                              int rounds, double r[9], double t[3]);
 void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double *fused, const double *top, double diagonal,
                       double *mean_rel, double *max_rel);
+/* the flow's equilibrium options (flow_shape_opt.c): opts->sim with the design's material and
+   pressure, this start, springs of this weight toward targets (0: free), max_iter > 0
+   replacing opts->sim's */
+void infl__flow_sim_opts(const infl_design_opts *opts, const infl_design_result *out, const double *start_top,
+                         const double *start_bottom, double weight, const double *targets, int max_iter,
+                         infl_sim_opts *so);
 /* stage (vi) of infl_design (flow_remesh_check.c) */
 infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, const infl_design_opts *opts,
                                     infl_design_result *out);

@@ -220,17 +220,12 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
             nfused++;
         }
     }
-    sopts = opts->sim;
-    sopts.pressure_kpa = out->pressure_kpa;
-    sopts.young_mpa = opts->young_mpa;
-    sopts.thickness_mm = opts->thickness_mm;
-    sopts.start_top = start_top;
-    sopts.start_bottom = start_bottom;
-    if (opts->fit_weight_rel > 0) {
-        /* target springs relative to the membrane stiffness per area at the cell scale */
-        sopts.fit_weight = opts->fit_weight_rel * opts->young_mpa * opts->thickness_mm / (out->cell_size_mm * out->cell_size_mm);
-        sopts.fit_targets = anchors;
-    }
+    if (opts->fit_weight_rel > 0) /* target springs relative to the membrane stiffness per area at the cell scale */
+        infl__flow_sim_opts(opts, out, start_top, start_bottom,
+                            opts->fit_weight_rel * opts->young_mpa * opts->thickness_mm / (out->cell_size_mm * out->cell_size_mm),
+                            anchors, 0, &sopts);
+    else
+        infl__flow_sim_opts(opts, out, start_top, start_bottom, opts->sim.fit_weight, opts->sim.fit_targets, 0, &sopts);
     st = infl_sheet_simulate(ctx, &out->sheet, &sopts, &out->sim);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
     if (st != INFL_OK) goto done;

@@ -60,15 +60,7 @@ infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_b
         st = infl__no_memory(ctx, "design: re-mesh check");
         goto done;
     }
-    so = opts->sim;
-    if (opts->release_max_iter > 0) so.max_iter = opts->release_max_iter;
-    so.pressure_kpa = out->pressure_kpa;
-    so.young_mpa = opts->young_mpa;
-    so.thickness_mm = opts->thickness_mm;
-    so.start_top = start;
-    so.start_bottom = start_bottom;
-    so.fit_weight = 0;
-    so.fit_targets = NULL;
+    infl__flow_sim_opts(opts, out, start, start_bottom, 0, NULL, opts->release_max_iter, &so);
     st = infl_sheet_simulate(ctx, &mesh, &so, &r);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through remeshed_converged */
     if (st != INFL_OK) goto done;

@@ -21,19 +21,26 @@ static double infl__flow_so_fn(void *user, const double *z, double *grad) {
    rigid-motion pins), from out->sim's state, to the full tolerance within max_iter Newton
    steps (0: opts->sim's); it replaces out->sim, whose Newton steps are added to the new
    count when accumulate is set. Not converging is reported through sim.converged. */
+void infl__flow_sim_opts(const infl_design_opts *opts, const infl_design_result *out, const double *start_top,
+                         const double *start_bottom, double weight, const double *targets, int max_iter,
+                         infl_sim_opts *so) {
+    *so = opts->sim;
+    if (max_iter > 0) so->max_iter = max_iter;
+    so->pressure_kpa = out->pressure_kpa;
+    so->young_mpa = opts->young_mpa;
+    so->thickness_mm = opts->thickness_mm;
+    so->start_top = start_top;
+    so->start_bottom = start_bottom;
+    so->fit_weight = weight;
+    so->fit_targets = targets;
+}
+
 static infl_status infl__flow_equilibrium(infl_ctx *ctx, const infl_mesh *sheet, const infl_design_opts *opts,
                                          infl_design_result *out, double weight, const double *targets, int max_iter,
                                          int accumulate) {
-    infl_sim_opts sopts = opts->sim;
+    infl_sim_opts sopts;
     infl_sim_result r;
-    if (max_iter > 0) sopts.max_iter = max_iter;
-    sopts.pressure_kpa = out->pressure_kpa;
-    sopts.young_mpa = opts->young_mpa;
-    sopts.thickness_mm = opts->thickness_mm;
-    sopts.start_top = out->sim.top;
-    sopts.start_bottom = out->sim.bottom;
-    sopts.fit_weight = weight;
-    sopts.fit_targets = targets;
+    infl__flow_sim_opts(opts, out, out->sim.top, out->sim.bottom, weight, targets, max_iter, &sopts);
     infl_status st = infl_sheet_simulate(ctx, sheet, &sopts, &r);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK;
     if (st != INFL_OK) return st;
