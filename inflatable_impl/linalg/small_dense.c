@@ -46,7 +46,9 @@ void infl__sd_mul3(const double a[9], const double b[9], double c[9]) {
 
 double infl__sd_sym2_eigen(double a, double b, double c, double lambda[2], double q[4]) {
     double half_diff = 0.5 * (a - c);
-    double radius = hypot(half_diff, b);
+    /* sqrt instead of hypot (a hot path of the membrane energy; libm's hypot was 4% of a
+       Newton iteration): no overflow below |entries| ~ 1e150 */
+    double radius = sqrt(half_diff * half_diff + b * b);
     double mean = 0.5 * (a + c);
     lambda[0] = mean + radius;
     lambda[1] = mean - radius;
@@ -54,7 +56,7 @@ double infl__sd_sym2_eigen(double a, double b, double c, double lambda[2], doubl
     double x, y;
     if (half_diff >= 0) { x = half_diff + radius; y = b; }
     else { x = b; y = radius - half_diff; }
-    double len = hypot(x, y);
+    double len = sqrt(x * x + y * y);
     if (len > 0) { x /= len; y /= len; }
     else { x = 1; y = 0; }
     q[0] = x; q[1] = -y;

@@ -635,8 +635,22 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             gd_fallbacks = 0;
         }
         last_alpha = alpha;
-        if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 4;
-        else lm = fmax(4 * lm, 1e-8);
+        /* damping update: lm / 4 after a full step, x 4 after a cut one. With the CG direction
+           (mirror solves) a gentler ladder: lm / 2 after a full step, kept after alpha = 1/2,
+           x 4 below. The /4-x4 rule bounced between two levels every step in the seam
+           phase (a full step, then a step cut to 1/2..1/64); measured on the 128k channel
+           sheet coarse-to-fine: fine level 91 -> 69 iterations, 170 -> 137 s CPU; on the
+           28k / 26k / 15k sheets 40/53/39 -> 45/61/51 iterations at about equal CPU
+           (11.2/14.1/6.6 s against 12.7/14.4/5.9). */
+        if (cgo.cg_max_iter > 0) {
+            if (accepted && alpha == 1) lm = lm < 1e-9 ? 0 : lm / 2;
+            else if (alpha >= 0.5) lm = fmax(lm, 1e-8);
+            else lm = fmax(4 * lm, 1e-8);
+        } else if (accepted && alpha == 1) {
+            lm = lm < 1e-9 ? 0 : lm / 4;
+        } else {
+            lm = fmax(4 * lm, 1e-8);
+        }
         memcpy(x, xt, sizeof(double) * (size_t)nvar);
         if (cgo.one_pass) {
             /* the next iteration's Hessian with the gradient (one element pass instead of two;

@@ -1,8 +1,13 @@
 /* sim — the sheet model (paper §4; inverse-design-reference §1.1): one planar
    rest mesh used twice (top and bottom sheet). Fused vertices (fusing curves,
    hole rims, and every mesh-boundary vertex so that the surface is closed) share
-   one set of variables between the sheets: reduced vertices are numbered in
-   vertex order, the top copy first, the bottom copy next unless fused. A triangle
+   one set of variables between the sheets: reduced vertices are numbered along a
+   Z-order (Morton) curve of the rest positions, the top copy first, the bottom copy
+   next unless fused, so that neighbouring vertices have nearby variables whatever
+   the input's vertex order (the element pass, the gathers and the matrix-vector
+   products then read nearby memory. The mesher's own order is already local; on the
+   128k channel sheet with its vertices shuffled, one Hessian + gradient pass took
+   0.44-0.46 s on one core, 0.26 s with this numbering, as unshuffled). A triangle
    whose three vertices are fused is a wall (fused region): no air volume. */
 #include "sim.h"
 #include <math.h>
@@ -31,6 +36,51 @@ uint8_t *infl__sim_mesh_fused_flags(infl_ctx *ctx, const infl_mesh *mesh, int *f
             if (at->values[(int64_t)v * at->components] != 0) flags[v] = 1;
     }
     return flags;
+}
+
+typedef struct infl__sim_zkey {
+    uint64_t key;
+    int32_t vertex;
+} infl__sim_zkey;
+
+static int infl__sim_zkey_cmp(const void *pa, const void *pb) {
+    const infl__sim_zkey *a = (const infl__sim_zkey *)pa, *b = (const infl__sim_zkey *)pb;
+    if (a->key != b->key) return a->key < b->key ? -1 : 1;
+    return (a->vertex > b->vertex) - (a->vertex < b->vertex);
+}
+
+/* the 21 low bits of v spread to the even bit positions */
+static uint64_t infl__sim_spread_bits(uint32_t v) {
+    uint64_t x = v & 0x1fffffu;
+    x = (x | x << 32) & 0x1f00000000ffffull;
+    x = (x | x << 16) & 0x1f0000ff0000ffull;
+    x = (x | x << 8) & 0x100f00f00f00f00full;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+    x = (x | x << 2) & 0x1249249249249249ull;
+    return x;
+}
+
+/* order[i] = the vertex visited i-th along the Z-order curve of the rest xy (2 per vertex) */
+static infl_status infl__sim_spatial_order(infl_ctx *ctx, int32_t nv, const double *rest, int32_t *order) {
+    infl__sim_zkey *keys = INFL__NEW(ctx, infl__sim_zkey, (size_t)nv);
+    if (!keys) return infl__no_memory(ctx, "sheet model");
+    double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+    for (int32_t v = 0; v < nv; v++)
+        for (int c = 0; c < 2; c++) {
+            lo[c] = fmin(lo[c], rest[2 * v + c]);
+            hi[c] = fmax(hi[c], rest[2 * v + c]);
+        }
+    double span = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+    double scale = span > 0 ? 2097151.0 / span : 0;
+    for (int32_t v = 0; v < nv; v++) {
+        uint32_t qx = (uint32_t)((rest[2 * v] - lo[0]) * scale), qy = (uint32_t)((rest[2 * v + 1] - lo[1]) * scale);
+        keys[v].key = infl__sim_spread_bits(qx) | infl__sim_spread_bits(qy) << 1;
+        keys[v].vertex = v;
+    }
+    qsort(keys, (size_t)nv, sizeof *keys, infl__sim_zkey_cmp);
+    for (int32_t i = 0; i < nv; i++) order[i] = keys[i].vertex;
+    infl__free(ctx, keys);
+    return INFL_OK;
 }
 
 void infl__sim_sheet_free(infl_ctx *ctx, infl__sim_sheet *s) {
@@ -133,12 +183,20 @@ infl_status infl__sim_sheet_create(infl_ctx *ctx, int32_t nv, const double *xyz,
         i = j;
     }
     for (int32_t v = 0; v < nv; v++) s.fused[v] = (uint8_t)((fused && fused[v]) || s.boundary[v]);
-    int32_t r = 0;
-    for (int32_t v = 0; v < nv; v++) {
-        s.reduced[0][v] = r++;
-        s.reduced[1][v] = s.fused[v] ? s.reduced[0][v] : r++;
+    {
+        int32_t *order = INFL__NEW(ctx, int32_t, (size_t)nv);
+        if (!order) { st = infl__no_memory(ctx, "sheet model"); goto done; }
+        st = infl__sim_spatial_order(ctx, nv, s.rest, order);
+        int32_t r = 0;
+        for (int32_t i = 0; i < nv && st == INFL_OK; i++) {
+            int32_t v = order[i];
+            s.reduced[0][v] = r++;
+            s.reduced[1][v] = s.fused[v] ? s.reduced[0][v] : r++;
+        }
+        infl__free(ctx, order);
+        if (st != INFL_OK) goto done;
+        s.num_reduced = r;
     }
-    s.num_reduced = r;
     for (int32_t t = 0; t < nt; t++)
         s.wall[t] = (uint8_t)(s.fused[tris[3 * t]] && s.fused[tris[3 * t + 1]] && s.fused[tris[3 * t + 2]]);
 done:
