@@ -1,5 +1,6 @@
 /* inflatable simulate SHEET [--pressure KPA] [--young MPA] [--thickness MM]
-                             [--gravity N_PER_MM2] [--fix-outline] [--rest REST.obj] [--json] -o OUT.obj
+                             [--gravity N_PER_MM2] [--fix-outline] [--planar-fused]
+                             [--rest REST.obj] [--json] -o OUT.obj
    Inflation equilibrium of a sheet (paper §4). SHEET is an SVG sheet (outline,
    fusing curves, holes; meshed here) or a mesh (OBJ/PLY/...) with a per-vertex
    "fused" attribute. OUT.obj holds the groups `g top` and `g bottom`, each with
@@ -22,6 +23,10 @@ static void infl_cmd_simulate_help(FILE *out) {
             "  --thickness MM      sheet thickness (default 0.075)\n"
             "  --gravity N_PER_MM2 weight per rest sheet area, acting along -z (default 0)\n"
             "  --fix-outline       hold the outline at its rest position (default: rigid-motion pins)\n"
+            "  --planar-fused      hold every fused vertex at z = 0: the top/bottom mirror-symmetric\n"
+            "                      equilibrium of a sheet that stays flat (straight channels, studies\n"
+            "                      of cross-sections), solved for the top sheet only (much faster on\n"
+            "                      large sheets); not for designs, whose curves leave the plane\n"
             "  --max-iter N        Newton iterations (default 200)\n"
             "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
             "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
@@ -118,6 +123,8 @@ int infl_cmd_simulate(int argc, char **argv) {
             outp = v;
         } else if (!strcmp(argv[i], "--fix-outline")) {
             o.fix_outline = 1;
+        } else if (!strcmp(argv[i], "--planar-fused")) {
+            o.planar_fused = 1;
         } else if (!strcmp(argv[i], "--json")) {
             json = 1;
         } else if (!strcmp(argv[i], "-q")) {

@@ -89,6 +89,35 @@ static void test_simulate_svg(void) {
         snprintf(args, sizeof args, "%s --pressure 30 --start %s -q -o %s", rest, rest, out2);
         CHECK(test_sim_run(args, NULL) == 1);
     }
+    /* --planar-fused: every fused vertex stays at z = 0, the sheets mirror images (z -> -z),
+       and the volume is close to the free two-sheet one (this pillow stays flat) */
+    {
+        char out3[512];
+        infl_test_path(out3, sizeof out3, "sim_planar.obj");
+        snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --planar-fused -q -o %s", out3);
+        CHECK(test_sim_run(args, NULL) == 0);
+        infl_mesh pm, rm2;
+        REQUIRE(infl_mesh_read(ctx, out3, &pm) == INFL_OK);
+        REQUIRE(infl_mesh_read(ctx, rest, &rm2) == INFL_OK);
+        REQUIRE(pm.num_vertices == 2 * rm2.num_vertices);
+        int fz = -1;
+        for (int k = 0; k < rm2.num_attributes; k++)
+            if (!strcmp(rm2.attributes[k].name, "fused")) fz = k;
+        REQUIRE(fz >= 0);
+        int m = rm2.num_vertices, ok_plane = 1, ok_mirror = 1;
+        for (int v = 0; v < m; v++) {
+            const double *t = pm.vertices + 3 * v, *b = pm.vertices + 3 * (m + v);
+            if (rm2.attributes[fz].values[v] != 0 && t[2] != 0) ok_plane = 0;
+            if (fabs(t[0] - b[0]) + fabs(t[1] - b[1]) + fabs(t[2] + b[2]) > 1e-9) ok_mirror = 0;
+        }
+        CHECK(ok_plane);
+        CHECK(ok_mirror);
+        double pvol = 0;
+        CHECK_OK(infl_sheet_volume(ctx, &rm2, pm.vertices, pm.vertices + 3 * m, &pvol));
+        CHECK_MSG(fabs(pvol - vol) < 0.02 * vol, "planar-fused volume %.6g against %.6g", pvol, vol);
+        infl_mesh_free(ctx, &pm);
+        infl_mesh_free(ctx, &rm2);
+    }
     /* a rest mesh with fused marks is accepted as SHEET too */
     snprintf(args, sizeof args, "%s --pressure 30 -q -o %s", rest, out);
     CHECK(test_sim_run(args, NULL) == 0);
