@@ -7,7 +7,10 @@
    the rest mesh's vertex count and order (the rest mesh is written by --rest). */
 #include "cli.h"
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
+
+#define INFL_CMD_SIMULATE_COARSE_MIN_VERTICES 60000
 
 static void infl_cmd_simulate_help(FILE *out) {
     fprintf(out,
@@ -26,7 +29,11 @@ static void infl_cmd_simulate_help(FILE *out) {
             "  --planar-fused      hold every fused vertex at z = 0: the top/bottom mirror-symmetric\n"
             "                      equilibrium of a sheet that stays flat (straight channels, studies\n"
             "                      of cross-sections), solved for the top sheet only (much faster on\n"
-            "                      large sheets); not for designs, whose curves leave the plane\n"
+            "                      large sheets); not for designs, whose curves leave the plane.\n"
+            "                      An SVG sheet of 60k or more vertices is first solved at twice\n"
+            "                      the edge length and its state carried over (coarse-to-fine)\n"
+            "  --coarse-start      SVG input: that coarse-to-fine start for any sheet\n"
+            "  --no-coarse-start   never\n"
             "  --max-iter N        Newton iterations (default 200)\n"
             "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
             "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
@@ -51,7 +58,7 @@ static int infl_cmd_simulate_is_svg(const char *path) {
    curves.svg records its mesh size), else at a default resolution; *pressure (< 0: not
    given) takes the file's data-pressure-kpa hint */
 static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, double *max_edge_io, double *pressure,
-                                              infl_mesh *out) {
+                                              infl_mesh *out, int coarse_min_vertices, infl_mesh *coarse) {
     infl_curve_set cs;
     infl_sheet_info info;
     infl_status st = infl_sheet_svg_read_info(ctx, path, &cs, &info);
@@ -77,13 +84,37 @@ static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, d
     if (info.merge_tol_mm > 0) mo.merge_tol = info.merge_tol_mm;
     *max_edge_io = max_edge;
     st = infl_sheet_mesh(ctx, &cs, &mo, out);
+    if (!st && coarse_min_vertices > 0 && out->num_vertices >= coarse_min_vertices) {
+        /* the coarse level of a coarse-to-fine start: the same curves at twice the edge */
+        mo.max_edge_length = 2 * max_edge;
+        st = infl_sheet_mesh(ctx, &cs, &mo, coarse);
+    }
     infl_curve_set_free(ctx, &cs);
     return st;
 }
 
+/* Coarse-to-fine start (doc/simulation.md): the coarse sheet solved to 1e-6 and its state
+   carried over to the fine one (infl_sim_transfer). 0 on success; a coarse solve that fails
+   leaves no start (the fine solve then starts as usual). */
+static int infl_cmd_simulate_coarse_start(infl_ctx *ctx, const infl_mesh *coarse, const infl_mesh *fine,
+                                          const infl_sim_opts *fine_opts, double *start, int *iterations) {
+    infl_sim_opts co = *fine_opts;
+    co.tolerance = fmax(fine_opts->tolerance, 1e-6);
+    infl_sim_result cr;
+    infl_status st = infl_sheet_simulate(ctx, coarse, &co, &cr);
+    if (st != INFL_OK) {
+        if (st == INFL_ERR_NOT_CONVERGED) infl_sim_result_free(ctx, &cr);
+        return 1;
+    }
+    *iterations = cr.iterations;
+    st = infl_sim_transfer(ctx, coarse, cr.top, cr.bottom, fine, start, start + 3 * (size_t)fine->num_vertices);
+    infl_sim_result_free(ctx, &cr);
+    return st != INFL_OK;
+}
+
 int infl_cmd_simulate(int argc, char **argv) {
     const char *in = NULL, *outp = NULL, *restp = NULL, *startp = NULL, *v;
-    int json = 0, quiet = 0, threads = 0;
+    int json = 0, quiet = 0, threads = 0, coarse_start = -1; /* -1 auto, 0 off, 1 on */
     double max_edge = 0;
     infl_sim_opts o;
     infl_sim_defaults(&o);
@@ -125,6 +156,10 @@ int infl_cmd_simulate(int argc, char **argv) {
             o.fix_outline = 1;
         } else if (!strcmp(argv[i], "--planar-fused")) {
             o.planar_fused = 1;
+        } else if (!strcmp(argv[i], "--no-coarse-start")) {
+            coarse_start = 0;
+        } else if (!strcmp(argv[i], "--coarse-start")) {
+            coarse_start = 1;
         } else if (!strcmp(argv[i], "--json")) {
             json = 1;
         } else if (!strcmp(argv[i], "-q")) {
@@ -144,13 +179,22 @@ int infl_cmd_simulate(int argc, char **argv) {
     infl_mesh rest;
     memset(&rest, 0, sizeof rest);
     int svg = infl_cmd_simulate_is_svg(in);
-    infl_status st = svg ? infl_cmd_simulate_mesh_svg(ctx, in, &max_edge, &o.pressure_kpa, &rest) : infl_mesh_read(ctx, in, &rest);
+    infl_mesh coarse;
+    memset(&coarse, 0, sizeof coarse);
+    /* coarse-to-fine for large flat (planar-fused) SVG sheets without --start: measured on the
+       128k channel sheet 82 s wall against ~250 s for one level; on 28k sheets it did not pay */
+    int coarse_min = 0;
+    if (svg && !startp && coarse_start == 1) coarse_min = 1;
+    else if (svg && !startp && coarse_start < 0 && o.planar_fused) coarse_min = INFL_CMD_SIMULATE_COARSE_MIN_VERTICES;
+    infl_status st = svg ? infl_cmd_simulate_mesh_svg(ctx, in, &max_edge, &o.pressure_kpa, &rest, coarse_min, &coarse)
+                         : infl_mesh_read(ctx, in, &rest);
     if (o.pressure_kpa < 0) o.pressure_kpa = default_pressure;
     if (!st && restp) st = infl_mesh_write(ctx, restp, &rest);
     if (st) {
         infl_cli_progress_done();
         int r = infl_cli_fail("simulate", ctx, st);
         infl_mesh_free(ctx, &rest);
+        infl_mesh_free(ctx, &coarse);
         infl_ctx_destroy(ctx);
         return r;
     }
@@ -176,15 +220,27 @@ int infl_cmd_simulate(int argc, char **argv) {
         o.start_top = start.vertices;
         o.start_bottom = start.vertices + 3 * (size_t)rest.num_vertices;
     }
+    double *coarse_state = NULL;
+    int coarse_iterations = 0, coarse_used = 0;
+    if (coarse.num_vertices > 0) {
+        coarse_state = malloc(6 * sizeof(double) * (size_t)rest.num_vertices);
+        if (coarse_state && !infl_cmd_simulate_coarse_start(ctx, &coarse, &rest, &o, coarse_state, &coarse_iterations)) {
+            o.start_top = coarse_state;
+            o.start_bottom = coarse_state + 3 * (size_t)rest.num_vertices;
+            coarse_used = 1;
+        }
+    }
     infl_sim_result res;
     st = infl_sheet_simulate(ctx, &rest, &o, &res);
     o.start_top = o.start_bottom = NULL;
+    free(coarse_state);
     infl_mesh_free(ctx, &start);
     infl_cli_progress_done();
     int code = INFL_CLI_OK;
     if (st != INFL_OK && st != INFL_ERR_NOT_CONVERGED) {
         code = infl_cli_fail("simulate", ctx, st);
         infl_mesh_free(ctx, &rest);
+        infl_mesh_free(ctx, &coarse);
         infl_ctx_destroy(ctx);
         return code;
     }
@@ -200,6 +256,10 @@ int infl_cmd_simulate(int argc, char **argv) {
         infl_cli_json_int(&j, "variables", res.num_variables);
         infl_cli_json_number(&j, "pressure_kpa", o.pressure_kpa);
         if (svg) infl_cli_json_number(&j, "max_edge_mm", max_edge);
+        if (coarse_used) {
+            infl_cli_json_int(&j, "coarse_vertices", coarse.num_vertices);
+            infl_cli_json_int(&j, "coarse_iterations", coarse_iterations);
+        }
         infl_cli_json_number(&j, "energy", res.energy);
         infl_cli_json_number(&j, "elastic_energy", res.elastic_energy);
         infl_cli_json_number(&j, "volume", res.volume);
@@ -218,6 +278,7 @@ int infl_cmd_simulate(int argc, char **argv) {
     }
     infl_sim_result_free(ctx, &res);
     infl_mesh_free(ctx, &rest);
+    infl_mesh_free(ctx, &coarse);
     infl_ctx_destroy(ctx);
     return code;
 }

@@ -117,6 +117,23 @@ static void test_simulate_svg(void) {
         CHECK_MSG(fabs(pvol - vol) < 0.02 * vol, "planar-fused volume %.6g against %.6g", pvol, vol);
         infl_mesh_free(ctx, &pm);
         infl_mesh_free(ctx, &rm2);
+        /* the coarse-to-fine start (forced; automatic from 60k vertices) reaches the same
+           equilibrium: converged, the coarse level reported, the same volume to 1e-3 */
+        snprintf(args, sizeof args,
+                 "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --planar-fused --coarse-start --json -o %s",
+                 out3);
+        CHECK(test_sim_run(args, json) == 0);
+        report = test_sim_slurp(json);
+        REQUIRE(report);
+        CHECK_MSG(strstr(report, "\"coarse_vertices\":") && strstr(report, "\"converged\":true"), "%s", report);
+        free(report);
+        REQUIRE(infl_mesh_read(ctx, out3, &pm) == INFL_OK);
+        REQUIRE(infl_mesh_read(ctx, rest, &rm2) == INFL_OK);
+        double cvol = 0;
+        CHECK_OK(infl_sheet_volume(ctx, &rm2, pm.vertices, pm.vertices + 3 * m, &cvol));
+        CHECK_MSG(fabs(cvol - pvol) < 1e-3 * pvol, "coarse-start volume %.8g against %.8g", cvol, pvol);
+        infl_mesh_free(ctx, &pm);
+        infl_mesh_free(ctx, &rm2);
     }
     /* a rest mesh with fused marks is accepted as SHEET too */
     snprintf(args, sizeof args, "%s --pressure 30 -q -o %s", rest, out);
