@@ -85,9 +85,10 @@ static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, d
     *max_edge_io = max_edge;
     st = infl_sheet_mesh(ctx, &cs, &mo, out);
     if (!st && coarse_min_vertices > 0 && out->num_vertices >= coarse_min_vertices) {
-        /* the coarse level of a coarse-to-fine start: the same curves at twice the edge */
+        /* the coarse level of a coarse-to-fine start: the same curves at twice the edge (a
+           coarse mesh that fails only drops the coarse start) */
         mo.max_edge_length = 2 * max_edge;
-        st = infl_sheet_mesh(ctx, &cs, &mo, coarse);
+        if (infl_sheet_mesh(ctx, &cs, &mo, coarse) != INFL_OK) infl_mesh_free(ctx, coarse);
     }
     infl_curve_set_free(ctx, &cs);
     return st;

@@ -49,14 +49,14 @@ static int infl__sim_zkey_cmp(const void *pa, const void *pb) {
     return (a->vertex > b->vertex) - (a->vertex < b->vertex);
 }
 
-/* the 21 low bits of v spread to the even bit positions */
+/* the 32 bits of v spread to the even bit positions of the result (bit i -> bit 2i) */
 static uint64_t infl__sim_spread_bits(uint32_t v) {
-    uint64_t x = v & 0x1fffffu;
-    x = (x | x << 32) & 0x1f00000000ffffull;
-    x = (x | x << 16) & 0x1f0000ff0000ffull;
-    x = (x | x << 8) & 0x100f00f00f00f00full;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ull;
-    x = (x | x << 2) & 0x1249249249249249ull;
+    uint64_t x = v;
+    x = (x | x << 16) & 0x0000ffff0000ffffull;
+    x = (x | x << 8) & 0x00ff00ff00ff00ffull;
+    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0full;
+    x = (x | x << 2) & 0x3333333333333333ull;
+    x = (x | x << 1) & 0x5555555555555555ull;
     return x;
 }
 
