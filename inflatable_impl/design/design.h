@@ -161,6 +161,7 @@ infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int
                              int rounds, double r[9], double t[3]);
 void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double *fused, const double *top, double diagonal,
                       double *mean_rel, double *max_rel);
+int32_t infl__flow_gather_fused(int32_t nv, const double *fused, const double *pos, double *out);
 /* the flow's equilibrium options (flow_shape_opt.c): opts->sim with the design's material and
    pressure, this start, springs of this weight toward targets (0: free), max_iter > 0
    replacing opts->sim's */

@@ -74,9 +74,8 @@ static infl_status infl__flow_measure(infl_ctx *ctx, const infl_mesh_bvh *target
                                       const double *fused_target, int held_frame, double *fused_sim,
                                       infl_design_result *out) {
     double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, t[3] = {0, 0, 0};
-    int32_t i = 0, v, nv = out->sheet.num_vertices;
-    for (v = 0; v < nv; v++)
-        if (fused && fused[v] != 0) memcpy(fused_sim + 3 * (size_t)i++, out->sim.top + 3 * (size_t)v, 3 * sizeof(double));
+    int32_t nv = out->sheet.num_vertices;
+    (void)infl__flow_gather_fused(nv, fused, out->sim.top, fused_sim);
     if (!out->inflated_top) out->inflated_top = INFL__NEW(ctx, double, 3 * (size_t)nv);
     if (!out->inflated_bottom) out->inflated_bottom = INFL__NEW(ctx, double, 3 * (size_t)nv);
     if (!out->inflated_top || !out->inflated_bottom) return infl__no_memory(ctx, "design");
@@ -220,12 +219,15 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
             nfused++;
         }
     }
-    if (opts->fit_weight_rel > 0) /* target springs relative to the membrane stiffness per area at the cell scale */
-        infl__flow_sim_opts(opts, out, start_top, start_bottom,
-                            opts->fit_weight_rel * opts->young_mpa * opts->thickness_mm / (out->cell_size_mm * out->cell_size_mm),
-                            anchors, 0, &sopts);
-    else
-        infl__flow_sim_opts(opts, out, start_top, start_bottom, opts->sim.fit_weight, opts->sim.fit_targets, 0, &sopts);
+    {
+        double weight = opts->sim.fit_weight;
+        const double *targets = opts->sim.fit_targets;
+        if (opts->fit_weight_rel > 0) { /* target springs relative to the membrane stiffness per area at the cell scale */
+            weight = opts->fit_weight_rel * opts->young_mpa * opts->thickness_mm / (out->cell_size_mm * out->cell_size_mm);
+            targets = anchors;
+        }
+        infl__flow_sim_opts(opts, out, start_top, start_bottom, weight, targets, 0, &sopts);
+    }
     st = infl_sheet_simulate(ctx, &out->sheet, &sopts, &out->sim);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* reported through sim.converged */
     if (st != INFL_OK) goto done;

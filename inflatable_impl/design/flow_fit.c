@@ -90,6 +90,15 @@ infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int
     return INFL_OK;
 }
 
+/* the positions (3 per vertex) of the fused vertices, in vertex order, packed into out;
+   returns their count */
+int32_t infl__flow_gather_fused(int32_t nv, const double *fused, const double *pos, double *out) {
+    int32_t n = 0;
+    for (int32_t v = 0; v < nv; v++)
+        if (fused && fused[v] != 0) memcpy(out + 3 * (size_t)n++, pos + 3 * (size_t)v, 3 * sizeof(double));
+    return n;
+}
+
 /* mean and max distance of the fused vertices of `top` (already in the target's frame)
    to the target, over the bbox diagonal */
 void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double *fused, const double *top, double diagonal,

@@ -46,7 +46,7 @@ infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_b
     double *start = NULL, *start_bottom = NULL, *fused_start = NULL, *fused_sim = NULL, *aligned = NULL;
     double rot[9], t[3];
     const double *fused;
-    int32_t nv, nf = 0, v;
+    int32_t nv, nf;
     infl_status st;
     memset(&r, 0, sizeof r);
     st = infl__flow_remesh_state(ctx, out, &mesh, &start, &start_bottom);
@@ -66,12 +66,8 @@ infl_status infl__flow_remesh_check(infl_ctx *ctx, const infl_mesh_bvh *target_b
     if (st != INFL_OK) goto done;
     /* aligned to the target like the design's free state: seeded by the start's fused
        points (the equilibrium moves little from there), refined by closest points */
-    for (v = 0; v < nv; v++)
-        if (fused && fused[v] != 0) {
-            memcpy(fused_start + 3 * (size_t)nf, start + 3 * (size_t)v, 3 * sizeof(double));
-            memcpy(fused_sim + 3 * (size_t)nf, r.top + 3 * (size_t)v, 3 * sizeof(double));
-            nf++;
-        }
+    (void)infl__flow_gather_fused(nv, fused, start, fused_start);
+    nf = infl__flow_gather_fused(nv, fused, r.top, fused_sim);
     if (nf < 3) {
         st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "design: re-mesh check: the re-meshed sheet has %d fused vertices",
                          (int)nf);

@@ -402,8 +402,9 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
-        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger &&
-            gnorm / force_scale >= cgo.local->trigger_low) {
+        int patch_window = cgo.local && it > 0 && gnorm / force_scale < cgo.local->trigger &&
+                           gnorm / force_scale >= cgo.local->trigger_low;
+        if (patch_window && !local_off) {
             /* progress monitor: patches stop after 25 iterations in a row in the patch window that
                have not halved the best force norm seen there (a patch of a few chattering elements can otherwise
                cycle with the global step: the global step disturbs it, the patch restores it) */
@@ -415,8 +416,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             }
             patch_best = fmin(patch_best, gnorm);
         }
-        if (cgo.local && !local_off && it > 0 && gnorm / force_scale < cgo.local->trigger &&
-            gnorm / force_scale >= cgo.local->trigger_low) {
+        if (patch_window && !local_off) { /* (the monitor may just have turned the patches off) */
             /* the residual may sit on a few elements (the seam): Newton on that patch first */
             int did = 0;
             int32_t pv = 0;
