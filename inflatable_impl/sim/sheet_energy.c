@@ -3,9 +3,9 @@
    with V the enclosed volume (signed tetrahedra of the air triangles of both
    sheets, volume.c) and f the optional weight (per rest area, split evenly
    between the sheets). Elements are (triangle, sheet) pairs evaluated in
-   parallel; gradients and Hessian entries are gathered per variable / per
-   stored nonzero from fixed source lists (deterministic, no atomics), with
-   Neumaier sums for the energy and the gradient. */
+   parallel; gradients and Hessian blocks are gathered per vertex / per vertex
+   block from fixed source lists (sheet_assembly.c: deterministic, no atomics),
+   with compensated sums. */
 #include "sim.h"
 #include <math.h>
 #include <string.h>
@@ -69,26 +69,8 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
             double *h = e->elem_hess + 45 * el;
             if (air)
                 for (int p = 0; p < 81; p++) hess[p] -= par->pressure * sign * vhess[p];
-            int n = 0;
-            for (int p = 0; p < 9; p++)
-                for (int q = 0; q <= p; q++) h[n++] = mult * hess[9 * p + q];
+            infl__simasm_pack_hessian(hess, mult, h);
         }
-    }
-}
-
-typedef struct infl__sim_gather_job {
-    const int64_t *ptr, *src;
-    const double *values;
-    double *out;
-} infl__sim_gather_job;
-
-static void infl__sim_gather_range(void *user, int64_t begin, int64_t end, int worker) {
-    (void)worker;
-    infl__sim_gather_job *job = (infl__sim_gather_job *)user;
-    for (int64_t i = begin; i < end; i++) {
-        infl__sd_ksum sum = { 0, 0 };
-        for (int64_t k = job->ptr[i]; k < job->ptr[i + 1]; k++) infl__sd_ksum_add(&sum, job->values[job->src[k]]);
-        job->out[i] = infl__sd_ksum_value(&sum);
     }
 }
 
@@ -106,84 +88,11 @@ void infl__sim_energy_free(infl__sim_energy *e) {
     infl__free(ctx, e->free_index);
     infl__free(ctx, e->hess_ptr);
     infl__free(ctx, e->hess_src);
+    infl__free(ctx, e->hess_out);
+    infl__free(ctx, e->hess_orphan);
     infl__free(ctx, e->norm_weight);
     if (e->have_pattern) infl_sparse_free(ctx, &e->hessian);
     memset(e, 0, sizeof *e);
-}
-
-/* variable of element el, local dof p (vertex p/3, component p%3) */
-static inline int64_t infl__sim_elem_var(const infl__sim_energy *e, int64_t el, int p) {
-    const infl__sim_sheet *s = e->sheet;
-    int64_t t = e->params.mirror ? el : el >> 1;
-    int sheet = e->params.mirror ? 0 : (int)(el & 1);
-    return 3 * (int64_t)s->reduced[sheet][s->triangles[3 * t + p / 3]] + p % 3;
-}
-
-static infl_status infl__sim_build_hessian_pattern(infl__sim_energy *e) {
-    infl_ctx *ctx = e->ctx;
-    int64_t ne = e->num_elements;
-    int64_t count = 0;
-    for (int64_t el = 0; el < ne; el++)
-        for (int p = 0; p < 9; p++)
-            for (int q = 0; q <= p; q++)
-                if (e->free_index[infl__sim_elem_var(e, el, p)] >= 0 && e->free_index[infl__sim_elem_var(e, el, q)] >= 0)
-                    count++;
-    count += e->num_free; /* every free variable has a diagonal entry */
-    int32_t *rows = INFL__NEW(ctx, int32_t, (size_t)count);
-    int32_t *cols = INFL__NEW(ctx, int32_t, (size_t)count);
-    int64_t *slot = INFL__NEW(ctx, int64_t, (size_t)count);
-    int64_t *cursor = NULL;
-    infl_status st = INFL_OK;
-    if (!rows || !cols || !slot) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
-    int64_t n = 0;
-    for (int64_t el = 0; el < ne; el++) {
-        int32_t fi[9];
-        for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(e, el, p)];
-        for (int p = 0; p < 9; p++)
-            for (int q = 0; q <= p; q++)
-                if (fi[p] >= 0 && fi[q] >= 0) {
-                    rows[n] = fi[p];
-                    cols[n] = fi[q];
-                    n++;
-                }
-    }
-    int64_t sources = n; /* triplets [0, sources) come from elements, in element order */
-    for (int32_t i = 0; i < e->num_free; i++) {
-        rows[n] = cols[n] = i;
-        n++;
-    }
-    st = infl_sparse_pattern_from_triplets(ctx, e->num_free, e->num_free, count, rows, cols, 1, &e->hessian, slot);
-    infl__free(ctx, rows);
-    infl__free(ctx, cols);
-    rows = cols = NULL;
-    if (st != INFL_OK) goto done;
-    e->have_pattern = 1;
-    int64_t nnz = e->hessian.col_ptr[e->num_free];
-    e->hess_ptr = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
-    e->hess_src = INFL__NEW(ctx, int64_t, (size_t)(sources > 0 ? sources : 1));
-    cursor = INFL__NEW(ctx, int64_t, (size_t)nnz + 1);
-    if (!e->hess_ptr || !e->hess_src || !cursor) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
-    for (int64_t k = 0; k < sources; k++) e->hess_ptr[slot[k] + 1]++;
-    for (int64_t i = 0; i < nnz; i++) e->hess_ptr[i + 1] += e->hess_ptr[i];
-    memcpy(cursor, e->hess_ptr, sizeof(int64_t) * (size_t)(nnz + 1));
-    /* second pass in the same order: triplet k <-> (element, local lower index) */
-    {
-        int64_t k = 0;
-        for (int64_t el = 0; el < ne; el++) {
-            int32_t fi[9];
-            for (int p = 0; p < 9; p++) fi[p] = e->free_index[infl__sim_elem_var(e, el, p)];
-            int local = 0;
-            for (int p = 0; p < 9; p++)
-                for (int q = 0; q <= p; q++, local++)
-                    if (fi[p] >= 0 && fi[q] >= 0) e->hess_src[cursor[slot[k++]]++] = el * 45 + local;
-        }
-    }
-done:
-    infl__free(ctx, rows);
-    infl__free(ctx, cols);
-    infl__free(ctx, slot);
-    infl__free(ctx, cursor);
-    return st;
 }
 
 infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl__sim_sheet *s,
@@ -199,27 +108,18 @@ infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl
     e->elem_grad = INFL__NEW(ctx, double, 9 * (size_t)ne);
     e->elem_state = INFL__NEW(ctx, int8_t, (size_t)ne);
     e->elem_strain = INFL__NEW(ctx, double, (size_t)ne);
-    e->grad_ptr = INFL__NEW(ctx, int64_t, (size_t)nvar + 1);
-    e->grad_src = INFL__NEW(ctx, int64_t, 9 * (size_t)ne);
     e->free_index = INFL__NEW(ctx, int32_t, (size_t)nvar);
-    if (!e->elem_energy || !e->elem_volume || !e->elem_grad || !e->elem_state || !e->elem_strain || !e->grad_ptr ||
-        !e->grad_src || !e->free_index) {
+    if (!e->elem_energy || !e->elem_volume || !e->elem_grad || !e->elem_state || !e->elem_strain || !e->free_index) {
         infl__sim_energy_free(e);
         return infl__no_memory(ctx, "sheet energy");
     }
-    for (int64_t el = 0; el < ne; el++)
-        for (int p = 0; p < 9; p++) e->grad_ptr[infl__sim_elem_var(e, el, p) + 1]++;
-    for (int64_t i = 0; i < nvar; i++) e->grad_ptr[i + 1] += e->grad_ptr[i];
-    {
-        int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nvar);
-        if (!cursor) { infl__sim_energy_free(e); return infl__no_memory(ctx, "sheet energy"); }
-        memcpy(cursor, e->grad_ptr, sizeof(int64_t) * (size_t)nvar);
-        for (int64_t el = 0; el < ne; el++)
-            for (int p = 0; p < 9; p++) e->grad_src[cursor[infl__sim_elem_var(e, el, p)]++] = 9 * el + p;
-        infl__free(ctx, cursor);
+    infl_status st = infl__simasm_build_gradient(e);
+    if (st != INFL_OK) {
+        infl__sim_energy_free(e);
+        return st;
     }
     int32_t nf = 0;
-    for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) || (params->mirror && e->grad_ptr[i + 1] == e->grad_ptr[i]) ? -1 : nf++;
+    for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) || (params->mirror && e->grad_ptr[i / 3 + 1] == e->grad_ptr[i / 3]) ? -1 : nf++;
     e->num_free = nf;
     if (params->mirror) {
         /* only the top copies carry elements (bottom copies of non-fused vertices have none and
@@ -239,7 +139,7 @@ static infl_status infl__sim_ensure_hessian(infl__sim_energy *e) {
         e->elem_hess = INFL__NEW(e->ctx, double, 45 * (size_t)e->num_elements);
         if (!e->elem_hess) return infl__no_memory(e->ctx, "element Hessians");
     }
-    return infl__sim_build_hessian_pattern(e);
+    return infl__simasm_build_hessian(e);
 }
 
 /* sums of the element pass: energy, volume, gathered gradient (grad may be NULL), springs */
@@ -251,8 +151,7 @@ static double infl__sim_energy_finish(infl__sim_energy *e, const double *x, doub
     }
     e->volume = infl__sd_ksum_value(&vol);
     if (grad) {
-        infl__sim_gather_job g = { e->grad_ptr, e->grad_src, e->elem_grad, grad };
-        infl__parallel_for(e->ctx, 3 * (int64_t)e->sheet->num_reduced, 1024, infl__sim_gather_range, &g);
+        infl__simasm_gather_gradient(e, grad);
     }
     e->fit_energy = 0;
     if (e->fit_coef) {
@@ -280,8 +179,7 @@ double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad)
 }
 
 static void infl__sim_hessian_gather(infl__sim_energy *e) {
-    infl__sim_gather_job g = { e->hess_ptr, e->hess_src, e->elem_hess, e->hessian.values };
-    infl__parallel_for(e->ctx, e->hessian.col_ptr[e->num_free], 4096, infl__sim_gather_range, &g);
+    infl__simasm_gather_hessian(e);
     if (e->fit_coef) /* the springs' Hessian: c_i I on the diagonal (stored first in each column) */
         for (int64_t i = 0; i < 3 * (int64_t)e->sheet->num_reduced; i++) {
             int32_t j = e->free_index[i];

@@ -78,18 +78,21 @@ typedef struct infl__sim_energy {
     int64_t num_elements;      /* 2 * triangles (sheet-triangles) */
     /* per element scratch */
     double *elem_energy, *elem_volume, *elem_grad; /* 1, 1, 9 per element */
-    double *elem_hess;          /* 45 per element (lower triangle of 9x9, row-major p >= q) */
+    double *elem_hess;          /* 45 per element (its six 3x3 vertex blocks, sheet_assembly.c) */
     int8_t *elem_state;
     double *elem_strain;
-    /* gradient gather: for each variable the list of (element * 9 + local) */
+    /* gradient gather: for each reduced vertex the list of (element * 9 + 3 * local vertex) */
     int64_t *grad_ptr;
     int64_t *grad_src;
     /* Hessian on free variables */
     int32_t num_free;
     int32_t *free_index;       /* variable -> free index or -1 */
     infl_sparse hessian;       /* symmetric lower pattern over free variables */
-    int64_t *hess_ptr;         /* per stored nonzero, list of element*45+local */
-    int64_t *hess_src;
+    /* Hessian gather (sheet_assembly.c): per vertex block the list of element blocks
+       (2 * value offset + transposed), the 9 output positions (-1: not stored), and the
+       stored entries no element reaches */
+    int64_t hess_blocks, *hess_ptr, *hess_src, *hess_out;
+    int64_t hess_orphans, *hess_orphan;
     int have_pattern;
     /* optional target attraction (inverse-design-reference §4.2), not owned: per reduced
        vertex a spring coefficient c_i (N/mm, 0 = none) and an anchor P_i (3 values);

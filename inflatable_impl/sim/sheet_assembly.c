@@ -1,0 +1,272 @@
+/* sim — gathering the element gradients and Hessians into the global vectors.
+
+   Every element (triangle, sheet) couples three vertices; its 9x9 Hessian is six 3x3
+   vertex blocks (a, b), a >= b. Contributions are gathered, not scattered: each global
+   vertex block (R, C), R >= C, has the list of element blocks that land on it (in
+   element order), and its 9 (diagonal: 6) entries are summed from that list with
+   compensated sums, each block by one thread. One index per source block instead of one
+   per entry, and the 9 sums of a block are independent (instruction-level parallelism).
+   The sums run in element order, so the result is bitwise that of one list per entry.
+   The gradient is gathered the same way per vertex (3 components per source).
+
+   Element Hessian storage (45 doubles, block order): diagonal blocks (a, a) hold their
+   lower triangle (c >= d) row by row, 6 values; off-diagonal blocks (a > b) hold the
+   full 3x3 block H[3a + c][3b + d] row by row, 9 values:
+     (0,0) 0..5 | (1,0) 6..14 | (1,1) 15..20 | (2,0) 21..29 | (2,1) 30..38 | (2,2) 39..44 */
+#include "sim.h"
+#include <string.h>
+
+/* local block (a >= b) -> its offset in the element's 45 values, and its number 0..5 */
+static const int infl__simasm_block_offset[3][3] = { { 0, -1, -1 }, { 6, 15, -1 }, { 21, 30, 39 } };
+static inline int infl__simasm_block_id(int a, int b) { return a * (a + 1) / 2 + b; }
+
+/* entry (p, q), p >= q, of the element Hessian -> its index in the 45 values */
+static inline int infl__simasm_entry(int p, int q) {
+    int a = p / 3, b = q / 3, c = p % 3, d = q % 3;
+    return infl__simasm_block_offset[a][b] + (a == b ? c * (c + 1) / 2 + d : 3 * c + d);
+}
+
+/* the element's 9x9 Hessian (row-major, symmetric) scaled by mult into block order */
+static void infl__simasm_pack_hessian(const double *hess, double mult, double *h) {
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b <= a; b++) {
+            const double *blk = hess + 9 * (3 * a) + 3 * b; /* H[3a][3b] */
+            if (a == b)
+                for (int c = 0; c < 3; c++)
+                    for (int d = 0; d <= c; d++) *h++ = mult * blk[9 * c + d];
+            else
+                for (int c = 0; c < 3; c++)
+                    for (int d = 0; d < 3; d++) *h++ = mult * blk[9 * c + d];
+        }
+}
+
+/* Knuth's TwoSum: the exact rounding error of s + x without a branch (the same error as
+   the Neumaier branch of infl__sd_ksum_add, so the same sums) */
+static inline void infl__simasm_add(double *sum, double *comp, double x) {
+    double t = *sum + x, z = t - *sum;
+    *comp += (*sum - (t - z)) + (x - z);
+    *sum = t;
+}
+
+typedef struct infl__simasm_job {
+    const int64_t *ptr, *src, *out;
+    const double *values;
+    double *dest;
+} infl__simasm_job;
+
+/* Hessian blocks [begin, end): src = 2 * (element offset) + transposed */
+static void infl__simasm_hessian_range(void *user, int64_t begin, int64_t end, int worker) {
+    (void)worker;
+    const infl__simasm_job *job = (const infl__simasm_job *)user;
+    for (int64_t b = begin; b < end; b++) {
+        double sum[9] = { 0 }, comp[9] = { 0 };
+        for (int64_t k = job->ptr[b]; k < job->ptr[b + 1]; k++) {
+            int64_t s = job->src[k];
+            const double *v = job->values + (s >> 1);
+            if (s & 1)
+                for (int c = 0; c < 3; c++)
+                    for (int d = 0; d < 3; d++) infl__simasm_add(&sum[3 * c + d], &comp[3 * c + d], v[3 * d + c]);
+            else
+                for (int i = 0; i < 9; i++) infl__simasm_add(&sum[i], &comp[i], v[i]);
+        }
+        const int64_t *out = job->out + 9 * b;
+        for (int i = 0; i < 9; i++)
+            if (out[i] >= 0) job->dest[out[i]] = sum[i] + comp[i];
+    }
+}
+
+/* gradient per vertex [begin, end): src = element * 9 + 3 * local vertex */
+static void infl__simasm_gradient_range(void *user, int64_t begin, int64_t end, int worker) {
+    (void)worker;
+    const infl__simasm_job *job = (const infl__simasm_job *)user;
+    for (int64_t r = begin; r < end; r++) {
+        double sum[3] = { 0 }, comp[3] = { 0 };
+        for (int64_t k = job->ptr[r]; k < job->ptr[r + 1]; k++) {
+            const double *v = job->values + job->src[k];
+            for (int c = 0; c < 3; c++) infl__simasm_add(&sum[c], &comp[c], v[c]);
+        }
+        for (int c = 0; c < 3; c++) job->dest[3 * r + c] = sum[c] + comp[c];
+    }
+}
+
+/* reduced vertex of element el, local vertex a */
+static inline int32_t infl__simasm_vertex(const infl__sim_energy *e, int64_t el, int a) {
+    const infl__sim_sheet *s = e->sheet;
+    int64_t t = e->params.mirror ? el : el >> 1;
+    int sheet = e->params.mirror ? 0 : (int)(el & 1);
+    return s->reduced[sheet][s->triangles[3 * t + a]];
+}
+
+/* per reduced vertex, the list of (element * 9 + 3 * local vertex), in element order */
+static infl_status infl__simasm_build_gradient(infl__sim_energy *e) {
+    infl_ctx *ctx = e->ctx;
+    int64_t ne = e->num_elements, nr = e->sheet->num_reduced;
+    e->grad_ptr = INFL__NEW(ctx, int64_t, (size_t)nr + 1);
+    e->grad_src = INFL__NEW(ctx, int64_t, 3 * (size_t)(ne > 0 ? ne : 1));
+    int64_t *cursor = INFL__NEW(ctx, int64_t, (size_t)nr + 1);
+    if (!e->grad_ptr || !e->grad_src || !cursor) {
+        infl__free(ctx, cursor);
+        return infl__no_memory(ctx, "sheet energy");
+    }
+    for (int64_t el = 0; el < ne; el++)
+        for (int a = 0; a < 3; a++) e->grad_ptr[infl__simasm_vertex(e, el, a) + 1]++;
+    for (int64_t r = 0; r < nr; r++) e->grad_ptr[r + 1] += e->grad_ptr[r];
+    memcpy(cursor, e->grad_ptr, sizeof(int64_t) * (size_t)(nr + 1));
+    for (int64_t el = 0; el < ne; el++)
+        for (int a = 0; a < 3; a++) e->grad_src[cursor[infl__simasm_vertex(e, el, a)]++] = 9 * el + 3 * a;
+    infl__free(ctx, cursor);
+    return INFL_OK;
+}
+
+static void infl__simasm_gather_gradient(infl__sim_energy *e, double *grad) {
+    infl__simasm_job job = { e->grad_ptr, e->grad_src, NULL, e->elem_grad, grad };
+    infl__parallel_for(e->ctx, e->sheet->num_reduced, 512, infl__simasm_gradient_range, &job);
+}
+
+/* The fixed Hessian pattern over the free variables and the block gather lists. */
+static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
+    infl_ctx *ctx = e->ctx;
+    int64_t ne = e->num_elements;
+    int32_t nr = e->sheet->num_reduced;
+    int64_t count = 0;
+    infl_status st = INFL_OK;
+    int32_t *rows = NULL, *cols = NULL;
+    int64_t *slot = NULL, *bslot = NULL, *bout = NULL, *cursor = NULL, *renum = NULL;
+    uint8_t *covered = NULL;
+    infl_sparse bpat;
+    memset(&bpat, 0, sizeof bpat);
+    for (int64_t el = 0; el < ne; el++) {
+        int32_t r[3];
+        for (int a = 0; a < 3; a++) r[a] = infl__simasm_vertex(e, el, a);
+        if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2])
+            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: triangle %lld repeats a vertex",
+                               (long long)(e->params.mirror ? el : el >> 1));
+        for (int p = 0; p < 9; p++)
+            for (int q = 0; q <= p; q++)
+                if (e->free_index[3 * (int64_t)r[p / 3] + p % 3] >= 0 && e->free_index[3 * (int64_t)r[q / 3] + q % 3] >= 0)
+                    count++;
+    }
+    count += e->num_free; /* then every free variable's diagonal entry (after the elements' triplets) */
+    rows = INFL__NEW(ctx, int32_t, (size_t)(count > 6 * ne ? count : 6 * ne) + 1);
+    cols = INFL__NEW(ctx, int32_t, (size_t)(count > 6 * ne ? count : 6 * ne) + 1);
+    slot = INFL__NEW(ctx, int64_t, (size_t)count + 1);
+    bslot = INFL__NEW(ctx, int64_t, 6 * (size_t)ne + 1);
+    if (!rows || !cols || !slot || !bslot) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    /* the scalar pattern: each free lower entry of each element, then the diagonal */
+    int64_t n = 0;
+    for (int64_t el = 0; el < ne; el++) {
+        int32_t fi[9];
+        for (int p = 0; p < 9; p++) fi[p] = e->free_index[3 * (int64_t)infl__simasm_vertex(e, el, p / 3) + p % 3];
+        for (int p = 0; p < 9; p++)
+            for (int q = 0; q <= p; q++)
+                if (fi[p] >= 0 && fi[q] >= 0) {
+                    rows[n] = fi[p];
+                    cols[n] = fi[q];
+                    n++;
+                }
+    }
+    for (int32_t i = 0; i < e->num_free; i++) {
+        rows[n] = cols[n] = i;
+        n++;
+    }
+    st = infl_sparse_pattern_from_triplets(ctx, e->num_free, e->num_free, count, rows, cols, 1, &e->hessian, slot);
+    if (st != INFL_OK) goto done;
+    e->have_pattern = 1;
+    /* the vertex-block pattern: block number of each element block */
+    n = 0;
+    for (int64_t el = 0; el < ne; el++)
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b <= a; b++, n++) {
+                rows[n] = infl__simasm_vertex(e, el, a);
+                cols[n] = infl__simasm_vertex(e, el, b);
+            }
+    st = infl_sparse_pattern_from_triplets(ctx, nr, nr, 6 * ne, rows, cols, 1, &bpat, bslot);
+    if (st != INFL_OK) goto done;
+    int64_t nblocks = bpat.col_ptr[nr], nnz = e->hessian.col_ptr[e->num_free];
+    infl_sparse_free(ctx, &bpat);
+    bout = INFL__NEW(ctx, int64_t, 9 * (size_t)nblocks + 1);
+    covered = INFL__NEW(ctx, uint8_t, (size_t)nnz + 1);
+    if (!bout || !covered) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    for (int64_t i = 0; i < 9 * nblocks; i++) bout[i] = -1;
+    /* output positions of the block entries, from the triplets in the same order */
+    {
+        int64_t k = 0;
+        for (int64_t el = 0; el < ne; el++) {
+            int32_t r[3], fi[9];
+            for (int a = 0; a < 3; a++) r[a] = infl__simasm_vertex(e, el, a);
+            for (int p = 0; p < 9; p++) fi[p] = e->free_index[3 * (int64_t)r[p / 3] + p % 3];
+            for (int p = 0; p < 9; p++)
+                for (int q = 0; q <= p; q++) {
+                    if (fi[p] < 0 || fi[q] < 0) continue;
+                    int a = p / 3, b = q / 3, c = p % 3, d = q % 3;
+                    int64_t blk = bslot[6 * el + infl__simasm_block_id(a, b)];
+                    int idx = a == b ? c * (c + 1) / 2 + d : r[a] > r[b] ? 3 * c + d : 3 * d + c;
+                    bout[9 * blk + idx] = slot[k];
+                    covered[slot[k]] = 1;
+                    k++;
+                }
+        }
+    }
+    /* live blocks (some entry free), renumbered in order; their source lists */
+    renum = INFL__NEW(ctx, int64_t, (size_t)nblocks + 1);
+    if (!renum) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    int64_t nlive = 0;
+    for (int64_t b = 0; b < nblocks; b++) {
+        int live = 0;
+        for (int i = 0; i < 9; i++) live |= bout[9 * b + i] >= 0;
+        renum[b] = live ? nlive : -1;
+        if (live) {
+            memmove(bout + 9 * nlive, bout + 9 * b, 9 * sizeof(int64_t));
+            nlive++;
+        }
+    }
+    e->hess_blocks = nlive;
+    e->hess_out = bout;
+    bout = NULL;
+    e->hess_ptr = INFL__NEW(ctx, int64_t, (size_t)nlive + 1);
+    cursor = INFL__NEW(ctx, int64_t, (size_t)nlive + 1);
+    if (!e->hess_ptr || !cursor) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    for (int64_t k = 0; k < 6 * ne; k++)
+        if (renum[bslot[k]] >= 0) e->hess_ptr[renum[bslot[k]] + 1]++;
+    for (int64_t b = 0; b < nlive; b++) e->hess_ptr[b + 1] += e->hess_ptr[b];
+    e->hess_src = INFL__NEW(ctx, int64_t, (size_t)e->hess_ptr[nlive] + 1);
+    if (!e->hess_src) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    memcpy(cursor, e->hess_ptr, sizeof(int64_t) * (size_t)(nlive + 1));
+    for (int64_t el = 0; el < ne; el++) {
+        int32_t r[3];
+        for (int a = 0; a < 3; a++) r[a] = infl__simasm_vertex(e, el, a);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b <= a; b++) {
+                int64_t blk = renum[bslot[6 * el + infl__simasm_block_id(a, b)]];
+                if (blk < 0) continue;
+                int transposed = a != b && r[a] < r[b];
+                e->hess_src[cursor[blk]++] = 2 * (45 * el + infl__simasm_block_offset[a][b]) + transposed;
+            }
+    }
+    /* stored entries no element reaches (free variables without elements): zero each time */
+    int64_t norphan = 0;
+    for (int64_t i = 0; i < nnz; i++) norphan += !covered[i];
+    e->hess_orphans = norphan;
+    e->hess_orphan = INFL__NEW(ctx, int64_t, (size_t)norphan + 1);
+    if (!e->hess_orphan) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    norphan = 0;
+    for (int64_t i = 0; i < nnz; i++)
+        if (!covered[i]) e->hess_orphan[norphan++] = i;
+done:
+    infl_sparse_free(ctx, &bpat);
+    infl__free(ctx, rows);
+    infl__free(ctx, cols);
+    infl__free(ctx, slot);
+    infl__free(ctx, bslot);
+    infl__free(ctx, bout);
+    infl__free(ctx, covered);
+    infl__free(ctx, cursor);
+    infl__free(ctx, renum);
+    return st;
+}
+
+static void infl__simasm_gather_hessian(infl__sim_energy *e) {
+    infl__simasm_job job = { e->hess_ptr, e->hess_src, e->hess_out, e->elem_hess, e->hessian.values };
+    infl__parallel_for(e->ctx, e->hess_blocks, 256, infl__simasm_hessian_range, &job);
+    for (int64_t i = 0; i < e->hess_orphans; i++) e->hessian.values[e->hess_orphan[i]] = 0;
+}
