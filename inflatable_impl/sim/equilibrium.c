@@ -348,7 +348,7 @@ infl_status infl__sim_newton(infl__sim_energy *e, double *x, const infl__sim_new
 infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_newton_opts *opts,
                                 const infl__sim_newton_cg_opts *cg, infl__sim_newton_stats *stats) {
     infl_ctx *ctx = e->ctx;
-    infl__sim_newton_cg_opts cgo = { 0, 0, 0, 0, 0, NULL, 0 };
+    infl__sim_newton_cg_opts cgo = { 0, 0, 0, 0, 0, NULL, 0, 0 };
     if (cg) cgo = *cg;
     int64_t nvar = 3 * (int64_t)e->sheet->num_reduced;
     int32_t nf = e->num_free;
@@ -474,7 +474,10 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         stats->assembly_seconds += infl__seconds() - t0;
         t0 = infl__seconds();
         if (!chol) {
-            st = infl_cholesky_analyze(ctx, &e->hessian, NULL, &chol);
+            infl_cholesky_opts co;
+            infl_cholesky_defaults(&co);
+            co.ordering = cgo.ordering;
+            st = infl_cholesky_analyze(ctx, &e->hessian, &co, &chol);
             if (st != INFL_OK) goto done;
             stats->factor_seconds += infl__seconds() - t0;
         }

@@ -166,7 +166,10 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
     if (st != INFL_OK) goto done;
     if (pe.num_free == 0) goto done;
     infl__sim_newton_opts no = { lo->max_iter, 1, 0, lo->negative_curvature };
-    infl__sim_newton_cg_opts co = { lo->cg_max_iter, 0, 0, 0, tol_abs, NULL, 1 };
+    /* AMD alone: the patches are strips along the seam, where nested dissection (which AUTO
+       also computes, serially) does not win (on the 128k channel sheet AUTO picked AMD
+       for all but two patches) */
+    infl__sim_newton_cg_opts co = { lo->cg_max_iter, 0, 0, 0, tol_abs, NULL, 1, INFL_ORDER_AMD };
     /* the patch driver works on x in place; it accepts only energy decreases */
     st = infl__sim_newton_cg(&pe, x, &no, &co, patch_stats);
     if (st == INFL_ERR_NOT_CONVERGED) st = INFL_OK; /* a failed patch is a (smaller) decrease, still valid */

@@ -7,8 +7,10 @@
    the input's vertex order (the element pass, the gathers and the matrix-vector
    products then read nearby memory. The mesher's own order is already local; on the
    128k channel sheet with its vertices shuffled, one Hessian + gradient pass took
-   0.44-0.46 s on one core, 0.26 s with this numbering, as unshuffled). A triangle
-   whose three vertices are fused is a wall (fused region): no air volume. */
+   0.44-0.46 s on one core, 0.26 s with this numbering, as unshuffled). Triangles are
+   kept in the order of their first reduced vertex (triangle_index maps them back to the
+   caller's numbering), so the element pass also walks x in order. A triangle whose three
+   vertices are fused is a wall (fused region): no air volume. */
 #include "sim.h"
 #include <math.h>
 #include <stdlib.h>
@@ -83,6 +85,50 @@ static infl_status infl__sim_spatial_order(infl_ctx *ctx, int32_t nv, const doub
     return INFL_OK;
 }
 
+/* Renumber the triangles of s (triangles, grad_lambda, area filled in the caller's order)
+   by their smallest reduced vertex, stably; triangle_index[new] = the caller's index. */
+static infl_status infl__sim_triangle_order(infl_ctx *ctx, infl__sim_sheet *s) {
+    int32_t nt = s->num_triangles, nr = s->num_reduced;
+    int32_t *first = INFL__NEW(ctx, int32_t, (size_t)nr + 1);
+    int32_t *tri = INFL__NEW(ctx, int32_t, 3 * (size_t)nt);
+    double *grad = INFL__NEW(ctx, double, 6 * (size_t)nt), *area = INFL__NEW(ctx, double, (size_t)nt);
+    s->triangle_index = INFL__NEW(ctx, int32_t, (size_t)nt);
+    if (!first || !tri || !grad || !area || !s->triangle_index) {
+        infl__free(ctx, first);
+        infl__free(ctx, tri);
+        infl__free(ctx, grad);
+        infl__free(ctx, area);
+        return infl__no_memory(ctx, "sheet model");
+    }
+    for (int32_t t = 0; t < nt; t++) {
+        const int32_t *v = s->triangles + 3 * (int64_t)t;
+        int32_t key = s->reduced[0][v[0]];
+        if (s->reduced[0][v[1]] < key) key = s->reduced[0][v[1]];
+        if (s->reduced[0][v[2]] < key) key = s->reduced[0][v[2]];
+        first[key + 1]++;
+    }
+    for (int32_t r = 0; r < nr; r++) first[r + 1] += first[r];
+    for (int32_t t = 0; t < nt; t++) {
+        const int32_t *v = s->triangles + 3 * (int64_t)t;
+        int32_t key = s->reduced[0][v[0]];
+        if (s->reduced[0][v[1]] < key) key = s->reduced[0][v[1]];
+        if (s->reduced[0][v[2]] < key) key = s->reduced[0][v[2]];
+        int32_t u = first[key]++;
+        s->triangle_index[u] = t;
+        memcpy(tri + 3 * (int64_t)u, v, 3 * sizeof(int32_t));
+        memcpy(grad + 6 * (int64_t)u, s->grad_lambda + 6 * (int64_t)t, 6 * sizeof(double));
+        area[u] = s->area[t];
+    }
+    infl__free(ctx, first);
+    infl__free(ctx, s->triangles);
+    infl__free(ctx, s->grad_lambda);
+    infl__free(ctx, s->area);
+    s->triangles = tri;
+    s->grad_lambda = grad;
+    s->area = area;
+    return INFL_OK;
+}
+
 void infl__sim_sheet_free(infl_ctx *ctx, infl__sim_sheet *s) {
     infl__free(ctx, s->rest);
     infl__free(ctx, s->triangles);
@@ -92,6 +138,7 @@ void infl__sim_sheet_free(infl_ctx *ctx, infl__sim_sheet *s) {
     infl__free(ctx, s->reduced[0]);
     infl__free(ctx, s->reduced[1]);
     infl__free(ctx, s->grad_lambda);
+    infl__free(ctx, s->triangle_index);
     infl__free(ctx, s->area);
     memset(s, 0, sizeof *s);
 }
@@ -197,8 +244,12 @@ infl_status infl__sim_sheet_create(infl_ctx *ctx, int32_t nv, const double *xyz,
         if (st != INFL_OK) goto done;
         s.num_reduced = r;
     }
-    for (int32_t t = 0; t < nt; t++)
-        s.wall[t] = (uint8_t)(s.fused[tris[3 * t]] && s.fused[tris[3 * t + 1]] && s.fused[tris[3 * t + 2]]);
+    st = infl__sim_triangle_order(ctx, &s);
+    if (st != INFL_OK) goto done;
+    for (int32_t t = 0; t < nt; t++) {
+        const int32_t *v = s.triangles + 3 * (int64_t)t;
+        s.wall[t] = (uint8_t)(s.fused[v[0]] && s.fused[v[1]] && s.fused[v[2]]);
+    }
 done:
     infl__free(ctx, edges);
     if (st != INFL_OK) infl__sim_sheet_free(ctx, &s);

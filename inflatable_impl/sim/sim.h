@@ -44,6 +44,8 @@ typedef struct infl__sim_sheet {
     double *grad_lambda;     /* 6 per triangle */
     double *area;            /* rest area per triangle */
     double total_area;
+    int32_t *triangle_index; /* per triangle: its index in the caller's mesh (triangles are
+                                renumbered in variable order; NULL on patch sheets) */
 } infl__sim_sheet;
 /* fused: per vertex flags or NULL (then only the boundary is fused). */
 infl_status infl__sim_sheet_create(infl_ctx *ctx, int32_t num_vertices, const double *xyz, int32_t num_triangles,
@@ -151,6 +153,7 @@ typedef struct infl__sim_newton_cg_opts {
     double abs_tolerance;      /* > 0: converged when the force norm is below this (instead of tolerance * F) */
     const infl__sim_local_opts *local; /* patch solves (NULL: none) */
     int one_pass;              /* 1: after a step, the Hessian, gradient and energy from one element pass */
+    int ordering;              /* the Cholesky's fill-reducing ordering (infl_ordering; 0: AUTO) */
 } infl__sim_newton_cg_opts;
 typedef struct infl__sim_newton_stats {
     int iterations, converged, failed_factorizations, curvature_steps;

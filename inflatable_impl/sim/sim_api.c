@@ -199,7 +199,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
        free sheets with target springs keep the plain shifted Newton) */
     int cg_iter = opts.newton_cg_iter < 0 ? (par.mirror ? 10 : 0) : opts.newton_cg_iter;
     int patches = opts.patch_solves < 0 ? par.mirror : opts.patch_solves > 0;
-    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1 };
+    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1, 0 };
     /* patches: the vertices carrying 99% of |g|^2 grown by 3 rings, at most 20% of the sheet
        (else 90%, at most 10%), solved to 5% of the current force norm, when 1e-3 <= |g|/F < 0.1 */
     infl__sim_local_opts lopts = { 0.1, 1e-3, 0.99, 0.9, 3, 0.2, 0.1, 0.05, 50, cg_iter, opts.negative_curvature };
@@ -238,11 +238,12 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.max_strain = -INFINITY;
     infl__sd_ksum elastic = { 0, 0 };
     for (int32_t t = 0; t < nt; t++) {
-        r.strain_top[t] = energy.elem_strain[2 * t];
-        r.strain_bottom[t] = energy.elem_strain[2 * t + 1];
-        r.tension_top[t] = energy.elem_state[2 * t];
-        r.tension_bottom[t] = energy.elem_state[2 * t + 1];
-        r.max_strain = fmax(r.max_strain, fmax(r.strain_top[t], r.strain_bottom[t]));
+        int32_t u = sheet.triangle_index[t]; /* the caller's numbering */
+        r.strain_top[u] = energy.elem_strain[2 * t];
+        r.strain_bottom[u] = energy.elem_strain[2 * t + 1];
+        r.tension_top[u] = energy.elem_state[2 * t];
+        r.tension_bottom[u] = energy.elem_state[2 * t + 1];
+        r.max_strain = fmax(r.max_strain, fmax(r.strain_top[u], r.strain_bottom[u]));
     }
     {
         /* elastic part: the potential without pressure and weight */

@@ -154,7 +154,62 @@ static void test_volume_api_and_obj(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* strain of the top sheet's triangle t recomputed from the result's positions: sqrt of the
+   largest eigenvalue of C = F^T F, minus 1 */
+static double test_api_strain(const infl_mesh *m, const double *top, int32_t t) {
+    const int32_t *v = m->triangles + 3 * t;
+    double E[2][2], e[2][3];
+    for (int k = 0; k < 2; k++) {
+        for (int c = 0; c < 2; c++) E[c][k] = m->vertices[3 * v[k + 1] + c] - m->vertices[3 * v[0] + c];
+        for (int c = 0; c < 3; c++) e[k][c] = top[3 * v[k + 1] + c] - top[3 * v[0] + c];
+    }
+    double det = E[0][0] * E[1][1] - E[0][1] * E[1][0];
+    double inv[2][2] = { { E[1][1] / det, -E[0][1] / det }, { -E[1][0] / det, E[0][0] / det } };
+    double F[3][2]; /* F = [e0 e1] E^-1 */
+    for (int c = 0; c < 3; c++)
+        for (int j = 0; j < 2; j++) F[c][j] = e[0][c] * inv[0][j] + e[1][c] * inv[1][j];
+    double C[2][2];
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) C[i][j] = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
+    double tr = C[0][0] + C[1][1], dt = C[0][0] * C[1][1] - C[0][1] * C[1][0];
+    return sqrt(0.5 * tr + sqrt(fmax(0.25 * tr * tr - dt, 0))) - 1;
+}
+
+/* the per-triangle results are in the caller's triangle numbering (the model renumbers its
+   triangles internally): strains recomputed from the positions agree, also with the
+   triangles given in a shuffled order */
+static void test_triangle_results_order(void) {
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    test_grid g = test_grid_make(0, 0, 20, 12, 10, 6);
+    for (int32_t t = g.nt - 1; t > 0; t--) { /* a fixed pseudo-random shuffle */
+        int32_t u = (int32_t)((t * 7919u + 13u) % (uint32_t)(t + 1));
+        for (int a = 0; a < 3; a++) {
+            int32_t tmp = g.tris[3 * t + a];
+            g.tris[3 * t + a] = g.tris[3 * u + a];
+            g.tris[3 * u + a] = tmp;
+        }
+    }
+    infl_mesh m = test_api_mesh(&g);
+    infl_sim_opts o;
+    infl_sim_defaults(&o);
+    o.pressure_kpa = 20;
+    infl_sim_result r;
+    REQUIRE(infl_sheet_simulate(ctx, &m, &o, &r) == INFL_OK);
+    double max_strain = 0;
+    for (int32_t t = 0; t < g.nt; t++) {
+        double s = test_api_strain(&m, r.top, t);
+        CHECK_NEAR(r.strain_top[t], s, 1e-9);
+        max_strain = fmax(max_strain, s);
+    }
+    CHECK(max_strain > 1e-3); /* a real deformation, not the flat sheet */
+    infl_sim_result_free(ctx, &r);
+    test_grid_free(&g);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
+    TEST(test_triangle_results_order),
     TEST(test_bad_input),
     TEST(test_gravity_fixed_outline_balance),
     TEST(test_volume_api_and_obj),
