@@ -11,6 +11,7 @@
 
 typedef struct infl__chol_run {
     infl_cholesky *c;
+    infl_ctx *ctx;          /* large fronts split over the threads (chol_parallel.c); NULL: one thread */
     double **stacks;        /* ntasks + 1 */
     int32_t **relpos;       /* per worker: n */
     int32_t **loc;          /* per worker: max_nu */
@@ -98,10 +99,11 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
             infl__chol_extend_add(infl__chol_update_of(r, ch), cnu, loc, nc, nr, ls, u);
         }
     }
-    fail = infl__dense_potrf_panel(nr, nc, ls, nr);
+    fail = r->ctx ? infl__cholpar_potrf(r->ctx, nr, nc, ls, nr) : infl__dense_potrf_panel(nr, nc, ls, nr);
     if (fail >= 0) return f + fail;
     if (nu > 0) {
-        infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, 0);
+        if (r->ctx) infl__cholpar_syrk_packed(r->ctx, nu, nc, ls + nc, nr, u);
+        else infl__dense_syrk_ln(nu, nc, ls + nc, nr, u, 0);
         if (p >= 0 && c->eager[p]) {
             int32_t pnc = c->super_first[p + 1] - c->super_first[p];
             int32_t pnr = (int32_t)(c->super_rowptr[p + 1] - c->super_rowptr[p]);
@@ -159,6 +161,7 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
         for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
     memset(&run, 0, sizeof run);
     run.c = c;
+    run.ctx = c->num_threads > 1 && infl__num_threads(ctx) > 1 ? ctx : NULL;
     nworkers = c->ntasks > 0 ? infl__num_threads(ctx) : 1;
     if (nworkers < 1) nworkers = 1;
     run.stacks = INFL__NEW(ctx, double *, (size_t)c->ntasks + 1);

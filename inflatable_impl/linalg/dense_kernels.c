@@ -146,7 +146,7 @@ INFL__DK_AVX2 static void infl__dk_tile_avx2(int mb, int nb, int k, const double
 /* Cache blocking: a KC x NC block of B stays in L2 while 8-row strips of A
    (8 x KC, in L1) sweep over it; no packing (the blocks are read in place). */
 #define INFL__DK_KC 256
-#define INFL__DK_NC 192
+#define INFL__DK_NC INFL__DENSE_SYRK_CHUNK /* column blocks; also the syrk column-range unit */
 
 /* C (m x n) -= A B^T by tiles */
 INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
@@ -170,12 +170,14 @@ INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *
     }
 }
 
-/* lower C (n x n) -= A A^T: tiles below the diagonal as gemm, diagonal tiles
-   through a scratch tile of which only i >= j is added */
-INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc) {
+/* lower C (n x n) -= A A^T, columns [jlo, jhi) (jlo a multiple of INFL__DK_NC: the same
+   tiles as the whole call): tiles below the diagonal as gemm, diagonal tiles through a
+   scratch tile of which only i >= j is added */
+INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc, int jlo,
+                                             int jhi) {
     int i0, j0, i, j, jc, pc;
-    for (jc = 0; jc < n; jc += INFL__DK_NC) {
-        int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
+    for (jc = jlo; jc < jhi; jc += INFL__DK_NC) {
+        int jn = jhi - jc < INFL__DK_NC ? jhi - jc : INFL__DK_NC;
         for (pc = 0; pc < k; pc += INFL__DK_KC) {
             int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
             const double *ap = a + (size_t)pc * lda;
@@ -318,9 +320,9 @@ static void infl__dk_gemm_c(int m, int n, int k, const double *a, int lda, const
         }
 }
 
-static void infl__dk_syrk_c(int n, int k, const double *a, int lda, double *c, int ldc) {
+static void infl__dk_syrk_c(int n, int k, const double *a, int lda, double *c, int ldc, int jlo, int jhi) {
     int j, p, i;
-    for (j = 0; j < n; j++) {
+    for (j = jlo; j < jhi; j++) {
         double *cj = infl__dk_col(c, n, ldc, j);
         for (p = 0; p < k; p++) {
             const double *ap = a + (size_t)p * lda;
@@ -379,16 +381,33 @@ void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int 
 #endif
 #if INFL__DK_X86
     if (infl__dk_have_avx2()) {
-        infl__dk_syrk_avx2(n, k, a, lda, c, ldc);
+        infl__dk_syrk_avx2(n, k, a, lda, c, ldc, 0, n);
         return;
     }
 #endif
-    infl__dk_syrk_c(n, k, a, lda, c, ldc);
+    infl__dk_syrk_c(n, k, a, lda, c, ldc, 0, n);
+}
+
+int infl__dense_syrk_ln_cols(int n, int k, const double *a, int lda, double *c, int ldc, int jlo, int jhi) {
+    if (jlo % INFL__DENSE_SYRK_CHUNK != 0 || jlo < 0 || jhi > n || jlo >= jhi) return 0;
+    if (k <= 0) return 1;
+#if INFL__DK_X86
+    if (infl__dk_have_avx2()) {
+        infl__dk_syrk_avx2(n, k, a, lda, c, ldc, jlo, jhi);
+        return 1;
+    }
+#endif
+    infl__dk_syrk_c(n, k, a, lda, c, ldc, jlo, jhi);
+    return 1;
 }
 
 /* Panel Cholesky: a is m x n (lda), m >= n. Left-looking by blocks of 64
    columns (gemm from all earlier columns), inside a block by 4 columns. */
 int infl__dense_potrf_panel(int m, int n, double *a, int lda) {
+    return infl__dense_potrf_panel_hook(m, n, a, lda, NULL, NULL);
+}
+
+int infl__dense_potrf_panel_hook(int m, int n, double *a, int lda, infl__dense_gemm_fn block_gemm, void *user) {
     int J0, j0, fail;
 #if INFL__DK_X86
     int avx2 = infl__dk_have_avx2();
@@ -410,7 +429,8 @@ int infl__dense_potrf_panel(int m, int n, double *a, int lda) {
         int JB = n - J0 < 64 ? n - J0 : 64;
         /* columns J0..J0+JB-1 (rows J0..m-1) -= earlier columns; the upper part of
            the diagonal block is scratch (never read) */
-        infl__dense_gemm_nt(m - J0, JB, J0, a + J0, lda, a + J0, lda, a + (size_t)J0 * lda + J0, lda);
+        if (block_gemm) block_gemm(user, m - J0, JB, J0, a + J0, lda, a + J0, lda, a + (size_t)J0 * lda + J0, lda);
+        else infl__dense_gemm_nt(m - J0, JB, J0, a + J0, lda, a + J0, lda, a + (size_t)J0 * lda + J0, lda);
         for (j0 = J0; j0 < J0 + JB; j0 += 4) {
             int jb = J0 + JB - j0 < 4 ? J0 + JB - j0 : 4;
             if (j0 > J0)

@@ -45,11 +45,26 @@ int infl__dense_potrf(int n, double *a, int lda);
    L21 := L21 L11^-T; the strict upper part of L11 is scratch. Returns -1 or the
    failing column. */
 int infl__dense_potrf_panel(int m, int n, double *a, int lda);
+/* The same with the 64-column block updates (c -= a b^T, c m x n) done by block_gemm
+   (NULL: infl__dense_gemm_nt); a block_gemm that splits the rows at multiples of 8 and
+   calls infl__dense_gemm_nt on the parts gives the same result bit for bit. */
+typedef void (*infl__dense_gemm_fn)(void *user, int m, int n, int k, const double *a, int lda, const double *b,
+                                    int ldb, double *c, int ldc);
+int infl__dense_potrf_panel_hook(int m, int n, double *a, int lda, infl__dense_gemm_fn block_gemm, void *user);
 /* b (m x n, ldb) := b * L^-T with L = lower n x n (lda). */
 void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int ldb);
 /* c (n x n lower, ldc) -= a a^T, a n x k (lda); ldc = 0: c is packed by columns
    (column j holds rows j..n-1 and starts at j (2n - j - 1) / 2). */
 void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int ldc);
+/* Only columns [jlo, jhi) of that update, with the bundled kernels; jlo a multiple of
+   INFL__DENSE_SYRK_CHUNK (then the same result bit for bit as the whole call's columns,
+   without BLAS). Returns 0 (nothing done) when jlo is not such a multiple. */
+#define INFL__DENSE_SYRK_CHUNK 192
+/* chol_parallel.c: rows per panel task (a multiple of 8); fronts' steps below this many
+   flops stay in one call */
+#define INFL__CHOLPAR_ROWS 256
+#define INFL__CHOLPAR_MIN_FLOPS 2.0e6
+int infl__dense_syrk_ln_cols(int n, int k, const double *a, int lda, double *c, int ldc, int jlo, int jhi);
 /* y (m) += A x and y (n) -= A^T x, A m x n (lda) */
 void infl__dense_gemv_n(int m, int n, const double *a, int lda, const double *x, double *y);
 void infl__dense_gemv_t(int m, int n, const double *a, int lda, const double *x, double *y);

@@ -8,5 +8,6 @@
 #include "chol_plan.c"      /* thread tasks, processing order, update-stack layout */
 #include "chol_analyze.c"   /* ordering choice, supernodes, structure, plan */
 #include "dense_kernels.c"  /* potrf / trsm / syrk / gemm */
+#include "chol_parallel.c"  /* a large front's panel and update split over the threads */
 #include "chol_numeric.c"   /* multifrontal supernodal factorization */
 #include "chol_solve.c"     /* solves, partial solves, Schur complement */

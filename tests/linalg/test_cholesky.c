@@ -434,6 +434,88 @@ static void grid_matrix(infl_ctx *ctx, int32_t k, uint64_t seed, int32_t bad, in
     free(lab); free(ri); free(ci); free(v);
 }
 
+/* 3 unknowns per vertex of a k x k grid, every unknown coupled to every unknown of the
+   vertex and of its 8 neighbours (-0.1), diagonally dominant: large separator fronts */
+static void grid3_matrix(infl_ctx *ctx, int32_t k, infl_sparse *a) {
+    int32_t nv = k * k, n = 3 * nv, cnt = 0;
+    size_t cap = (size_t)nv * 9 * 9;
+    int32_t *ri = malloc(sizeof(int32_t) * cap), *ci = malloc(sizeof(int32_t) * cap);
+    double *v = malloc(sizeof(double) * cap);
+    for (int32_t j = 0; j < k; j++)
+        for (int32_t i = 0; i < k; i++)
+            for (int32_t dj = -1; dj <= 1; dj++)
+                for (int32_t di = -1; di <= 1; di++) {
+                    int32_t i2 = i + di, j2 = j + dj, p = j * k + i, q = j2 * k + i2;
+                    if (i2 < 0 || j2 < 0 || i2 >= k || j2 >= k || q < p) continue;
+                    for (int32_t c = 0; c < 3; c++)
+                        for (int32_t d = 0; d < 3; d++) {
+                            int32_t r = 3 * q + d, col = 3 * p + c;
+                            if (r < col) continue;
+                            ri[cnt] = r; ci[cnt] = col; v[cnt] = r == col ? 3.0 : -0.1; cnt++;
+                        }
+                }
+    if (infl_sparse_from_triplets(ctx, n, n, cnt, ri, ci, v, 1, a) != INFL_OK) memset(a, 0, sizeof *a);
+    free(ri); free(ci); free(v);
+}
+
+/* fronts of the top of the tree large enough to be split over the threads
+   (chol_parallel.c): the same factor bit for bit as one thread */
+static void test_large_fronts_threads_match_serial(void) {
+    infl_ctx *c1 = NULL, *c2 = NULL;
+    infl_ctx_config cfg;
+    infl_sparse a;
+    infl_ctx_config_defaults(&cfg);
+    cfg.num_threads = 1;
+    REQUIRE(infl_ctx_create(&c1, &cfg) == INFL_OK);
+    cfg.num_threads = 2;
+    REQUIRE(infl_ctx_create(&c2, &cfg) == INFL_OK);
+    grid3_matrix(c1, 100, &a);
+    REQUIRE(a.col_ptr);
+    for (int ord = INFL_ORDER_AMD; ord <= INFL_ORDER_NESTED_DISSECTION; ord++) {
+        infl_cholesky *f1 = NULL, *f2 = NULL;
+        infl_cholesky_opts o;
+        infl_cholesky_defaults(&o);
+        o.ordering = ord;
+        CHECK_OK(infl_cholesky_analyze(c1, &a, &o, &f1));
+        CHECK_OK(infl_cholesky_analyze(c2, &a, &o, &f2));
+        REQUIRE(f1 && f2);
+        /* a top front (not in a subtree task) with an update matrix of more than one
+           column chunk and enough work to be split */
+        int split = 0;
+        for (int32_t s = 0; s < f2->nsuper; s++) {
+            int32_t nc = f2->super_first[s + 1] - f2->super_first[s];
+            int32_t nu = (int32_t)(f2->super_rowptr[s + 1] - f2->super_rowptr[s]) - nc;
+            if (f2->task_of[s] < 0 && nu > INFL__DENSE_SYRK_CHUNK && (double)nu * nu * nc >= INFL__CHOLPAR_MIN_FLOPS)
+                split = 1;
+        }
+        CHECK(split);
+        CHECK_OK(infl_cholesky_factor(c1, f1, &a, 0.0));
+        CHECK_OK(infl_cholesky_factor(c2, f2, &a, 0.0));
+        int64_t nv = f1->super_valptr[f1->nsuper];
+        CHECK(nv == f2->super_valptr[f2->nsuper]);
+        CHECK(memcmp(f1->values, f2->values, sizeof(double) * (size_t)nv) == 0);
+        /* and the factor solves the system */
+        int32_t n = a.num_rows;
+        double *b = malloc(sizeof(double) * (size_t)n), *x = malloc(sizeof(double) * (size_t)n),
+               *r = malloc(sizeof(double) * (size_t)n);
+        for (int32_t i = 0; i < n; i++) b[i] = 1.0 + 0.001 * i;
+        CHECK_OK(infl_cholesky_solve(c2, f2, 1, b, x));
+        infl_sparse_matvec(&a, x, r);
+        double e = 0, bn = 0;
+        for (int32_t i = 0; i < n; i++) {
+            e += (r[i] - b[i]) * (r[i] - b[i]);
+            bn += b[i] * b[i];
+        }
+        CHECK(sqrt(e / bn) < 1e-12);
+        free(b); free(x); free(r);
+        infl_cholesky_free(c1, f1);
+        infl_cholesky_free(c2, f2);
+    }
+    infl_sparse_free(c1, &a);
+    infl_ctx_destroy(c1);
+    infl_ctx_destroy(c2);
+}
+
 /* the subtree-parallel factorization gives the same factor as the serial one,
    and reports the same failing column */
 static void test_threads_match_serial(void) {
@@ -796,6 +878,7 @@ static const infl_test TESTS[] = {
     TEST(test_dense_kernels),
     TEST(test_general_storage_and_given_permutation),
     TEST(test_threads_match_serial),
+    TEST(test_large_fronts_threads_match_serial),
     TEST(test_update_stack_plan),
     TEST(test_dense_comparison_natural),
     TEST(test_dense_comparison_amd),
