@@ -125,22 +125,46 @@ INFL__DK_AVX2 static void infl__dk_tile8xn_avx2(int nb, int k, const double *a, 
     }
 }
 
+/* mb x nb tiles with mb < 8 (rows by masked loads and stores: nothing outside the tile
+   is read or written), nb <= 4; the edge tiles of the small fronts of 2D meshes */
+INFL__DK_AVX2 static void infl__dk_tile_mask_avx2(int mb, int nb, int k, const double *a, int lda, const double *b,
+                                                  int ldb, double *const *cp) {
+    __m256i m0 = _mm256_setr_epi64x(mb > 0 ? -1 : 0, mb > 1 ? -1 : 0, mb > 2 ? -1 : 0, mb > 3 ? -1 : 0);
+    __m256i m1 = _mm256_setr_epi64x(mb > 4 ? -1 : 0, mb > 5 ? -1 : 0, mb > 6 ? -1 : 0, mb > 7 ? -1 : 0);
+    __m256d lo[4], hi[4];
+    int p, j;
+    for (j = 0; j < 4; j++) lo[j] = hi[j] = _mm256_setzero_pd();
+    if (mb > 4) {
+        for (p = 0; p < k; p++) {
+            const double *ap = a + (size_t)p * lda, *bp = b + (size_t)p * ldb;
+            __m256d a0 = _mm256_loadu_pd(ap), a1 = _mm256_maskload_pd(ap + 4, m1);
+            for (j = 0; j < nb; j++) {
+                __m256d bv = _mm256_broadcast_sd(bp + j);
+                lo[j] = _mm256_fmadd_pd(a0, bv, lo[j]);
+                hi[j] = _mm256_fmadd_pd(a1, bv, hi[j]);
+            }
+        }
+    } else {
+        for (p = 0; p < k; p++) {
+            const double *bp = b + (size_t)p * ldb;
+            __m256d a0 = _mm256_maskload_pd(a + (size_t)p * lda, m0);
+            for (j = 0; j < nb; j++) lo[j] = _mm256_fmadd_pd(a0, _mm256_broadcast_sd(bp + j), lo[j]);
+        }
+    }
+    for (j = 0; j < nb; j++) {
+        double *cc = cp[j];
+        _mm256_maskstore_pd(cc, m0, _mm256_sub_pd(_mm256_maskload_pd(cc, m0), lo[j]));
+        if (mb > 4) _mm256_maskstore_pd(cc + 4, m1, _mm256_sub_pd(_mm256_maskload_pd(cc + 4, m1), hi[j]));
+    }
+}
+
 /* one tile C(i0.., j0..) -= A(i0.., :) B(j0.., :)^T with column pointers cp */
 INFL__DK_AVX2 static void infl__dk_tile_avx2(int mb, int nb, int k, const double *ai, int lda, const double *bj,
                                              int ldb, double *const *cp) {
     if (mb == 8 && nb == 4) infl__dk_tile8x4_avx2(k, ai, lda, bj, ldb, cp);
     else if (mb == 8) infl__dk_tile8xn_avx2(nb, k, ai, lda, bj, ldb, cp);
-    else if (mb >= 4 && nb == 4) {
-        infl__dk_tile4x4_avx2(k, ai, lda, bj, ldb, cp);
-        if (mb > 4) {
-            double *cp4[4];
-            cp4[0] = cp[0] + 4;
-            cp4[1] = cp[1] + 4;
-            cp4[2] = cp[2] + 4;
-            cp4[3] = cp[3] + 4;
-            infl__dk_tile_c(mb - 4, 4, k, ai + 4, lda, bj, ldb, cp4);
-        }
-    } else infl__dk_tile_c(mb, nb, k, ai, lda, bj, ldb, cp);
+    else if (mb == 4 && nb == 4) infl__dk_tile4x4_avx2(k, ai, lda, bj, ldb, cp);
+    else infl__dk_tile_mask_avx2(mb, nb, k, ai, lda, bj, ldb, cp);
 }
 
 /* Cache blocking: a KC x NC block of B stays in L2 while 8-row strips of A
