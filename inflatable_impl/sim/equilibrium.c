@@ -389,6 +389,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     int gd_fallbacks = 0;
     double last_alpha = 0;
     double prev_shift = 0; /* shift of the last successful factorization */
+    double t_start = infl__seconds();
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
     for (int it = 0;; it++) {
@@ -397,8 +398,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         stats->energy = energy;
         stats->iterations = it;
         if (opts->verbose)
-            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g  failed %d\n", it, energy,
-                    gnorm / force_scale, tau, lm, last_alpha, stats->failed_factorizations);
+            fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g  failed %d  %.2f s\n", it, energy,
+                    gnorm / force_scale, tau, lm, last_alpha, stats->failed_factorizations, infl__seconds() - t_start);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
         if (it >= opts->max_iter) break;
@@ -421,6 +422,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             int did = 0;
             int32_t pv = 0;
             infl__sim_newton_stats ps;
+            double tp = infl__seconds();
             st = infl__sim_local_solve(e, x, g, &local_cur, fmax(0.5 * gtol, local_cur.reduce * gnorm), &ps, &pv, &did);
             if (st != INFL_OK) goto done;
             if (did) {
@@ -434,8 +436,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 hess_current = 0;
                 double gn = infl__sim_force_norm(e, g, nvar);
                 if (opts->verbose)
-                    fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e\n", (int)pv,
-                            ps.iterations, ps.factorizations, gnorm / force_scale, gn / force_scale, energy);
+                    fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e, %.3f s\n", (int)pv,
+                            ps.iterations, ps.factorizations, gnorm / force_scale, gn / force_scale, energy, infl__seconds() - tp);
                 if (gn > 0.5 * gnorm) {
                     /* a patch that did not halve |g|: the next patches are smaller (the large
                        99% patches of the 128k sheet do not converge in 50 iterations); three
