@@ -123,93 +123,103 @@ static void infl__simasm_gather_gradient(infl__sim_energy *e, double *grad) {
     infl__parallel_for(e->ctx, e->sheet->num_reduced, 512, infl__simasm_gradient_range, &job);
 }
 
-/* The fixed Hessian pattern over the free variables and the block gather lists. */
+/* The fixed Hessian pattern over the free variables and the block gather lists. The
+   vertex blocks (R, C), R >= C, of all elements come first (a pattern over the reduced
+   vertices); the scalar lower pattern follows from it: column (C, d) holds the free rows
+   of block (C, C) at or below d, then the free rows of every block (R, C), R > C, in
+   order; a free variable of a vertex without elements keeps its diagonal entry. */
 static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
     infl_ctx *ctx = e->ctx;
     int64_t ne = e->num_elements;
-    int32_t nr = e->sheet->num_reduced;
-    int64_t count = 0;
+    int32_t nr = e->sheet->num_reduced, nf = e->num_free;
+    const int32_t *fi = e->free_index;
     infl_status st = INFL_OK;
     int32_t *rows = NULL, *cols = NULL;
-    int64_t *slot = NULL, *bslot = NULL, *bout = NULL, *cursor = NULL, *renum = NULL;
-    uint8_t *covered = NULL;
-    infl_sparse bpat;
+    int64_t *bslot = NULL, *bout = NULL, *cursor = NULL, *renum = NULL;
+    infl_sparse bpat, *h = &e->hessian;
     memset(&bpat, 0, sizeof bpat);
+    rows = INFL__NEW(ctx, int32_t, 6 * (size_t)ne + 1);
+    cols = INFL__NEW(ctx, int32_t, 6 * (size_t)ne + 1);
+    bslot = INFL__NEW(ctx, int64_t, 6 * (size_t)ne + 1);
+    if (!rows || !cols || !bslot) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    /* the vertex-block pattern: block number of each element block */
+    int64_t n = 0;
     for (int64_t el = 0; el < ne; el++) {
         int32_t r[3];
         for (int a = 0; a < 3; a++) r[a] = infl__simasm_vertex(e, el, a);
-        if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2])
-            return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: triangle %lld repeats a vertex",
-                               (long long)(e->params.mirror ? el : el >> 1));
-        for (int p = 0; p < 9; p++)
-            for (int q = 0; q <= p; q++)
-                if (e->free_index[3 * (int64_t)r[p / 3] + p % 3] >= 0 && e->free_index[3 * (int64_t)r[q / 3] + q % 3] >= 0)
-                    count++;
-    }
-    count += e->num_free; /* then every free variable's diagonal entry (after the elements' triplets) */
-    rows = INFL__NEW(ctx, int32_t, (size_t)(count > 6 * ne ? count : 6 * ne) + 1);
-    cols = INFL__NEW(ctx, int32_t, (size_t)(count > 6 * ne ? count : 6 * ne) + 1);
-    slot = INFL__NEW(ctx, int64_t, (size_t)count + 1);
-    bslot = INFL__NEW(ctx, int64_t, 6 * (size_t)ne + 1);
-    if (!rows || !cols || !slot || !bslot) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
-    /* the scalar pattern: each free lower entry of each element, then the diagonal */
-    int64_t n = 0;
-    for (int64_t el = 0; el < ne; el++) {
-        int32_t fi[9];
-        for (int p = 0; p < 9; p++) fi[p] = e->free_index[3 * (int64_t)infl__simasm_vertex(e, el, p / 3) + p % 3];
-        for (int p = 0; p < 9; p++)
-            for (int q = 0; q <= p; q++)
-                if (fi[p] >= 0 && fi[q] >= 0) {
-                    rows[n] = fi[p];
-                    cols[n] = fi[q];
-                    n++;
-                }
-    }
-    for (int32_t i = 0; i < e->num_free; i++) {
-        rows[n] = cols[n] = i;
-        n++;
-    }
-    st = infl_sparse_pattern_from_triplets(ctx, e->num_free, e->num_free, count, rows, cols, 1, &e->hessian, slot);
-    if (st != INFL_OK) goto done;
-    e->have_pattern = 1;
-    /* the vertex-block pattern: block number of each element block */
-    n = 0;
-    for (int64_t el = 0; el < ne; el++)
+        if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) {
+            st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: triangle %lld repeats a vertex",
+                             (long long)(e->params.mirror ? el : el >> 1));
+            goto done;
+        }
         for (int a = 0; a < 3; a++)
             for (int b = 0; b <= a; b++, n++) {
-                rows[n] = infl__simasm_vertex(e, el, a);
-                cols[n] = infl__simasm_vertex(e, el, b);
+                rows[n] = r[a];
+                cols[n] = r[b];
             }
+    }
     st = infl_sparse_pattern_from_triplets(ctx, nr, nr, 6 * ne, rows, cols, 1, &bpat, bslot);
     if (st != INFL_OK) goto done;
-    int64_t nblocks = bpat.col_ptr[nr], nnz = e->hessian.col_ptr[e->num_free];
-    infl_sparse_free(ctx, &bpat);
+    infl__free(ctx, rows);
+    infl__free(ctx, cols);
+    rows = cols = NULL;
+    int64_t nblocks = bpat.col_ptr[nr];
+    /* scalar column counts */
+    memset(h, 0, sizeof *h);
+    h->num_rows = h->num_cols = nf;
+    h->symmetric = 1;
+    h->col_ptr = INFL__NEW(ctx, int64_t, (size_t)nf + 1);
+    if (!h->col_ptr) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    e->have_pattern = 1;
+    for (int32_t C = 0; C < nr; C++) {
+        int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
+        int has_diag = q1 > q0 && bpat.row_index[q0] == C; /* rows sorted: the diagonal block first */
+        int64_t below = 0;
+        for (int64_t q = q0 + has_diag; q < q1; q++)
+            for (int c = 0; c < 3; c++) below += fi[3 * (int64_t)bpat.row_index[q] + c] >= 0;
+        for (int d = 0; d < 3; d++) {
+            int32_t j = fi[3 * (int64_t)C + d];
+            if (j < 0) continue;
+            int64_t cnt = below + 1; /* the diagonal */
+            if (has_diag)
+                for (int c = d + 1; c < 3; c++) cnt += fi[3 * (int64_t)C + c] >= 0;
+            h->col_ptr[j + 1] = cnt;
+        }
+    }
+    for (int32_t j = 0; j < nf; j++) h->col_ptr[j + 1] += h->col_ptr[j];
+    int64_t nnz = h->col_ptr[nf];
+    h->row_index = INFL__NEW(ctx, int32_t, (size_t)nnz + 1);
+    h->values = INFL__NEW(ctx, double, (size_t)nnz + 1);
     bout = INFL__NEW(ctx, int64_t, 9 * (size_t)nblocks + 1);
-    covered = INFL__NEW(ctx, uint8_t, (size_t)nnz + 1);
-    if (!bout || !covered) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
+    renum = INFL__NEW(ctx, int64_t, (size_t)nblocks + 1);
+    if (!h->row_index || !h->values || !bout || !renum) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
     for (int64_t i = 0; i < 9 * nblocks; i++) bout[i] = -1;
-    /* output positions of the block entries, from the triplets in the same order */
-    {
-        int64_t k = 0;
-        for (int64_t el = 0; el < ne; el++) {
-            int32_t r[3], fi[9];
-            for (int a = 0; a < 3; a++) r[a] = infl__simasm_vertex(e, el, a);
-            for (int p = 0; p < 9; p++) fi[p] = e->free_index[3 * (int64_t)r[p / 3] + p % 3];
-            for (int p = 0; p < 9; p++)
-                for (int q = 0; q <= p; q++) {
-                    if (fi[p] < 0 || fi[q] < 0) continue;
-                    int a = p / 3, b = q / 3, c = p % 3, d = q % 3;
-                    int64_t blk = bslot[6 * el + infl__simasm_block_id(a, b)];
-                    int idx = a == b ? c * (c + 1) / 2 + d : r[a] > r[b] ? 3 * c + d : 3 * d + c;
-                    bout[9 * blk + idx] = slot[k];
-                    covered[slot[k]] = 1;
-                    k++;
+    /* rows and the output position of every free block entry, column by column */
+    int64_t norphan = 0;
+    for (int32_t C = 0; C < nr; C++) {
+        int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
+        int has_diag = q1 > q0 && bpat.row_index[q0] == C;
+        for (int d = 0; d < 3; d++) {
+            int32_t j = fi[3 * (int64_t)C + d];
+            if (j < 0) continue;
+            int64_t pos = h->col_ptr[j];
+            if (!has_diag) { /* no element: the diagonal alone, zero */
+                h->row_index[pos] = j;
+                norphan++;
+                continue;
+            }
+            for (int64_t q = q0; q < q1; q++) {
+                int32_t R = bpat.row_index[q];
+                for (int c = R == C ? d : 0; c < 3; c++) {
+                    int32_t i = fi[3 * (int64_t)R + c];
+                    if (i < 0) continue;
+                    h->row_index[pos] = i;
+                    bout[9 * q + (R == C ? c * (c + 1) / 2 + d : 3 * c + d)] = pos++;
                 }
+            }
         }
     }
     /* live blocks (some entry free), renumbered in order; their source lists */
-    renum = INFL__NEW(ctx, int64_t, (size_t)nblocks + 1);
-    if (!renum) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
     int64_t nlive = 0;
     for (int64_t b = 0; b < nblocks; b++) {
         int live = 0;
@@ -243,23 +253,23 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
                 e->hess_src[cursor[blk]++] = 2 * (45 * el + infl__simasm_block_offset[a][b]) + transposed;
             }
     }
-    /* stored entries no element reaches (free variables without elements): zero each time */
-    int64_t norphan = 0;
-    for (int64_t i = 0; i < nnz; i++) norphan += !covered[i];
+    /* the diagonals of free variables without elements: zero each time */
     e->hess_orphans = norphan;
     e->hess_orphan = INFL__NEW(ctx, int64_t, (size_t)norphan + 1);
     if (!e->hess_orphan) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
     norphan = 0;
-    for (int64_t i = 0; i < nnz; i++)
-        if (!covered[i]) e->hess_orphan[norphan++] = i;
+    for (int32_t C = 0; C < nr; C++) {
+        int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
+        if (q1 > q0 && bpat.row_index[q0] == C) continue;
+        for (int d = 0; d < 3; d++)
+            if (fi[3 * (int64_t)C + d] >= 0) e->hess_orphan[norphan++] = h->col_ptr[fi[3 * (int64_t)C + d]];
+    }
 done:
     infl_sparse_free(ctx, &bpat);
     infl__free(ctx, rows);
     infl__free(ctx, cols);
-    infl__free(ctx, slot);
     infl__free(ctx, bslot);
     infl__free(ctx, bout);
-    infl__free(ctx, covered);
     infl__free(ctx, cursor);
     infl__free(ctx, renum);
     return st;
