@@ -54,7 +54,8 @@ typedef struct infl__simasm_job {
     double *dest;
 } infl__simasm_job;
 
-/* Hessian blocks [begin, end): src = 2 * (element offset) + transposed */
+/* Hessian blocks [begin, end): src = 4 * (element offset) + 2 * diagonal + transposed
+   (a diagonal block has 6 values, an off-diagonal one 9) */
 static void infl__simasm_hessian_range(void *user, int64_t begin, int64_t end, int worker) {
     (void)worker;
     const infl__simasm_job *job = (const infl__simasm_job *)user;
@@ -62,12 +63,12 @@ static void infl__simasm_hessian_range(void *user, int64_t begin, int64_t end, i
         double sum[9] = { 0 }, comp[9] = { 0 };
         for (int64_t k = job->ptr[b]; k < job->ptr[b + 1]; k++) {
             int64_t s = job->src[k];
-            const double *v = job->values + (s >> 1);
+            const double *v = job->values + (s >> 2);
             if (s & 1)
                 for (int c = 0; c < 3; c++)
                     for (int d = 0; d < 3; d++) infl__simasm_add(&sum[3 * c + d], &comp[3 * c + d], v[3 * d + c]);
             else
-                for (int i = 0; i < 9; i++) infl__simasm_add(&sum[i], &comp[i], v[i]);
+                for (int i = 0, m = s & 2 ? 6 : 9; i < m; i++) infl__simasm_add(&sum[i], &comp[i], v[i]);
         }
         const int64_t *out = job->out + 9 * b;
         for (int i = 0; i < 9; i++)
@@ -250,7 +251,7 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
                 int64_t blk = renum[bslot[6 * el + infl__simasm_block_id(a, b)]];
                 if (blk < 0) continue;
                 int transposed = a != b && r[a] < r[b];
-                e->hess_src[cursor[blk]++] = 2 * (45 * el + infl__simasm_block_offset[a][b]) + transposed;
+                e->hess_src[cursor[blk]++] = 4 * (45 * el + infl__simasm_block_offset[a][b]) + 2 * (a == b) + transposed;
             }
     }
     /* the diagonals of free variables without elements: zero each time */

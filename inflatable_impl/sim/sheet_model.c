@@ -85,6 +85,14 @@ static infl_status infl__sim_spatial_order(infl_ctx *ctx, int32_t nv, const doub
     return INFL_OK;
 }
 
+/* a triangle's smallest reduced (top) vertex */
+static int32_t infl__sim_triangle_key(const infl__sim_sheet *s, const int32_t *v) {
+    int32_t key = s->reduced[0][v[0]];
+    if (s->reduced[0][v[1]] < key) key = s->reduced[0][v[1]];
+    if (s->reduced[0][v[2]] < key) key = s->reduced[0][v[2]];
+    return key;
+}
+
 /* Renumber the triangles of s (triangles, grad_lambda, area filled in the caller's order)
    by their smallest reduced vertex, stably; triangle_index[new] = the caller's index. */
 static infl_status infl__sim_triangle_order(infl_ctx *ctx, infl__sim_sheet *s) {
@@ -100,20 +108,11 @@ static infl_status infl__sim_triangle_order(infl_ctx *ctx, infl__sim_sheet *s) {
         infl__free(ctx, area);
         return infl__no_memory(ctx, "sheet model");
     }
-    for (int32_t t = 0; t < nt; t++) {
-        const int32_t *v = s->triangles + 3 * (int64_t)t;
-        int32_t key = s->reduced[0][v[0]];
-        if (s->reduced[0][v[1]] < key) key = s->reduced[0][v[1]];
-        if (s->reduced[0][v[2]] < key) key = s->reduced[0][v[2]];
-        first[key + 1]++;
-    }
+    for (int32_t t = 0; t < nt; t++) first[infl__sim_triangle_key(s, s->triangles + 3 * (int64_t)t) + 1]++;
     for (int32_t r = 0; r < nr; r++) first[r + 1] += first[r];
     for (int32_t t = 0; t < nt; t++) {
         const int32_t *v = s->triangles + 3 * (int64_t)t;
-        int32_t key = s->reduced[0][v[0]];
-        if (s->reduced[0][v[1]] < key) key = s->reduced[0][v[1]];
-        if (s->reduced[0][v[2]] < key) key = s->reduced[0][v[2]];
-        int32_t u = first[key]++;
+        int32_t u = first[infl__sim_triangle_key(s, v)]++;
         s->triangle_index[u] = t;
         memcpy(tri + 3 * (int64_t)u, v, 3 * sizeof(int32_t));
         memcpy(grad + 6 * (int64_t)u, s->grad_lambda + 6 * (int64_t)t, 6 * sizeof(double));

@@ -91,7 +91,7 @@ typedef struct infl__sim_energy {
     int32_t *free_index;       /* variable -> free index or -1 */
     infl_sparse hessian;       /* symmetric lower pattern over free variables */
     /* Hessian gather (sheet_assembly.c): per vertex block the list of element blocks
-       (2 * value offset + transposed), the 9 output positions (-1: not stored), and the
+       (4 * value offset + 2 * diagonal + transposed), the 9 output positions (-1: not stored), and the
        stored entries no element reaches */
     int64_t hess_blocks, *hess_ptr, *hess_src, *hess_out;
     int64_t hess_orphans, *hess_orphan;
