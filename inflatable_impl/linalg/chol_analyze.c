@@ -7,7 +7,6 @@
 
 /* AUTO tries nested dissection only above this size (below, AMD is as good and faster) */
 #define INFL__CHOL_ND_MIN 2000
-#define INFL__CHOL_ND_QUICK_RATIO 1.1 /* AUTO runs the full nested dissection when the quick one is below this x AMD */
 
 void infl_cholesky_defaults(infl_cholesky_opts *opts) {
     memset(opts, 0, sizeof *opts);
@@ -289,35 +288,19 @@ static infl_status infl__chol_order(infl_ctx *ctx, const infl_sparse *a, const i
     } else if (o->ordering == INFL_ORDER_NESTED_DISSECTION) {
         st = infl__order_nd_consume(ctx, &g, perm);
         *used = INFL_ORDER_NESTED_DISSECTION;
-    } else {
-        /* AUTO: AMD, then a quick nested dissection; the full one only when the quick one
-           comes within INFL__CHOL_ND_QUICK_RATIO of AMD's flops (the full one has ~12-19%
-           fewer than the quick one). On the sheet Hessians of the simulation the full one
-           loses to AMD (128k mirror sheet: 9.1e9 against 6.9e9 flops, 2.9-3.8 s; 28k
-           two-sheet model 4.2e9 against 3.7e9), on P1 meshes it wins (128k: 0.75x AMD's).
-           The fewest predicted flops win. */
+    } else { /* AUTO: both, keep the one with fewer predicted flops */
         int32_t *perm2 = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)(n > 0 ? n : 1));
-        double fl_amd = 0.0, fl_nd = 0.0, fl_best;
+        double fl_amd = 0.0, fl_nd = 0.0;
         if (!perm2) st = infl__no_memory(ctx, "cholesky ordering");
         if (st == INFL_OK) st = infl__order_amd(ctx, &g, perm);
         if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm, &fl_amd);
         *used = INFL_ORDER_AMD;
-        fl_best = fl_amd;
         if (st == INFL_OK && n > INFL__CHOL_ND_MIN) {
-            st = infl__order_nd_quick(ctx, &g, perm2);
+            st = infl__order_nd_consume(ctx, &g, perm2);
             if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm2, &fl_nd);
-            if (st == INFL_OK && fl_nd < fl_best) {
+            if (st == INFL_OK && fl_nd < fl_amd) {
                 memcpy(perm, perm2, sizeof(int32_t) * (size_t)n);
                 *used = INFL_ORDER_NESTED_DISSECTION;
-                fl_best = fl_nd;
-            }
-            if (st == INFL_OK && fl_nd < INFL__CHOL_ND_QUICK_RATIO * fl_amd) {
-                st = infl__order_nd_consume(ctx, &g, perm2);
-                if (st == INFL_OK) st = infl__chol_predict(ctx, a, perm2, &fl_nd);
-                if (st == INFL_OK && fl_nd < fl_best) {
-                    memcpy(perm, perm2, sizeof(int32_t) * (size_t)n);
-                    *used = INFL_ORDER_NESTED_DISSECTION;
-                }
             }
         }
         infl__free(ctx, perm2);

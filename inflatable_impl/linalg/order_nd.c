@@ -30,7 +30,6 @@
 #ifndef INFL__ND_TRIES
 #define INFL__ND_TRIES 10
 #endif
-#define INFL__ND_QUICK_TRIES 3
 #ifndef INFL__ND_FM_PASSES
 #define INFL__ND_FM_PASSES 3
 #endif
@@ -50,8 +49,6 @@ typedef struct infl__nd {
     infl_ctx *ctx;
     infl__rng rng;
     int failed;              /* out of memory */
-    int quick;               /* fewer tries (AUTO's first look): 2 separators on the top
-                                subgraphs, 1 elsewhere, INFL__ND_QUICK_TRIES growings */
     const infl__ndg *top;    /* the compressed graph (labels are its vertices) */
     int32_t *gmark;          /* top->n entries, -1 between uses */
 } infl__nd;
@@ -403,7 +400,7 @@ static void infl__nd_bisect(infl__nd *nd, const infl__ndg *g, int32_t *part) {
             }
             return;
         }
-        for (t = 0; t < (nd->quick ? INFL__ND_QUICK_TRIES : INFL__ND_TRIES); t++) {
+        for (t = 0; t < INFL__ND_TRIES; t++) {
             int64_t c;
             infl__nd_grow(nd, cur, trial, queue);
             infl__nd_fm(nd, cur, trial);
@@ -805,8 +802,8 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     }
     {
         /* INFL__ND_SEPS tries on large graphs: keep the lightest separator */
-        int top = (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n && n > INFL__ND_SEPS_MIN;
-        int tries = nd->quick ? (top ? 2 : 1) : top ? INFL__ND_SEPS_TOP : n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
+        int tries = (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n && n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS_TOP
+                    : n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
         int64_t best_w = -1;
         int32_t *trial = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n) : part;
         if (!trial) {
@@ -868,8 +865,7 @@ static int infl__cmp_i32_nd(const void *x, const void *y) {
     return (a > b) - (a < b);
 }
 
-static infl_status infl__order_nd_impl(infl_ctx *ctx, const infl__graph *g, infl__graph *owned, int32_t *perm,
-                                       int quick) {
+static infl_status infl__order_nd_impl(infl_ctx *ctx, const infl__graph *g, infl__graph *owned, int32_t *perm) {
     int32_t n = g->n, v, nc = 0, i;
     int64_t p, nnz = g->xadj[n];
     int32_t *sorted = NULL, *group = NULL, *rep = NULL, *cperm = NULL, *label = NULL, *gstart = NULL, *members = NULL;
@@ -973,7 +969,6 @@ static infl_status infl__order_nd_impl(infl_ctx *ctx, const infl__graph *g, infl
     for (i = 0; i < nc; i++) label[i] = i;
     nd.ctx = ctx;
     nd.failed = 0;
-    nd.quick = quick;
     nd.top = &cg;
     nd.gmark = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nc);
     if (!nd.gmark) goto oom;
@@ -1021,15 +1016,11 @@ done:
 }
 
 infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
-    return infl__order_nd_impl(ctx, g, NULL, perm, 0);
-}
-
-infl_status infl__order_nd_quick(infl_ctx *ctx, const infl__graph *g, int32_t *perm) {
-    return infl__order_nd_impl(ctx, g, NULL, perm, 1);
+    return infl__order_nd_impl(ctx, g, NULL, perm);
 }
 
 infl_status infl__order_nd_consume(infl_ctx *ctx, infl__graph *g, int32_t *perm) {
-    infl_status st = infl__order_nd_impl(ctx, g, g, perm, 0);
+    infl_status st = infl__order_nd_impl(ctx, g, g, perm);
     infl__graph_free(ctx, g);
     return st;
 }

@@ -22,10 +22,7 @@ infl_status infl__order_amd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
 infl_status infl__order_amd_ex(infl_ctx *ctx, const infl__graph *g, const int32_t *weight, const char *halo,
                                int32_t *perm, int32_t *count);
 infl_status infl__order_nd(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
-/* A quicker nested dissection with fewer separator and growing tries (AUTO's first look;
-   17-19% more flops than the full one on the 128k channel sheet, 2.7x faster). */
-infl_status infl__order_nd_quick(infl_ctx *ctx, const infl__graph *g, int32_t *perm);
-/* The full one, freeing g (infl__graph_free) as soon as it is not needed. */
+/* The same, freeing g (infl__graph_free) as soon as it is not needed. */
 infl_status infl__order_nd_consume(infl_ctx *ctx, infl__graph *g, int32_t *perm);
 
 /* Symbolic kernels on the permuted pattern C = P A P^T, given as the upper

@@ -177,38 +177,6 @@ static void test_nd_blocks_and_quality(void) {
     infl_cholesky_get_stats(c, &s_nd);
     infl_cholesky_free(ctx, c);
     CHECK_MSG(s_nd.flops < 0.95 * s_amd.flops, "ND flops %g, AMD flops %g", s_nd.flops, s_amd.flops);
-    /* AUTO: the quick look comes close to AMD here, so the full dissection runs and wins */
-    {
-        infl_cholesky_stats s_auto;
-        o.ordering = INFL_ORDER_AUTO;
-        CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
-        infl_cholesky_get_stats(c, &s_auto);
-        infl_cholesky_free(ctx, c);
-        CHECK(s_auto.ordering_used == INFL_ORDER_NESTED_DISSECTION);
-        CHECK_MSG(s_auto.flops <= s_nd.flops, "AUTO flops %g, ND flops %g", s_auto.flops, s_nd.flops);
-        /* the quick dissection alone: a permutation, below 1.5x AMD's flops (on this grid it
-           even has slightly fewer than the full one); AUTO keeps the better of them */
-        infl__graph g;
-        int32_t *p = malloc(sizeof(int32_t) * (size_t)nv);
-        double fl_quick = 0;
-        CHECK_OK(infl__graph_from_sparse(ctx, &a, &g));
-        CHECK_OK(infl__order_nd_quick(ctx, &g, p));
-        CHECK(is_permutation(p, nv));
-        {
-            infl_cholesky_stats s_quick;
-            o.ordering = INFL_ORDER_GIVEN;
-            o.permutation = p;
-            CHECK_OK(infl_cholesky_analyze(ctx, &a, &o, &c));
-            infl_cholesky_get_stats(c, &s_quick);
-            infl_cholesky_free(ctx, c);
-            o.permutation = NULL;
-            fl_quick = s_quick.flops;
-        }
-        CHECK_MSG(fl_quick < 1.5 * s_amd.flops, "quick ND flops %g (full %g, AMD %g)", fl_quick, s_nd.flops, s_amd.flops);
-        CHECK(s_auto.flops <= fl_quick);
-        infl__graph_free(ctx, &g);
-        free(p);
-    }
     /* block version on a smaller grid */
     k = 40;
     nv = k * k;
