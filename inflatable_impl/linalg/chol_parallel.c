@@ -12,7 +12,6 @@
    subtree task (a nested parallel call) the parts run inline. */
 #include "sparse.h"
 
-
 #if !(defined(INFL_USE_BLAS) && INFL_USE_BLAS) /* with BLAS the large panels go to LAPACK */
 typedef struct infl__cholpar_gemm {
     int m, n, k, lda, ldb, ldc;

@@ -20,12 +20,6 @@
 static const int infl__simasm_block_offset[3][3] = { { 0, -1, -1 }, { 6, 15, -1 }, { 21, 30, 39 } };
 static inline int infl__simasm_block_id(int a, int b) { return a * (a + 1) / 2 + b; }
 
-/* entry (p, q), p >= q, of the element Hessian -> its index in the 45 values */
-static inline int infl__simasm_entry(int p, int q) {
-    int a = p / 3, b = q / 3, c = p % 3, d = q % 3;
-    return infl__simasm_block_offset[a][b] + (a == b ? c * (c + 1) / 2 + d : 3 * c + d);
-}
-
 /* the element's 9x9 Hessian (row-major, symmetric) scaled by mult into block order */
 static void infl__simasm_pack_hessian(const double *hess, double mult, double *h) {
     for (int a = 0; a < 3; a++)
