@@ -475,12 +475,14 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         hess_current = 0;
         stats->assembly_seconds += infl__seconds() - t0;
         t0 = infl__seconds();
+        if (!chol && e->chol) chol = e->chol; /* an earlier solve's analysis of the same pattern */
         if (!chol) {
             infl_cholesky_opts co;
             infl_cholesky_defaults(&co);
             co.ordering = cgo.ordering;
             st = infl_cholesky_analyze(ctx, &e->hessian, &co, &chol);
             if (st != INFL_OK) goto done;
+            e->chol = chol; /* kept with the energy: the shape optimization solves again and again */
             stats->factor_seconds += infl__seconds() - t0;
         }
         /* diagonal scale */
@@ -686,7 +688,6 @@ done:
 #ifdef INFL__SIM_TRACE
     infl__free(ctx, trace_state);
 #endif
-    if (chol) infl_cholesky_free(ctx, chol);
     infl__free(ctx, g);
     infl__free(ctx, gext);
     infl__free(ctx, xt);

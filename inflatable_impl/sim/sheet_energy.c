@@ -91,6 +91,7 @@ void infl__sim_energy_free(infl__sim_energy *e) {
     infl__free(ctx, e->hess_out);
     infl__free(ctx, e->hess_orphan);
     infl__free(ctx, e->norm_weight);
+    if (e->chol) infl_cholesky_free(ctx, e->chol);
     if (e->have_pattern) infl_sparse_free(ctx, &e->hessian);
     memset(e, 0, sizeof *e);
 }

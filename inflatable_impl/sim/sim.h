@@ -96,6 +96,8 @@ typedef struct infl__sim_energy {
     int64_t hess_blocks, *hess_ptr, *hess_src, *hess_out;
     int64_t hess_orphans, *hess_orphan;
     int have_pattern;
+    infl_cholesky *chol;       /* the Newton solves' analysis (and factor) of the Hessian pattern,
+                                  kept across solves on this energy; freed with it */
     /* optional target attraction (inverse-design-reference §4.2), not owned: per reduced
        vertex a spring coefficient c_i (N/mm, 0 = none) and an anchor P_i (3 values);
        adds  sum_i c_i |x_i - P_i|^2 / 2  to the potential */
