@@ -118,6 +118,13 @@ static void infl__simasm_gather_gradient(infl__sim_energy *e, double *grad) {
     infl__parallel_for(e->ctx, e->sheet->num_reduced, 512, infl__simasm_gradient_range, &job);
 }
 
+/* block column C of the vertex-block pattern holds the diagonal block (C, C) (rows sorted:
+   it comes first); a vertex without elements has none */
+static int infl__simasm_has_diag(const infl_sparse *bpat, int32_t C) {
+    int64_t q0 = bpat->col_ptr[C];
+    return bpat->col_ptr[C + 1] > q0 && bpat->row_index[q0] == C;
+}
+
 /* The fixed Hessian pattern over the free variables and the block gather lists. The
    vertex blocks (R, C), R >= C, of all elements come first (a pattern over the reduced
    vertices); the scalar lower pattern follows from it: column (C, d) holds the free rows
@@ -166,9 +173,10 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
     h->col_ptr = INFL__NEW(ctx, int64_t, (size_t)nf + 1);
     if (!h->col_ptr) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
     e->have_pattern = 1;
+    int64_t norphan = 0; /* free variables without elements: their diagonal alone */
     for (int32_t C = 0; C < nr; C++) {
         int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
-        int has_diag = q1 > q0 && bpat.row_index[q0] == C; /* rows sorted: the diagonal block first */
+        int has_diag = infl__simasm_has_diag(&bpat, C);
         int64_t below = 0;
         for (int64_t q = q0 + has_diag; q < q1; q++)
             for (int c = 0; c < 3; c++) below += fi[3 * (int64_t)bpat.row_index[q] + c] >= 0;
@@ -178,6 +186,8 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
             int64_t cnt = below + 1; /* the diagonal */
             if (has_diag)
                 for (int c = d + 1; c < 3; c++) cnt += fi[3 * (int64_t)C + c] >= 0;
+            else
+                norphan++;
             h->col_ptr[j + 1] = cnt;
         }
     }
@@ -187,20 +197,26 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
     h->values = INFL__NEW(ctx, double, (size_t)nnz + 1);
     bout = INFL__NEW(ctx, int64_t, 9 * (size_t)nblocks + 1);
     renum = INFL__NEW(ctx, int64_t, (size_t)nblocks + 1);
-    if (!h->row_index || !h->values || !bout || !renum) { st = infl__no_memory(ctx, "Hessian pattern"); goto done; }
+    e->hess_orphans = norphan;
+    e->hess_orphan = INFL__NEW(ctx, int64_t, (size_t)norphan + 1);
+    if (!h->row_index || !h->values || !bout || !renum || !e->hess_orphan) {
+        st = infl__no_memory(ctx, "Hessian pattern");
+        goto done;
+    }
     for (int64_t i = 0; i < 9 * nblocks; i++) bout[i] = -1;
-    /* rows and the output position of every free block entry, column by column */
-    int64_t norphan = 0;
+    /* rows and the output position of every free block entry, column by column; the
+       diagonals of free variables without elements are zeroed at each gather */
+    norphan = 0;
     for (int32_t C = 0; C < nr; C++) {
         int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
-        int has_diag = q1 > q0 && bpat.row_index[q0] == C;
+        int has_diag = infl__simasm_has_diag(&bpat, C);
         for (int d = 0; d < 3; d++) {
             int32_t j = fi[3 * (int64_t)C + d];
             if (j < 0) continue;
             int64_t pos = h->col_ptr[j];
-            if (!has_diag) { /* no element: the diagonal alone, zero */
+            if (!has_diag) {
                 h->row_index[pos] = j;
-                norphan++;
+                e->hess_orphan[norphan++] = pos;
                 continue;
             }
             for (int64_t q = q0; q < q1; q++) {
@@ -247,17 +263,6 @@ static infl_status infl__simasm_build_hessian(infl__sim_energy *e) {
                 int transposed = a != b && r[a] < r[b];
                 e->hess_src[cursor[blk]++] = 4 * (45 * el + infl__simasm_block_offset[a][b]) + 2 * (a == b) + transposed;
             }
-    }
-    /* the diagonals of free variables without elements: zero each time */
-    e->hess_orphans = norphan;
-    e->hess_orphan = INFL__NEW(ctx, int64_t, (size_t)norphan + 1);
-    if (!e->hess_orphan) { st = infl__no_memory(ctx, "Hessian gather"); goto done; }
-    norphan = 0;
-    for (int32_t C = 0; C < nr; C++) {
-        int64_t q0 = bpat.col_ptr[C], q1 = bpat.col_ptr[C + 1];
-        if (q1 > q0 && bpat.row_index[q0] == C) continue;
-        for (int d = 0; d < 3; d++)
-            if (fi[3 * (int64_t)C + d] >= 0) e->hess_orphan[norphan++] = h->col_ptr[fi[3 * (int64_t)C + d]];
     }
 done:
     infl_sparse_free(ctx, &bpat);
