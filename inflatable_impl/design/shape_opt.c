@@ -46,7 +46,6 @@ struct infl__sopt {
     double *x_best, *x;          /* equilibrium of the best design so far / the current one */
     double j_best;
     int have_best;
-    infl_cholesky *hess_chol;
     int newton_max_iter;
     double newton_tol;
     int evaluations, equilibrium_failures, newton_iterations;
@@ -295,22 +294,25 @@ double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad) {
     if (grad) {
         /* adjoint: H lambda = dJ/dx on the free variables */
         if (infl__sim_energy_hessian(&o->energy, o->x) != INFL_OK) { j = INFINITY; goto done; }
-        if (!o->hess_chol && infl_cholesky_analyze(ctx, &o->energy.hessian, NULL, &o->hess_chol) != INFL_OK) {
+        /* the Newton solves' analysis of this pattern (kept with the energy; made here when
+           Newton converged without a factorization) */
+        if (!o->energy.chol && infl_cholesky_analyze(ctx, &o->energy.hessian, NULL, &o->energy.chol) != INFL_OK) {
             j = INFINITY;
             goto done;
         }
+        infl_cholesky *hess_chol = o->energy.chol;
         double shift = 0, dmean = 0;
         int32_t nf = o->energy.num_free;
         for (int32_t c = 0; c < nf; c++) dmean += fabs(o->energy.hessian.values[o->energy.hessian.col_ptr[c]]) / nf;
         for (;;) {
-            infl_status fs = infl_cholesky_factor(ctx, o->hess_chol, &o->energy.hessian, shift * dmean);
+            infl_status fs = infl_cholesky_factor(ctx, hess_chol, &o->energy.hessian, shift * dmean);
             if (fs == INFL_OK) break;
             if (fs != INFL_ERR_NOT_POSITIVE_DEFINITE || shift > 1) { j = INFINITY; goto done; }
             shift = shift > 0 ? 4 * shift : 1e-10;
         }
         for (int64_t i = 0; i < nvar; i++)
             if (o->energy.free_index[i] >= 0) lam[o->energy.free_index[i]] = gx[i];
-        if (infl_cholesky_solve(ctx, o->hess_chol, 1, lam, lam) != INFL_OK) { j = INFINITY; goto done; }
+        if (infl_cholesky_solve(ctx, hess_chol, 1, lam, lam) != INFL_OK) { j = INFINITY; goto done; }
         for (int64_t i = 0; i < nvar; i++) lam_full[i] = o->energy.free_index[i] >= 0 ? lam[o->energy.free_index[i]] : 0;
         infl__sopt_mixed_term(o, o->x, lam_full, g_all);
         if (infl__sopt_reduce_gradient(o, g_all, grad) != INFL_OK) { j = INFINITY; goto done; }
@@ -344,7 +346,6 @@ void infl__sopt_free(infl__sopt *o) {
     infl__free(ctx, o->interior_index);
     infl_sparse_free(ctx, &o->lap_ii);
     if (o->lap_chol) infl_cholesky_free(ctx, o->lap_chol);
-    if (o->hess_chol) infl_cholesky_free(ctx, o->hess_chol);
     infl__free(ctx, o->lib_ptr);
     infl__free(ctx, o->lib_vertex);
     infl__free(ctx, o->lib_value);
