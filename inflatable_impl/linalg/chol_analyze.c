@@ -47,6 +47,11 @@ void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     infl__free(ctx, c->utemp);
     infl__free(ctx, c->order);
     infl__free(ctx, c->order_start);
+    infl__free(ctx, c->solve_lo);
+    infl__free(ctx, c->solve_root);
+    infl__free(ctx, c->solve_top);
+    infl__free(ctx, c->solve_top_col);
+    infl__free(ctx, c->solve_slot);
     infl__free(ctx, c);
 }
 
@@ -511,6 +516,8 @@ infl_status infl_cholesky_analyze(infl_ctx *ctx, const infl_sparse *a, const inf
     st = infl__chol_build_amap(ctx, c, a, 0);
     if (st != INFL_OK) goto fail;
     st = infl__chol_plan(ctx, c, c->num_threads);
+    if (st != INFL_OK) goto fail;
+    st = infl__chol_solve_plan(ctx, c);
     if (st != INFL_OK) goto fail;
     /* statistics */
     {

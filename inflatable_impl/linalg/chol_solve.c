@@ -4,46 +4,87 @@
 #include "sparse.h"
 #include <string.h>
 
-/* y := L^-1 y in the elimination order, nrhs columns of length n (ldy = n);
-   t is a workspace of max_nu doubles. Per supernode: dense triangle on its own
-   rows, then L21 x_s (gemv) scattered into the rows below. */
-static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y, double *t) {
-    int32_t s, n = c->n;
-    for (s = 0; s < c->nsuper; s++) {
-        int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
-        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
-        const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
-        const double *l = c->values + c->super_valptr[s];
-        int32_t r, i;
-        for (r = 0; r < nrhs; r++) {
-            double *x = y + (size_t)r * n, *xs = x + f;
-            infl__dense_trsv_ln(nc, l, nr, xs);
-            if (nu > 0) {
-                for (i = 0; i < nu; i++) t[i] = 0.0;
-                infl__dense_gemv_n(nu, nc, l + nc, nr, xs, t);
-                for (i = 0; i < nu; i++) x[rows[i]] -= t[i];
-            }
-        }
+/* Forward step of supernode s on one right-hand side x: the dense triangle on its own
+   rows, then t = L21 x_s subtracted from the rows below. With acc (a solve task of the
+   split, chol_solve_plan.c) the top part's rows collect into acc instead. */
+static void infl__chol_forward_super(const infl_cholesky *c, int32_t s, double *x, double *t, double *acc) {
+    int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
+    int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc, i;
+    const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
+    const double *l = c->values + c->super_valptr[s];
+    infl__dense_trsv_ln(nc, l, nr, x + f);
+    if (nu == 0) return;
+    for (i = 0; i < nu; i++) t[i] = 0.0;
+    infl__dense_gemv_n(nu, nc, l + nc, nr, x + f, t);
+    if (!acc) {
+        for (i = 0; i < nu; i++) x[rows[i]] -= t[i];
+        return;
+    }
+    for (i = 0; i < nu; i++) {
+        int32_t slot = c->solve_slot[rows[i]];
+        if (slot >= 0) acc[slot] += t[i];
+        else x[rows[i]] -= t[i];
     }
 }
 
-/* y := L^-T y: gather the rows below, x_s -= L21^T x_below, dense triangle */
+/* Backward step of supernode s: gather the rows below, x_s -= L21^T x_below, dense triangle */
+static void infl__chol_backward_super(const infl_cholesky *c, int32_t s, double *x, double *t) {
+    int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
+    int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc, i;
+    const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
+    const double *l = c->values + c->super_valptr[s];
+    if (nu > 0) {
+        for (i = 0; i < nu; i++) t[i] = x[rows[i]];
+        infl__dense_gemv_t(nu, nc, l + nc, nr, t, x + f);
+    }
+    infl__dense_trsv_lt(nc, l, nr, x + f);
+}
+
+/* y := L^-1 y (serial; nrhs columns of length n, t: max_nu doubles) */
+static void infl__chol_forward(const infl_cholesky *c, int32_t nrhs, double *y, double *t) {
+    for (int32_t s = 0; s < c->nsuper; s++)
+        for (int32_t r = 0; r < nrhs; r++) infl__chol_forward_super(c, s, y + (size_t)r * c->n, t, NULL);
+}
+
+/* y := L^-T y (serial) */
 static void infl__chol_backward(const infl_cholesky *c, int32_t nrhs, double *y, double *t) {
-    int32_t s, n = c->n;
-    for (s = c->nsuper - 1; s >= 0; s--) {
-        int32_t f = c->super_first[s], nc = c->super_first[s + 1] - f;
-        int32_t nr = (int32_t)(c->super_rowptr[s + 1] - c->super_rowptr[s]), nu = nr - nc;
-        const int32_t *rows = c->rows + c->super_rowptr[s] + nc;
-        const double *l = c->values + c->super_valptr[s];
-        int32_t r, i;
-        for (r = 0; r < nrhs; r++) {
-            double *x = y + (size_t)r * n, *xs = x + f;
-            if (nu > 0) {
-                for (i = 0; i < nu; i++) t[i] = x[rows[i]];
-                infl__dense_gemv_t(nu, nc, l + nc, nr, t, xs);
-            }
-            infl__dense_trsv_lt(nc, l, nr, xs);
-        }
+    for (int32_t s = c->nsuper - 1; s >= 0; s--)
+        for (int32_t r = 0; r < nrhs; r++) infl__chol_backward_super(c, s, y + (size_t)r * c->n, t);
+}
+
+/* the split solves (chol_solve_plan.c) on one right-hand side */
+typedef struct infl__chol_split_job {
+    const infl_cholesky *c;
+    double *x, *acc, *t; /* acc: solve_ntasks x solve_top_cols; t: max_nu per worker */
+} infl__chol_split_job;
+
+static void infl__chol_forward_task(void *user, int64_t k, int worker) {
+    infl__chol_split_job *j = (infl__chol_split_job *)user;
+    double *t = j->t + (size_t)worker * (size_t)(j->c->max_nu + 1);
+    double *acc = j->acc + (size_t)k * (size_t)j->c->solve_top_cols;
+    for (int32_t s = j->c->solve_lo[k]; s <= j->c->solve_root[k]; s++) infl__chol_forward_super(j->c, s, j->x, t, acc);
+}
+
+static void infl__chol_backward_task(void *user, int64_t k, int worker) {
+    infl__chol_split_job *j = (infl__chol_split_job *)user;
+    double *t = j->t + (size_t)worker * (size_t)(j->c->max_nu + 1);
+    for (int32_t s = j->c->solve_root[k]; s >= j->c->solve_lo[k]; s--) infl__chol_backward_super(j->c, s, j->x, t);
+}
+
+static void infl__chol_split_solve(infl_ctx *ctx, const infl_cholesky *c, double *x, double *acc, double *t,
+                                   int forward, int backward) {
+    infl__chol_split_job job = { c, x, acc, t };
+    int32_t k, j, q;
+    if (forward) {
+        memset(acc, 0, sizeof(double) * (size_t)c->solve_ntasks * (size_t)c->solve_top_cols);
+        infl__parallel_tasks(ctx, c->solve_ntasks, infl__chol_forward_task, &job);
+        for (k = 0; k < c->solve_ntasks; k++) /* in task order: the same sums on any thread count */
+            for (j = 0; j < c->solve_top_cols; j++) x[c->solve_top_col[j]] -= acc[(size_t)k * c->solve_top_cols + j];
+        for (q = 0; q < c->solve_ntop; q++) infl__chol_forward_super(c, c->solve_top[q], x, t, NULL);
+    }
+    if (backward) {
+        for (q = c->solve_ntop - 1; q >= 0; q--) infl__chol_backward_super(c, c->solve_top[q], x, t);
+        infl__parallel_tasks(ctx, c->solve_ntasks, infl__chol_backward_task, &job);
     }
 }
 
@@ -63,7 +104,10 @@ static infl_status infl__chol_solve_mode(infl_ctx *ctx, const infl_cholesky *c, 
     if (st != INFL_OK) return st;
     n = c->n;
     if (n == 0 || nrhs == 0) return INFL_OK;
-    y = (double *)infl__alloc(ctx, sizeof(double) * ((size_t)n * (size_t)nrhs + (size_t)c->max_nu + 1));
+    /* the split solves: a work row per worker and the tasks' accumulators */
+    size_t workers = c->solve_ntasks > 0 ? (size_t)infl__num_threads(ctx) : 1;
+    size_t accn = c->solve_ntasks > 0 ? (size_t)c->solve_ntasks * (size_t)c->solve_top_cols : 0;
+    y = (double *)infl__alloc(ctx, sizeof(double) * ((size_t)n * (size_t)nrhs + workers * ((size_t)c->max_nu + 1) + accn));
     if (!y) return infl__no_memory(ctx, "cholesky solve");
     t = y + (size_t)n * (size_t)nrhs;
     for (r = 0; r < nrhs; r++) {
@@ -73,8 +117,13 @@ static infl_status infl__chol_solve_mode(infl_ctx *ctx, const infl_cholesky *c, 
         else
             for (k = 0; k < n; k++) yr[k] = br[c->perm[k]];
     }
-    if (mode != 2) infl__chol_forward(c, nrhs, y, t);
-    if (mode != 1) infl__chol_backward(c, nrhs, y, t);
+    if (c->solve_ntasks > 0) {
+        for (r = 0; r < nrhs; r++)
+            infl__chol_split_solve(ctx, c, y + (size_t)r * n, t + workers * ((size_t)c->max_nu + 1), t, mode != 2, mode != 1);
+    } else {
+        if (mode != 2) infl__chol_forward(c, nrhs, y, t);
+        if (mode != 1) infl__chol_backward(c, nrhs, y, t);
+    }
     for (r = 0; r < nrhs; r++) {
         double *xr = x + (size_t)r * n;
         const double *yr = y + (size_t)r * n;

@@ -121,6 +121,11 @@ struct infl_cholesky {
     int32_t *begin_ptr, *begin_list; /* eager supernodes zeroed just before supernode s: begin_list[begin_ptr[s] ..) */
     int32_t *order;         /* processing order: tasks' subtrees, then the top */
     int32_t *order_start;   /* ntasks + 2 offsets into order */
+    /* the solves' split (chol_solve_plan.c; 0 tasks: serial): subtree k is the supernodes
+       solve_lo[k] .. solve_root[k]; the top part's supernodes (increasing) and columns;
+       solve_slot[j] = index of column j among the top's columns, -1 in a subtree */
+    int32_t solve_ntasks, solve_ntop, solve_top_cols;
+    int32_t *solve_lo, *solve_root, *solve_top, *solve_top_col, *solve_slot;
     int num_threads;
     int factored;
     double shift;

@@ -507,6 +507,25 @@ static void test_large_fronts_threads_match_serial(void) {
             bn += b[i] * b[i];
         }
         CHECK(sqrt(e / bn) < 1e-12);
+        /* the solves are split into subtree tasks (chol_solve_plan.c): the same bits on 1
+           and 2 threads, for one and two right-hand sides and for L then L^T */
+        CHECK(f1->solve_ntasks >= 2 && f1->solve_ntasks == f2->solve_ntasks && f2->solve_top_cols > 0);
+        double *x1 = malloc(sizeof(double) * 2 * (size_t)n), *b2 = malloc(sizeof(double) * 2 * (size_t)n),
+               *x2 = malloc(sizeof(double) * 2 * (size_t)n);
+        CHECK_OK(infl_cholesky_solve(c1, f1, 1, b, x1));
+        CHECK(memcmp(x, x1, sizeof(double) * (size_t)n) == 0);
+        for (int32_t i = 0; i < n; i++) {
+            b2[i] = b[i];
+            b2[n + i] = cos(0.01 * i);
+        }
+        CHECK_OK(infl_cholesky_solve(c2, f2, 2, b2, x2));
+        CHECK(memcmp(x2, x, sizeof(double) * (size_t)n) == 0);
+        CHECK_OK(infl_cholesky_solve(c1, f1, 1, b2 + n, x1));
+        CHECK(memcmp(x2 + n, x1, sizeof(double) * (size_t)n) == 0);
+        CHECK_OK(infl_cholesky_solve_L(c2, f2, 1, b, x1));
+        CHECK_OK(infl_cholesky_solve_Lt(c2, f2, 1, x1, x2));
+        CHECK(memcmp(x2, x, sizeof(double) * (size_t)n) == 0);
+        free(x1); free(b2); free(x2);
         free(b); free(x); free(r);
         infl_cholesky_free(c1, f1);
         infl_cholesky_free(c2, f2);
