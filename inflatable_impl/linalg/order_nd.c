@@ -34,6 +34,10 @@
 #define INFL__ND_FM_PASSES 3
 #endif
 #define INFL__ND_FM_STALL 80
+/* subgraphs of at least this many (compressed) vertices order their two sides as parallel tasks */
+#ifndef INFL__ND_PARALLEL_MIN
+#define INFL__ND_PARALLEL_MIN 4096
+#endif
 #ifndef INFL__ND_IMBALANCE
 #define INFL__ND_IMBALANCE 0.2
 #endif
@@ -780,6 +784,42 @@ static void infl__nd_release(infl__nd *nd, infl__ndg *g) {
     if (g != nd->top) infl__ndg_free(nd->ctx, g);
 }
 
+/* one separator try: bisection, vertex separator, node FM; its weight */
+typedef struct infl__nd_try {
+    infl__nd nd;
+    const infl__ndg *g;
+    int32_t *part;
+    int64_t weight;
+} infl__nd_try;
+
+static void infl__nd_try_task(void *user, int64_t index, int worker) {
+    infl__nd_try *tr = (infl__nd_try *)user + index;
+    (void)worker;
+    infl__nd_bisect(&tr->nd, tr->g, tr->part);
+    if (!tr->nd.failed) infl__nd_separator(&tr->nd, tr->g, tr->part);
+    if (!tr->nd.failed) infl__nd_node_fm(&tr->nd, tr->g, tr->part);
+    tr->weight = 0;
+    if (tr->nd.failed) return;
+    for (int32_t v = 0; v < tr->g->n; v++)
+        if (tr->part[v] == 2) tr->weight += tr->g->vwgt[v];
+}
+
+static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *out, int depth);
+
+/* one side of a large dissection, ordered as a task */
+typedef struct infl__nd_branch {
+    infl__nd nd;
+    infl__ndg g;
+    int32_t *label, *out;
+    int depth;
+} infl__nd_branch;
+
+static void infl__nd_branch_task(void *user, int64_t index, int worker) {
+    infl__nd_branch *b = (infl__nd_branch *)user + index;
+    (void)worker;
+    infl__nd_rec(&b->nd, &b->g, b->label, b->out, b->depth);
+}
+
 /* order g (takes ownership of g and label) into out[0 .. g->n) */
 static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *out, int depth) {
     infl_ctx *ctx = nd->ctx;
@@ -801,29 +841,33 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
         goto fallback;
     }
     {
-        /* INFL__ND_SEPS tries on large graphs: keep the lightest separator */
+        /* INFL__ND_SEPS tries on large graphs, run as parallel tasks, each with its own
+           random stream drawn from nd's in order: keep the lightest separator (the
+           first of equal ones), the same on any thread count */
         int tries = (int64_t)n * INFL__ND_SEPS_FRACTION > nd->top->n && n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS_TOP
                     : n > INFL__ND_SEPS_MIN ? INFL__ND_SEPS : 1, t;
-        int64_t best_w = -1;
-        int32_t *trial = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n) : part;
-        if (!trial) {
+        infl__nd_try tr[INFL__ND_SEPS_TOP > INFL__ND_SEPS ? INFL__ND_SEPS_TOP : INFL__ND_SEPS];
+        int32_t *trials = tries > 1 ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)n * (size_t)tries) : part;
+        if (!trials) {
             nd->failed = 1;
             goto fallback;
         }
         for (t = 0; t < tries; t++) {
-            int64_t w = 0;
-            infl__nd_bisect(nd, g, trial);
-            if (!nd->failed) infl__nd_separator(nd, g, trial);
-            if (!nd->failed) infl__nd_node_fm(nd, g, trial);
-            if (nd->failed) break;
-            for (v = 0; v < n; v++)
-                if (trial[v] == 2) w += g->vwgt[v];
-            if (best_w < 0 || w < best_w) {
-                best_w = w;
-                if (trial != part) memcpy(part, trial, sizeof(int32_t) * (size_t)n);
-            }
+            tr[t].nd = *nd;
+            if (tries > 1) infl__rng_seed(&tr[t].nd.rng, infl__rng_next(&nd->rng));
+            tr[t].g = g;
+            tr[t].part = trials + (size_t)t * (size_t)(tries > 1 ? n : 0);
         }
-        if (trial != part) infl__free(ctx, trial);
+        if (tries > 1) infl__parallel_tasks(ctx, tries, infl__nd_try_task, tr);
+        else infl__nd_try_task(tr, 0, 0);
+        if (tries == 1) nd->rng = tr[0].nd.rng;
+        int best = -1;
+        for (t = 0; t < tries; t++) {
+            if (tr[t].nd.failed) nd->failed = 1;
+            else if (best < 0 || tr[t].weight < tr[best].weight) best = t;
+        }
+        if (!nd->failed && tries > 1) memcpy(part, tr[best].part, sizeof(int32_t) * (size_t)n);
+        if (trials != part) infl__free(ctx, trials);
         if (nd->failed) goto fallback;
     }
     for (v = 0; v < n; v++) cnt[part[v]]++;
@@ -843,6 +887,28 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     infl__free(ctx, map);
     infl__nd_release(nd, g);
     infl__free(ctx, label);
+    if (n >= INFL__ND_PARALLEL_MIN) {
+        /* the two sides as parallel tasks, each with its own marks and random stream */
+        infl__nd_branch br[2];
+        for (int b = 0; b < 2; b++) {
+            br[b].nd = *nd;
+            infl__rng_seed(&br[b].nd.rng, infl__rng_next(&nd->rng));
+            br[b].nd.gmark = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nd->top->n);
+            if (!br[b].nd.gmark) br[b].nd.failed = 1;
+            else
+                for (v = 0; v < nd->top->n; v++) br[b].nd.gmark[v] = -1;
+            br[b].g = sub[b];
+            br[b].label = sub_label[b];
+            br[b].out = out + (b ? cnt[0] : 0);
+            br[b].depth = depth + 1;
+        }
+        infl__parallel_tasks(ctx, 2, infl__nd_branch_task, br);
+        for (int b = 0; b < 2; b++) {
+            if (br[b].nd.failed) nd->failed = 1;
+            infl__free(ctx, br[b].nd.gmark);
+        }
+        return;
+    }
     infl__nd_rec(nd, &sub[0], sub_label[0], out, depth + 1);
     infl__nd_rec(nd, &sub[1], sub_label[1], out + cnt[0], depth + 1);
     return;

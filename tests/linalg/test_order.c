@@ -211,6 +211,37 @@ static void test_nd_blocks_and_quality(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* nested dissection runs its separator tries and the two sides of large subgraphs as
+   parallel tasks, each with a random stream drawn in a fixed order: the same
+   permutation on 1 and 2 threads (a 150 x 150 grid: tries and parallel sides at the
+   top levels) */
+static void test_nd_same_on_any_thread_count(void) {
+    infl_ctx *c1 = NULL, *c2 = NULL;
+    infl_ctx_config cfg;
+    infl_ctx_config_defaults(&cfg);
+    cfg.num_threads = 1;
+    REQUIRE(infl_ctx_create(&c1, &cfg) == INFL_OK);
+    cfg.num_threads = 2;
+    REQUIRE(infl_ctx_create(&c2, &cfg) == INFL_OK);
+    int32_t k = 150, ne, nv = k * k, *e = malloc(sizeof(int32_t) * 2 * 3 * (size_t)nv);
+    int32_t *p1 = malloc(sizeof(int32_t) * (size_t)nv), *p2 = malloc(sizeof(int32_t) * (size_t)nv);
+    infl_sparse a;
+    infl__graph g;
+    grid_edges(k, e, &ne, 1);
+    edges_matrix(c1, nv, ne, e, &a);
+    REQUIRE(a.col_ptr);
+    CHECK_OK(infl__graph_from_sparse(c1, &a, &g));
+    CHECK_OK(infl__order_nd(c1, &g, p1));
+    CHECK_OK(infl__order_nd(c2, &g, p2));
+    CHECK(is_permutation(p1, nv));
+    CHECK(memcmp(p1, p2, sizeof(int32_t) * (size_t)nv) == 0);
+    infl__graph_free(c1, &g);
+    infl_sparse_free(c1, &a);
+    free(e); free(p1); free(p2);
+    infl_ctx_destroy(c1);
+    infl_ctx_destroy(c2);
+}
+
 /* tiny systems: n = 1 and n = 0 */
 static void test_tiny_systems(void) {
     infl_ctx *ctx = ord_ctx();
@@ -239,6 +270,7 @@ static const infl_test TESTS[] = {
     TEST(test_awkward_graphs),
     TEST(test_amd_close_to_exact_minimum_degree),
     TEST(test_nd_blocks_and_quality),
+    TEST(test_nd_same_on_any_thread_count),
     TEST(test_tiny_systems),
 };
 
