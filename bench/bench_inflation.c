@@ -116,6 +116,7 @@ int main(int argc, char **argv) {
         if (getenv("INFL_BENCH_NC")) o.negative_curvature = atoi(getenv("INFL_BENCH_NC"));
         double *start = NULL;
         if (prev.top) {
+            o.ordering = prev.ordering_used; /* the coarse level's choice (no second AUTO trial) */
             start = malloc(6 * sizeof(double) * (size_t)rest.num_vertices);
             if (!start) return 1;
             st = infl_sim_transfer(ctx, &prev_rest, prev.top, prev.bottom, &rest, start, start + 3 * (size_t)rest.num_vertices);

@@ -98,7 +98,8 @@ static infl_status infl_cmd_simulate_mesh_svg(infl_ctx *ctx, const char *path, d
    carried over to the fine one (infl_sim_transfer). 0 on success; a coarse solve that fails
    leaves no start (the fine solve then starts as usual). */
 static int infl_cmd_simulate_coarse_start(infl_ctx *ctx, const infl_mesh *coarse, const infl_mesh *fine,
-                                          const infl_sim_opts *fine_opts, double *start, int *iterations) {
+                                          const infl_sim_opts *fine_opts, double *start, int *iterations,
+                                          int *ordering) {
     infl_sim_opts co = *fine_opts;
     co.tolerance = fmax(fine_opts->tolerance, 1e-6);
     infl_sim_result cr;
@@ -108,6 +109,7 @@ static int infl_cmd_simulate_coarse_start(infl_ctx *ctx, const infl_mesh *coarse
         return 1;
     }
     *iterations = cr.iterations;
+    *ordering = cr.ordering_used; /* the fine level orders its Hessian the same way (no second AUTO trial) */
     st = infl_sim_transfer(ctx, coarse, cr.top, cr.bottom, fine, start, start + 3 * (size_t)fine->num_vertices);
     infl_sim_result_free(ctx, &cr);
     return st != INFL_OK;
@@ -225,7 +227,10 @@ int infl_cmd_simulate(int argc, char **argv) {
     int coarse_iterations = 0, coarse_used = 0;
     if (coarse.num_vertices > 0) {
         coarse_state = malloc(6 * sizeof(double) * (size_t)rest.num_vertices);
-        if (coarse_state && !infl_cmd_simulate_coarse_start(ctx, &coarse, &rest, &o, coarse_state, &coarse_iterations)) {
+        int ordering = INFL_ORDER_AUTO;
+        if (coarse_state &&
+            !infl_cmd_simulate_coarse_start(ctx, &coarse, &rest, &o, coarse_state, &coarse_iterations, &ordering)) {
+            o.ordering = ordering;
             o.start_top = coarse_state;
             o.start_bottom = coarse_state + 3 * (size_t)rest.num_vertices;
             coarse_used = 1;

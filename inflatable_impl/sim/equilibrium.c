@@ -308,10 +308,15 @@ static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, con
             asym = fmax(asym, fmax(fmax(fabs(a[0] - c[0]), fabs(a[1] - c[1])), fabs(a[2] + c[2])));
         }
     }
-    int64_t flips = 0, count[3] = { 0, 0, 0 };
+    int64_t flips = 0, count[3] = { 0, 0, 0 }, bandc[3][3] = { { 0 } };
     for (int64_t el = 0; el < e->num_elements; el++) {
         int st = e->elem_state[el];
         if (st >= 0 && st < 3) count[st]++;
+        if (st >= 0 && st < 3 && el < s->num_triangles) {
+            int32_t v0 = s->triangles[3 * el];
+            double bd = fmin(fmin(s->rest[2 * v0] - xmin, xmax - s->rest[2 * v0]), fmin(s->rest[2 * v0 + 1] - ymin, ymax - s->rest[2 * v0 + 1]));
+            bandc[bd < 15 ? 0 : bd < 30 ? 1 : 2][st]++;
+        }
         if (!first && st != prev_state[el]) flips++;
         prev_state[el] = (int8_t)st;
     }
@@ -320,6 +325,9 @@ static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, con
             "slack %lld wrinkled %lld taut %lld  asym %.2e\n", sqrt(tot), sqrt(big), s->rest[2 * bigv], s->rest[2 * bigv + 1],
             s->fused[bigv] ? " fused" : "", band[0] / tot, band[1] / tot, band[2] / tot, normal / (inplane + normal),
             (long long)flips, (long long)count[0], (long long)count[1], (long long)count[2], asym);
+    fprintf(stderr, "   states by band (slack/wrinkled/taut): edge<15 %lld/%lld/%lld  15-30 %lld/%lld/%lld  in %lld/%lld/%lld\n",
+            (long long)bandc[0][0], (long long)bandc[0][1], (long long)bandc[0][2], (long long)bandc[1][0], (long long)bandc[1][1],
+            (long long)bandc[1][2], (long long)bandc[2][0], (long long)bandc[2][1], (long long)bandc[2][2]);
 }
 #endif
 
@@ -677,10 +685,19 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         }
 #endif
     }
+#ifdef INFL__SIM_TRACE
+    {
+        extern double infl__sim_trace_eval_seconds;
+        extern long infl__sim_trace_evals;
+        if (opts->verbose && cgo.abs_tolerance == 0)
+            fprintf(stderr, "energy evaluations so far: %ld, %.2f s\n", infl__sim_trace_evals, infl__sim_trace_eval_seconds);
+    }
+#endif
     if (chol) {
         infl_cholesky_stats cs;
         infl_cholesky_get_stats(chol, &cs);
         stats->nnz_l = cs.nnz_l;
+        stats->ordering_used = cs.ordering_used;
     }
     /* leave the element data (states, strains) at the returned x */
     (void)infl__sim_energy_eval(e, x, g);

@@ -173,10 +173,22 @@ static double infl__sim_energy_finish(infl__sim_energy *e, const double *x, doub
     return isfinite(value) ? value : INFINITY;
 }
 
+#ifdef INFL__SIM_TRACE
+double infl__sim_trace_eval_seconds;
+long infl__sim_trace_evals;
+#endif
 double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad) {
+#ifdef INFL__SIM_TRACE
+    double t0 = infl__seconds();
+#endif
     infl__sim_elem_job job = { e, x, grad != NULL, 0 };
     infl__parallel_for(e->ctx, e->num_elements, 512, infl__sim_elem_range, &job);
-    return infl__sim_energy_finish(e, x, grad);
+    double v = infl__sim_energy_finish(e, x, grad);
+#ifdef INFL__SIM_TRACE
+    infl__sim_trace_eval_seconds += infl__seconds() - t0;
+    infl__sim_trace_evals++;
+#endif
+    return v;
 }
 
 static void infl__sim_hessian_gather(infl__sim_energy *e) {

@@ -58,6 +58,9 @@ static infl_status infl__sim_check_opts(infl_ctx *ctx, const infl_sim_opts *o) {
                            o->fit_weight);
     if (o->start_top && !o->start_bottom)
         return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: start_top given without start_bottom");
+    if (o->ordering != INFL_ORDER_AUTO && o->ordering != INFL_ORDER_AMD && o->ordering != INFL_ORDER_NESTED_DISSECTION)
+        return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: ordering %d is not AUTO, AMD or NESTED_DISSECTION",
+                           o->ordering);
     return INFL_OK;
 }
 
@@ -199,7 +202,8 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
        free sheets with target springs keep the plain shifted Newton) */
     int cg_iter = opts.newton_cg_iter < 0 ? (par.mirror ? 10 : 0) : opts.newton_cg_iter;
     int patches = opts.patch_solves < 0 ? par.mirror : opts.patch_solves > 0;
-    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1, 0 };
+    infl__sim_newton_cg_opts cgopts = { cg_iter, opts.factor_reuse_iter > 0 ? opts.factor_reuse_iter : 0, 0, 0, 0, NULL, 1,
+                                        opts.ordering };
     /* patches: the vertices carrying 99% of |g|^2 grown by 3 rings, at most 20% of the sheet
        (else 90%, at most 10%), solved to 5% of the current force norm, when 1e-3 <= |g|/F < 0.1 */
     infl__sim_local_opts lopts = { 0.1, 1e-3, 0.99, 0.9, 3, 0.2, 0.1, 0.05, 50, cg_iter, opts.negative_curvature };
@@ -271,6 +275,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.patch_solves = stats.patch_solves;
     r.patch_iterations = stats.patch_iterations;
     r.patch_factorizations = stats.patch_factorizations;
+    r.ordering_used = stats.ordering_used;
     r.seconds = infl__seconds() - t_start;
     if (!r.converged)
         st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,

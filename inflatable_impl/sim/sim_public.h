@@ -72,6 +72,10 @@ typedef struct infl_sim_opts {
                                    Newton runs on that patch first (the rest held) until its force
                                    norm is 5% of |g|; 0: off; -1 (default): on in mirror solves,
                                    off otherwise */
+    int ordering;               /* fill-reducing ordering of the Newton Hessian's Cholesky factor
+                                   (infl_ordering: AMD or NESTED_DISSECTION); default AUTO (the one
+                                   with fewer predicted flops; both are computed). A coarse-to-fine
+                                   solve passes the coarse level's ordering_used to the fine one. */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
@@ -96,6 +100,7 @@ typedef struct infl_sim_result {
     int cg_iterations;          /* CG iterations of newton_cg_iter / factor_reuse_iter */
     int reused_factors;         /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch_solves: solves, their Newton work */
+    int ordering_used;          /* infl_ordering of the Newton Hessian's factor (AMD or NESTED_DISSECTION) */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);

@@ -33,6 +33,10 @@ static void test_bad_input(void) {
     infl_sim_defaults(&o);
     o.tolerance = 0;
     CHECK_STATUS(infl_sheet_simulate(ctx, &m, &o, &r), INFL_ERR_INVALID_ARGUMENT);
+    infl_sim_defaults(&o);
+    o.ordering = INFL_ORDER_GIVEN; /* no permutation to give */
+    CHECK_STATUS(infl_sheet_simulate(ctx, &m, &o, &r), INFL_ERR_INVALID_ARGUMENT);
+    CHECK(strstr(infl_ctx_message(ctx), "ordering") != NULL);
     /* non-planar rest mesh */
     g.xyz[3 * 7 + 2] = 0.5;
     CHECK_STATUS(infl_sheet_simulate(ctx, &m, NULL, &r), INFL_ERR_INVALID_ARGUMENT);
@@ -203,6 +207,16 @@ static void test_triangle_results_order(void) {
         max_strain = fmax(max_strain, s);
     }
     CHECK(max_strain > 1e-3); /* a real deformation, not the flat sheet */
+    /* the Hessian's ordering is reported, and a forced one reaches the same equilibrium */
+    CHECK(r.ordering_used == INFL_ORDER_AMD || r.ordering_used == INFL_ORDER_NESTED_DISSECTION);
+    for (int ord = INFL_ORDER_AMD; ord <= INFL_ORDER_NESTED_DISSECTION; ord++) {
+        infl_sim_result q;
+        o.ordering = ord;
+        REQUIRE(infl_sheet_simulate(ctx, &m, &o, &q) == INFL_OK);
+        CHECK(q.ordering_used == ord);
+        CHECK_NEAR(q.energy, r.energy, 1e-9 * fabs(r.energy));
+        infl_sim_result_free(ctx, &q);
+    }
     infl_sim_result_free(ctx, &r);
     test_grid_free(&g);
     infl_ctx_destroy(ctx);
