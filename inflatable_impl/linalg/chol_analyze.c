@@ -19,6 +19,21 @@ void infl_cholesky_defaults(infl_cholesky_opts *opts) {
     opts->zrelax[2] = 0.05;
 }
 
+static void infl__chol_free_work(infl_ctx *ctx, infl_cholesky *c) {
+    if (c->work_stacks)
+        for (int32_t t = 0; t <= c->ntasks; t++) infl__free(ctx, c->work_stacks[t]);
+    for (int w = 0; w < c->work_workers; w++) {
+        if (c->work_relpos) infl__free(ctx, c->work_relpos[w]);
+        if (c->work_loc) infl__free(ctx, c->work_loc[w]);
+    }
+    infl__free(ctx, c->work_stacks);
+    infl__free(ctx, c->work_relpos);
+    infl__free(ctx, c->work_loc);
+    c->work_stacks = NULL;
+    c->work_relpos = c->work_loc = NULL;
+    c->work_workers = 0;
+}
+
 void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     if (!c) return;
     infl__free(ctx, c->perm);
@@ -52,6 +67,7 @@ void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     infl__free(ctx, c->solve_top);
     infl__free(ctx, c->solve_top_col);
     infl__free(ctx, c->solve_slot);
+    infl__chol_free_work(ctx, c);
     infl__free(ctx, c);
 }
 

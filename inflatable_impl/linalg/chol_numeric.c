@@ -18,6 +18,33 @@ typedef struct infl__chol_run {
     int32_t *task_fail;     /* per task: first failing step or -1 */
 } infl__chol_run;
 
+typedef struct infl__chol_scatter_job {
+    infl_cholesky *c;
+    const infl_sparse *a;
+} infl__chol_scatter_job;
+
+static void infl__chol_zero_range(void *user, int64_t begin, int64_t end, int worker) {
+    infl__chol_scatter_job *j = (infl__chol_scatter_job *)user;
+    (void)worker;
+    memset(j->c->values + begin, 0, sizeof(double) * (size_t)(end - begin));
+}
+
+static void infl__chol_scatter_range(void *user, int64_t begin, int64_t end, int worker) {
+    infl__chol_scatter_job *j = (infl__chol_scatter_job *)user;
+    double *v = j->c->values;
+    const double *av = j->a->values;
+    (void)worker;
+    if (j->c->amap32) {
+        const int32_t *m = j->c->amap32;
+        for (int64_t p = begin; p < end; p++)
+            if (m[p] >= 0) v[m[p]] += av[p];
+    } else {
+        const int64_t *m = j->c->amap;
+        for (int64_t p = begin; p < end; p++)
+            if (m[p] >= 0) v[m[p]] += av[p];
+    }
+}
+
 static double *infl__chol_update_of(infl__chol_run *r, int32_t s) {
     const infl_cholesky *c = r->c;
     int32_t t = c->task_of[s] < 0 ? c->ntasks : c->task_of[s];
@@ -147,16 +174,15 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     c->factored = 0;
     c->stats.failed_column = -1;
     c->stats.failed_step = -1;
-    /* scatter A (+ shift on the diagonal) into the supernode blocks */
+    /* scatter A (+ shift on the diagonal) into the supernode blocks, on all threads (each
+       stored entry of A has its own position) */
     nv = c->super_valptr[c->nsuper];
-    memset(c->values, 0, sizeof(double) * (size_t)(nv > 0 ? nv : 0));
-    if (c->amap32) {
-        for (p = 0; p < c->nnz_a; p++)
-            if (c->amap32[p] >= 0) c->values[c->amap32[p]] += a->values[p];
-    } else {
-        for (p = 0; p < c->nnz_a; p++)
-            if (c->amap[p] >= 0) c->values[c->amap[p]] += a->values[p];
+    {
+        infl__chol_scatter_job job = { c, a };
+        infl__parallel_for(ctx, nv, 1 << 16, infl__chol_zero_range, &job);
+        infl__parallel_for(ctx, c->nnz_a, 1 << 15, infl__chol_scatter_range, &job);
     }
+    (void)p;
     if (shift != 0.0)
         for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
     memset(&run, 0, sizeof run);
@@ -164,20 +190,38 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     run.ctx = c->num_threads > 1 && infl__num_threads(ctx) > 1 ? ctx : NULL;
     nworkers = c->ntasks > 0 ? infl__num_threads(ctx) : 1;
     if (nworkers < 1) nworkers = 1;
-    run.stacks = INFL__NEW(ctx, double *, (size_t)c->ntasks + 1);
     run.task_fail = INFL__NEW(ctx, int32_t, (size_t)c->ntasks + 1);
-    run.relpos = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
-    run.loc = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
-    if (!run.stacks || !run.task_fail || !run.relpos || !run.loc) { st = infl__no_memory(ctx, "cholesky"); goto done; }
-    for (t = 0; t <= c->ntasks; t++) {
-        run.stacks[t] = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(c->stack_size[t] > 0 ? c->stack_size[t] : 1));
-        if (!run.stacks[t]) { st = infl__no_memory(ctx, "cholesky update stack"); goto done; }
+    if (!run.task_fail) { st = infl__no_memory(ctx, "cholesky"); goto done; }
+    if (c->work_workers < nworkers) infl__chol_free_work(ctx, c);
+    if (!c->work_stacks) {
+        c->work_stacks = INFL__NEW(ctx, double *, (size_t)c->ntasks + 1);
+        c->work_relpos = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
+        c->work_loc = INFL__NEW(ctx, int32_t *, (size_t)nworkers);
+        if (!c->work_stacks || !c->work_relpos || !c->work_loc) {
+            infl__chol_free_work(ctx, c);
+            st = infl__no_memory(ctx, "cholesky");
+            goto done;
+        }
+        c->work_workers = nworkers;
+        int bad = 0;
+        for (t = 0; t <= c->ntasks; t++) {
+            c->work_stacks[t] = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(c->stack_size[t] > 0 ? c->stack_size[t] : 1));
+            if (!c->work_stacks[t]) bad = 1;
+        }
+        for (w = 0; w < nworkers; w++) {
+            c->work_relpos[w] = INFL__NEW(ctx, int32_t, (size_t)n + 1);
+            c->work_loc[w] = INFL__NEW(ctx, int32_t, (size_t)c->max_nu + 1);
+            if (!c->work_relpos[w] || !c->work_loc[w]) bad = 1;
+        }
+        if (bad) {
+            infl__chol_free_work(ctx, c);
+            st = infl__no_memory(ctx, "cholesky update stacks");
+            goto done;
+        }
     }
-    for (w = 0; w < nworkers; w++) {
-        run.relpos[w] = INFL__NEW(ctx, int32_t, (size_t)n + 1);
-        run.loc[w] = INFL__NEW(ctx, int32_t, (size_t)c->max_nu + 1);
-        if (!run.relpos[w] || !run.loc[w]) { st = infl__no_memory(ctx, "cholesky workspace"); goto done; }
-    }
+    run.stacks = c->work_stacks;
+    run.relpos = c->work_relpos;
+    run.loc = c->work_loc;
     if (c->ntasks > 0) {
         infl__parallel_tasks(ctx, c->ntasks, infl__chol_task, &run);
         for (t = 0; t < c->ntasks; t++)
@@ -203,16 +247,7 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     c->factored = 1;
     c->shift = shift;
 done:
-    if (run.stacks)
-        for (t = 0; t <= c->ntasks; t++) infl__free(ctx, run.stacks[t]);
-    if (run.relpos)
-        for (w = 0; w < nworkers; w++) infl__free(ctx, run.relpos[w]);
-    if (run.loc)
-        for (w = 0; w < nworkers; w++) infl__free(ctx, run.loc[w]);
-    infl__free(ctx, run.stacks);
     infl__free(ctx, run.task_fail);
-    infl__free(ctx, run.relpos);
-    infl__free(ctx, run.loc);
     c->stats.factor_seconds = infl__seconds() - t0;
     return st;
 }

@@ -126,6 +126,11 @@ struct infl_cholesky {
        solve_slot[j] = index of column j among the top's columns, -1 in a subtree */
     int32_t solve_ntasks, solve_ntop, solve_top_cols;
     int32_t *solve_lo, *solve_root, *solve_top, *solve_top_col, *solve_slot;
+    /* the factorization's update stacks (ntasks + 1) and per-worker index rows, kept
+       between factorizations: fresh large allocations cost their page faults every time */
+    double **work_stacks;
+    int32_t **work_relpos, **work_loc;
+    int work_workers;
     int num_threads;
     int factored;
     double shift;
