@@ -118,7 +118,14 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
         total += sum;
     }
     if (!(total > 0)) goto done;
-    qsort(key, (size_t)nv, sizeof *key, infl__simloc_key_desc);
+    /* only vertices above tau can be picked: those below sum to at most nv tau = half of
+       the smallest remainder 1 - share, so the largest ones reach the share first (the
+       same selection as sorting all, at a fraction of the sort) */
+    double tau = (1 - fmax(lo->share, lo->share_fallback)) * total / (2.0 * nv);
+    int32_t nkey = 0;
+    for (int32_t v = 0; v < nv; v++)
+        if (key[v].value >= tau) key[nkey++] = key[v];
+    qsort(key, (size_t)nkey, sizeof *key, infl__simloc_key_desc);
     /* the seed share: lo->share, or lo->share_fallback when that patch is too large (on the
        28k channel sheet 99% of |g|^2 makes the better patches; on the 128k sheet such a patch
        spans most of the seam and only 90% fits, within max_fraction_fallback: larger 90%
@@ -130,7 +137,7 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
         if (attempt == 1 && !(share > 0 && share < lo->share)) break;
         memset(in, 0, (size_t)nv);
         double acc = 0;
-        for (int32_t i = 0; i < nv && acc < share * total; i++) {
+        for (int32_t i = 0; i < nkey && acc < share * total; i++) {
             in[key[i].vertex] = 1;
             acc += key[i].value;
         }
