@@ -332,10 +332,15 @@ static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, con
 #endif
 
 /* ---- Newton */
+/* (the loops below visit the free variables only, in increasing order: a patch solve's
+   driver works in the whole sheet's numbering, where most variables are held) */
 static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, const double *b, int64_t nvar) {
     infl__sd_ksum s = { 0, 0 };
-    for (int64_t i = 0; i < nvar; i++)
-        if (e->free_index[i] >= 0) infl__sd_ksum_add(&s, a[i] * b[i]);
+    (void)nvar;
+    for (int32_t j = 0; j < e->num_free; j++) {
+        int64_t i = e->free_var[j];
+        infl__sd_ksum_add(&s, a[i] * b[i]);
+    }
     return infl__sd_ksum_value(&s);
 }
 
@@ -343,8 +348,10 @@ static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, con
 static double infl__sim_force_norm(const infl__sim_energy *e, const double *a, int64_t nvar) {
     if (!e->norm_weight) return sqrt(infl__sim_free_dot(e, a, a, nvar));
     infl__sd_ksum s = { 0, 0 };
-    for (int64_t i = 0; i < nvar; i++)
-        if (e->free_index[i] >= 0) infl__sd_ksum_add(&s, e->norm_weight[i] * a[i] * a[i]);
+    for (int32_t j = 0; j < e->num_free; j++) {
+        int64_t i = e->free_var[j];
+        infl__sd_ksum_add(&s, e->norm_weight[i] * a[i] * a[i]);
+    }
     return sqrt(infl__sd_ksum_value(&s));
 }
 
@@ -363,7 +370,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     memset(stats, 0, sizeof *stats);
     double *g = INFL__NEW(ctx, double, (size_t)nvar);
     double *gext = INFL__NEW(ctx, double, (size_t)nvar);
-    double *xt = INFL__NEW(ctx, double, (size_t)nvar);
+    double *xt = (double *)infl__alloc(ctx, sizeof(double) * (size_t)(nvar > 0 ? nvar : 1));
     double *step = INFL__NEW(ctx, double, (size_t)nvar);
     double *rhs = INFL__NEW(ctx, double, (size_t)(nf > 0 ? nf : 1));
     int use_cg = cgo.cg_max_iter > 0 || cgo.reuse_max_iter > 0;
@@ -378,6 +385,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     int8_t *trace_state = NULL;
 #endif
     if (!g || !gext || !xt || !step || !rhs || (use_cg && (!cg_d || !cg_work))) { st = infl__no_memory(ctx, "Newton"); goto done; }
+    memcpy(xt, x, sizeof(double) * (size_t)nvar); /* trial points change the free variables only */
     if (nf == 0) { stats->converged = 1; stats->energy = infl__sim_energy_eval(e, x, NULL); goto done; }
     /* force scale: pressure and weight forces at the start */
     {
@@ -497,8 +505,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         double dscale = 0;
         for (int32_t j = 0; j < nf; j++) dscale += fabs(e->hessian.values[e->hessian.col_ptr[j]]);
         dscale = dscale > 0 ? dscale / nf : 1;
-        for (int64_t i = 0; i < nvar; i++)
-            if (e->free_index[i] >= 0) rhs[e->free_index[i]] = -g[i];
+        for (int32_t j = 0; j < nf; j++) rhs[j] = -g[e->free_var[j]];
         /* factor reuse: CG with the factor of an earlier iterate as the preconditioner; a
            new factorization only when it does not converge in reuse_max_iter iterations
            (or meets non-positive curvature) */
@@ -564,7 +571,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             }
             stats->solve_seconds += infl__seconds() - t0;
         }
-        for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? rhs[e->free_index[i]] : 0;
+        for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = rhs[j]; /* (held variables stay 0) */
         if (opts->negative_curvature && !reused && tau > 0 && tau > lm) {
             /* the Hessian was indefinite: a few inverse iterations with the shifted factor
                find the most negative curvature direction v (its eigenvalue dominates
@@ -591,14 +598,15 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 infl_sparse_matvec(&e->hessian, w, hv);
                 double curv = 0, gv = 0;
                 for (int32_t j = 0; j < nf; j++) curv += w[j] * hv[j];
-                for (int64_t i = 0; i < nvar; i++) {
-                    v[i] = e->free_index[i] >= 0 ? w[e->free_index[i]] : 0;
+                for (int32_t j = 0; j < nf; j++) { /* (v only at the free variables: it is xt) */
+                    int64_t i = e->free_var[j];
+                    v[i] = w[j];
                     gv += g[i] * v[i];
                 }
                 if (opts->verbose) fprintf(stderr, "   curvature v^T H v / D = %.3e\n", curv / dscale);
                 if (curv < 0) {
                     double len = sqrt(infl__sim_free_dot(e, step, step, nvar)), sign = gv > 0 ? -1.0 : 1.0;
-                    for (int64_t i = 0; i < nvar; i++) step[i] += sign * len * v[i];
+                    for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] += sign * len * v[e->free_var[j]];
                     stats->curvature_steps++;
                 }
                 infl__free(ctx, w);
@@ -608,7 +616,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (!(slope < 0)) {
             /* not a descent direction: steepest descent scaled like the Newton step */
             double sn = sqrt(infl__sim_free_dot(e, step, step, nvar)), gu = sqrt(infl__sim_free_dot(e, g, g, nvar));
-            for (int64_t i = 0; i < nvar; i++) step[i] = e->free_index[i] >= 0 ? -g[i] * (sn / gu) : 0;
+            for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = -g[e->free_var[j]] * (sn / gu);
             slope = -sn * gu;
         }
         if (opts->verbose) {
@@ -626,7 +634,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         double alpha = 1, new_energy = energy;
         int accepted = 0;
         for (int bt = 0; bt < 40; bt++, alpha *= 0.5) {
-            for (int64_t i = 0; i < nvar; i++) xt[i] = x[i] + alpha * step[i];
+            for (int32_t j = 0; j < nf; j++) xt[e->free_var[j]] = x[e->free_var[j]] + alpha * step[e->free_var[j]];
             new_energy = infl__sim_energy_eval(e, xt, NULL);
             if (!isfinite(new_energy)) continue;
             if (new_energy <= energy + 1e-2 * alpha * slope) { accepted = 1; break; }
@@ -641,7 +649,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
             alpha = sn / sqrt(infl__sim_free_dot(e, g, g, nvar));
             for (int bt = 0; bt < 40 && !accepted; bt++, alpha *= 0.5) {
-                for (int64_t i = 0; i < nvar; i++) xt[i] = e->free_index[i] >= 0 ? x[i] - alpha * g[i] : x[i];
+                for (int32_t j = 0; j < nf; j++) xt[e->free_var[j]] = x[e->free_var[j]] - alpha * g[e->free_var[j]];
                 new_energy = infl__sim_energy_eval(e, xt, NULL);
                 if (isfinite(new_energy) && new_energy < energy) accepted = 1;
             }
@@ -666,7 +674,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         } else {
             lm = fmax(4 * lm, 1e-8);
         }
-        memcpy(x, xt, sizeof(double) * (size_t)nvar);
+        for (int32_t j = 0; j < nf; j++) x[e->free_var[j]] = xt[e->free_var[j]]; /* (held ones agree) */
         if (cgo.one_pass) {
             /* the next iteration's Hessian with the gradient (one element pass instead of two;
                one Hessian too many at the end) */

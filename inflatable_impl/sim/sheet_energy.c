@@ -86,6 +86,7 @@ void infl__sim_energy_free(infl__sim_energy *e) {
     infl__free(ctx, e->grad_ptr);
     infl__free(ctx, e->grad_src);
     infl__free(ctx, e->free_index);
+    infl__free(ctx, e->free_var);
     infl__free(ctx, e->hess_ptr);
     infl__free(ctx, e->hess_src);
     infl__free(ctx, e->hess_out);
@@ -122,6 +123,10 @@ infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl
     int32_t nf = 0;
     for (int64_t i = 0; i < nvar; i++) e->free_index[i] = (fixed && fixed[i]) || (params->mirror && e->grad_ptr[i / 3 + 1] == e->grad_ptr[i / 3]) ? -1 : nf++;
     e->num_free = nf;
+    e->free_var = INFL__NEW(ctx, int64_t, (size_t)nf + 1);
+    if (!e->free_var) { infl__sim_energy_free(e); return infl__no_memory(ctx, "sheet energy"); }
+    for (int64_t i = 0; i < nvar; i++)
+        if (e->free_index[i] >= 0) e->free_var[e->free_index[i]] = i;
     if (params->mirror) {
         /* only the top copies carry elements (bottom copies of non-fused vertices have none and
            are fixed above); norm weights: a non-fused top variable stands for itself and its

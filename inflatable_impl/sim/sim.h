@@ -89,6 +89,7 @@ typedef struct infl__sim_energy {
     /* Hessian on free variables */
     int32_t num_free;
     int32_t *free_index;       /* variable -> free index or -1 */
+    int64_t *free_var;         /* free index -> variable (num_free, increasing) */
     infl_sparse hessian;       /* symmetric lower pattern over free variables */
     /* Hessian gather (sheet_assembly.c): per vertex block the list of element blocks
        (4 * value offset + 2 * diagonal + transposed), the 9 output positions (-1: not stored), and the
