@@ -38,6 +38,8 @@
 #ifndef INFL__ND_PARALLEL_MIN
 #define INFL__ND_PARALLEL_MIN 4096
 #endif
+/* ... as tasks only in the first levels (each task's marks are a top-size array) */
+#define INFL__ND_PARALLEL_DEPTH 3
 #ifndef INFL__ND_IMBALANCE
 #define INFL__ND_IMBALANCE 0.2
 #endif
@@ -888,25 +890,31 @@ static void infl__nd_rec(infl__nd *nd, infl__ndg *g, int32_t *label, int32_t *ou
     infl__nd_release(nd, g);
     infl__free(ctx, label);
     if (n >= INFL__ND_PARALLEL_MIN) {
-        /* the two sides as parallel tasks, each with its own marks and random stream */
+        /* the two sides with their own random streams; near the top as parallel tasks (the
+           second side with marks of its own), below that one after the other (the streams
+           are drawn the same way, so the order does not depend on where the tasks run) */
+        int par = depth < INFL__ND_PARALLEL_DEPTH;
         infl__nd_branch br[2];
         for (int b = 0; b < 2; b++) {
             br[b].nd = *nd;
             infl__rng_seed(&br[b].nd.rng, infl__rng_next(&nd->rng));
-            br[b].nd.gmark = (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nd->top->n);
-            if (!br[b].nd.gmark) br[b].nd.failed = 1;
-            else
-                for (v = 0; v < nd->top->n; v++) br[b].nd.gmark[v] = -1;
             br[b].g = sub[b];
             br[b].label = sub_label[b];
             br[b].out = out + (b ? cnt[0] : 0);
             br[b].depth = depth + 1;
         }
-        infl__parallel_tasks(ctx, 2, infl__nd_branch_task, br);
-        for (int b = 0; b < 2; b++) {
-            if (br[b].nd.failed) nd->failed = 1;
-            infl__free(ctx, br[b].nd.gmark);
+        int32_t *own = par ? (int32_t *)infl__alloc(ctx, sizeof(int32_t) * (size_t)nd->top->n) : NULL;
+        if (own) {
+            for (v = 0; v < nd->top->n; v++) own[v] = -1;
+            br[1].nd.gmark = own;
+            infl__parallel_tasks(ctx, 2, infl__nd_branch_task, br);
+        } else {
+            infl__nd_branch_task(br, 0, 0);
+            infl__nd_branch_task(br, 1, 0);
         }
+        for (int b = 0; b < 2; b++)
+            if (br[b].nd.failed) nd->failed = 1;
+        infl__free(ctx, own);
         return;
     }
     infl__nd_rec(nd, &sub[0], sub_label[0], out, depth + 1);
