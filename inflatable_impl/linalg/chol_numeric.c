@@ -161,7 +161,7 @@ static void infl__chol_task(void *user, int64_t index, int worker) {
 infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_sparse *a, double shift) {
     infl__chol_run run;
     int32_t n, s, t, w, nworkers, fail = -1;
-    int64_t p, nv;
+    int64_t nv;
     infl_status st = INFL_OK;
     double t0 = infl__seconds();
     if (!c || !a) return infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "cholesky_factor: no analysis or matrix");
@@ -182,7 +182,6 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
         infl__parallel_for(ctx, nv, 1 << 16, infl__chol_zero_range, &job);
         infl__parallel_for(ctx, c->nnz_a, 1 << 15, infl__chol_scatter_range, &job);
     }
-    (void)p;
     if (shift != 0.0)
         for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
     memset(&run, 0, sizeof run);
