@@ -133,6 +133,30 @@ static infl_status infl__chol_begin_lists(infl_ctx *ctx, infl_cholesky *c, int32
     return INFL_OK;
 }
 
+/* Cut the elimination tree into subtrees (for the factorization's and the solves' tasks):
+   from the roots on, the heaviest candidate (work summed over its subtree) is replaced by
+   its children while it has more than limit work and children, and there are at most
+   max_cand candidates. Returns the number of subtree roots in cand; split[s] = 1 marks the
+   supernodes replaced (the top part), when split is not NULL. */
+static int32_t infl__chol_split_tree(const infl_cholesky *c, const double *work, double limit, int32_t max_cand,
+                                     int32_t *cand, char *split) {
+    int32_t ncand = 0, s;
+    for (s = 0; s < c->nsuper; s++)
+        if (c->super_parent[s] == -1) cand[ncand++] = s;
+    for (;;) {
+        int32_t best = -1, k, q;
+        for (k = 0; k < ncand; k++)
+            if (best < 0 || work[cand[k]] > work[cand[best]]) best = k;
+        if (best < 0 || work[cand[best]] <= limit || ncand > max_cand) break;
+        q = cand[best];
+        if (c->child_ptr[q + 1] == c->child_ptr[q]) break;
+        if (split) split[q] = 1;
+        cand[best] = cand[--ncand];
+        for (k = c->child_ptr[q]; k < c->child_ptr[q + 1]; k++) cand[ncand++] = c->child_list[k];
+    }
+    return ncand;
+}
+
 /* Subtree tasks for threads: split the heaviest subtree until every task has at
    most total/(4T) work or there are enough tasks. */
 static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads) {
@@ -157,18 +181,7 @@ static infl_status infl__chol_plan(infl_ctx *ctx, infl_cholesky *c, int threads)
     c->ntasks = 0;
     if (threads > 1 && ns > 1) {
         double limit = total / (4.0 * threads);
-        for (s = 0; s < ns; s++)
-            if (c->super_parent[s] == -1) cand[ncand++] = s;
-        for (;;) {
-            int32_t best = -1, k, q;
-            for (k = 0; k < ncand; k++)
-                if (best < 0 || work[cand[k]] > work[cand[best]]) best = k;
-            if (best < 0 || work[cand[best]] <= limit || ncand > 16 * threads) break;
-            q = cand[best];
-            if (c->child_ptr[q + 1] == c->child_ptr[q]) break;
-            cand[best] = cand[--ncand];
-            for (k = c->child_ptr[q]; k < c->child_ptr[q + 1]; k++) cand[ncand++] = c->child_list[k];
-        }
+        ncand = infl__chol_split_tree(c, work, limit, 16 * threads, cand, NULL);
         /* sort by decreasing work (insertion sort; few tasks) */
         {
             int32_t a, b;

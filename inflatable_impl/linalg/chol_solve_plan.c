@@ -21,20 +21,17 @@ static infl_status infl__chol_solve_plan(infl_ctx *ctx, infl_cholesky *c) {
     c->solve_ntasks = 0;
     c->solve_top_cols = 0;
     if (ns < 2) return INFL_OK;
-    int64_t *work = INFL__NEW(ctx, int64_t, (size_t)ns);
+    double *work = INFL__NEW(ctx, double, (size_t)ns); /* entries of L (exact in a double) */
     int32_t *cand = INFL__NEW(ctx, int32_t, (size_t)ns);
     int32_t *lo = INFL__NEW(ctx, int32_t, (size_t)ns);
     char *top = INFL__NEW(ctx, char, (size_t)ns);
     infl_status st = INFL_OK;
     if (!work || !cand || !lo || !top) { st = infl__no_memory(ctx, "cholesky solve plan"); goto done; }
-    int64_t total = 0;
+    double total = 0;
+    for (s = 0; s < ns; s++) lo[s] = s;
     for (s = 0; s < ns; s++) {
-        lo[s] = s;
-        top[s] = 0;
-        work[s] = 0;
-    }
-    for (s = 0; s < ns; s++) {
-        int64_t nc = c->super_first[s + 1] - c->super_first[s], nr = c->super_rowptr[s + 1] - c->super_rowptr[s];
+        double nc = (double)(c->super_first[s + 1] - c->super_first[s]);
+        double nr = (double)(c->super_rowptr[s + 1] - c->super_rowptr[s]);
         work[s] += nc * nr;
         total += nc * nr;
         int32_t p = c->super_parent[s];
@@ -44,19 +41,7 @@ static infl_status infl__chol_solve_plan(infl_ctx *ctx, infl_cholesky *c) {
         }
     }
     if (total < INFL__CHOL_SOLVE_MIN_NNZ) goto done;
-    for (s = 0; s < ns; s++)
-        if (c->super_parent[s] == -1) cand[ncand++] = s;
-    for (;;) {
-        int32_t best = -1, k;
-        for (k = 0; k < ncand; k++)
-            if (best < 0 || work[cand[k]] > work[cand[best]]) best = k;
-        if (best < 0 || work[cand[best]] * INFL__CHOL_SOLVE_PARTS <= total || ncand > INFL__CHOL_SOLVE_MAX_TASKS) break;
-        int32_t q = cand[best];
-        if (c->child_ptr[q + 1] == c->child_ptr[q]) break;
-        top[q] = 1;
-        cand[best] = cand[--ncand];
-        for (k = c->child_ptr[q]; k < c->child_ptr[q + 1]; k++) cand[ncand++] = c->child_list[k];
-    }
+    ncand = infl__chol_split_tree(c, work, total / INFL__CHOL_SOLVE_PARTS, INFL__CHOL_SOLVE_MAX_TASKS, cand, top);
     if (ncand < 2) goto done;
     /* tasks in postorder of their roots (a subtree is the range [lo[root], root]) */
     for (int32_t a = 1; a < ncand; a++) {
