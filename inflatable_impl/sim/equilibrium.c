@@ -694,12 +694,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
 #endif
     }
 #ifdef INFL__SIM_TRACE
-    {
-        extern double infl__sim_trace_eval_seconds;
-        extern long infl__sim_trace_evals;
-        if (opts->verbose && cgo.abs_tolerance == 0)
-            fprintf(stderr, "energy evaluations so far: %ld, %.2f s\n", infl__sim_trace_evals, infl__sim_trace_eval_seconds);
-    }
+    if (opts->verbose && cgo.abs_tolerance == 0)
+        fprintf(stderr, "energy evaluations so far: %ld, %.2f s\n", infl__sim_trace_evals, infl__sim_trace_eval_seconds);
 #endif
     if (chol) {
         infl_cholesky_stats cs;

@@ -116,6 +116,10 @@ infl_status infl__sim_energy_init(infl_ctx *ctx, infl__sim_energy *e, const infl
                                   const infl__sim_params *params, const uint8_t *fixed /* per variable or NULL */);
 void infl__sim_energy_free(infl__sim_energy *e);
 /* Total potential E = sum A psi - p V - gravity work; grad (3 * num_reduced) may be NULL. */
+#ifdef INFL__SIM_TRACE
+extern double infl__sim_trace_eval_seconds; /* energy evaluations: time and count (trace builds) */
+extern long infl__sim_trace_evals;
+#endif
 double infl__sim_energy_eval(infl__sim_energy *e, const double *x, double *grad);
 /* Hessian over the free variables into e->hessian (values; pattern built on the first call). */
 infl_status infl__sim_energy_hessian(infl__sim_energy *e, const double *x);
