@@ -55,6 +55,8 @@ void infl_cholesky_free(infl_ctx *ctx, infl_cholesky *c) {
     infl__free(ctx, c->begin_ptr);
     infl__free(ctx, c->begin_list);
     infl__free(ctx, c->diag_pos);
+    infl__free(ctx, c->aent_ptr);
+    infl__free(ctx, c->aent);
     infl__free(ctx, c->task_of);
     infl__free(ctx, c->task_root);
     infl__free(ctx, c->stack_size);
@@ -371,6 +373,43 @@ infl_status infl__chol_build_amap(infl_ctx *ctx, infl_cholesky *c, const infl_sp
             if (c->amap) c->amap[p] = pos;
             else c->amap32[p] = (int32_t)pos;
         }
+    }
+    /* the entries of each supernode (counting sort by the supernode of their position) */
+    infl__free(ctx, c->aent_ptr);
+    infl__free(ctx, c->aent);
+    c->aent_ptr = NULL;
+    c->aent = NULL;
+    if (c->nnz_a <= INT32_MAX) {
+        int32_t ns = c->nsuper, s;
+        int64_t p, *fill;
+        c->aent_ptr = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
+        c->aent = INFL__NEW(ctx, int32_t, (size_t)count);
+        fill = INFL__NEW(ctx, int64_t, (size_t)ns + 1);
+        if (!c->aent_ptr || !c->aent || !fill) {
+            infl__free(ctx, fill);
+            return infl__no_memory(ctx, "cholesky assembly map");
+        }
+        for (j = 0; j < n; j++) /* supernode of a position: that of its column */
+            for (p = a->col_ptr[j]; p < a->col_ptr[j + 1]; p++) {
+                int64_t pos = c->amap ? c->amap[p] : c->amap32[p];
+                if (pos >= 0) {
+                    int32_t i = a->row_index[p];
+                    int32_t lo = c->pinv[i] < c->pinv[j] ? c->pinv[i] : c->pinv[j];
+                    c->aent_ptr[c->super_of_col[lo] + 1]++;
+                }
+            }
+        for (s = 0; s < ns; s++) c->aent_ptr[s + 1] += c->aent_ptr[s];
+        memcpy(fill, c->aent_ptr, sizeof(int64_t) * (size_t)ns);
+        for (j = 0; j < n; j++)
+            for (p = a->col_ptr[j]; p < a->col_ptr[j + 1]; p++) {
+                int64_t pos = c->amap ? c->amap[p] : c->amap32[p];
+                if (pos >= 0) {
+                    int32_t i = a->row_index[p];
+                    int32_t lo = c->pinv[i] < c->pinv[j] ? c->pinv[i] : c->pinv[j];
+                    c->aent[fill[c->super_of_col[lo]]++] = (int32_t)p;
+                }
+            }
+        infl__free(ctx, fill);
     }
     return INFL_OK;
 }

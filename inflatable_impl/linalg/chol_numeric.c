@@ -11,6 +11,8 @@
 
 typedef struct infl__chol_run {
     infl_cholesky *c;
+    const infl_sparse *a;   /* the matrix being factored, and the shift of its diagonal */
+    double shift;
     infl_ctx *ctx;          /* large fronts split over the threads (chol_parallel.c); NULL: one thread */
     double **stacks;        /* ntasks + 1 */
     int32_t **relpos;       /* per worker: n */
@@ -43,6 +45,24 @@ static void infl__chol_scatter_range(void *user, int64_t begin, int64_t end, int
         for (int64_t p = begin; p < end; p++)
             if (m[p] >= 0) v[m[p]] += av[p];
     }
+}
+
+/* Zero supernode s's block and put A's entries of it there (+ shift on the diagonal),
+   just before its first use: the block is then in cache for the extend-adds and the
+   factorization instead of being zeroed and filled in a pass over the whole factor. */
+static void infl__chol_init_block(infl__chol_run *r, int32_t s) {
+    infl_cholesky *c = r->c;
+    double *v = c->values;
+    const double *av = r->a->values;
+    int64_t q, q1 = c->aent_ptr[s + 1];
+    int32_t j;
+    memset(v + c->super_valptr[s], 0, sizeof(double) * (size_t)(c->super_valptr[s + 1] - c->super_valptr[s]));
+    if (c->amap32)
+        for (q = c->aent_ptr[s]; q < q1; q++) v[c->amap32[c->aent[q]]] += av[c->aent[q]];
+    else
+        for (q = c->aent_ptr[s]; q < q1; q++) v[c->amap[c->aent[q]]] += av[c->aent[q]];
+    if (r->shift != 0.0)
+        for (j = c->super_first[s]; j < c->super_first[s + 1]; j++) v[c->diag_pos[j]] += r->shift;
 }
 
 static double *infl__chol_update_of(infl__chol_run *r, int32_t s) {
@@ -112,8 +132,10 @@ static int32_t infl__chol_front(infl__chol_run *r, int32_t s, int worker) {
         int32_t e = c->begin_list[q];
         int64_t enu = (c->super_rowptr[e + 1] - c->super_rowptr[e]) - (c->super_first[e + 1] - c->super_first[e]);
         memset(stack + c->uoffset[e], 0, sizeof(double) * INFL__CHOL_PACKED(enu));
+        if (c->aent) infl__chol_init_block(r, e); /* its children add to its block too */
     }
     if (!c->eager[s]) {
+        if (c->aent) infl__chol_init_block(r, s);
         for (k = 0; k < nr; k++) relpos[rows[k]] = k;
         memset(u, 0, sizeof(double) * INFL__CHOL_PACKED(nu));
         for (q = c->child_ptr[s]; q < c->child_ptr[s + 1]; q++) {
@@ -174,18 +196,20 @@ infl_status infl_cholesky_factor(infl_ctx *ctx, infl_cholesky *c, const infl_spa
     c->factored = 0;
     c->stats.failed_column = -1;
     c->stats.failed_step = -1;
-    /* scatter A (+ shift on the diagonal) into the supernode blocks, on all threads (each
-       stored entry of A has its own position) */
-    nv = c->super_valptr[c->nsuper];
-    {
-        infl__chol_scatter_job job = { c, a };
-        infl__parallel_for(ctx, nv, 1 << 16, infl__chol_zero_range, &job);
-        infl__parallel_for(ctx, c->nnz_a, 1 << 15, infl__chol_scatter_range, &job);
-    }
-    if (shift != 0.0)
-        for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
     memset(&run, 0, sizeof run);
     run.c = c;
+    run.a = a;
+    run.shift = shift;
+    if (!c->aent) {
+        /* no per-supernode entry lists: scatter A (+ shift on the diagonal) into all the
+           blocks now, on all threads (each stored entry of A has its own position) */
+        infl__chol_scatter_job job = { c, a };
+        nv = c->super_valptr[c->nsuper];
+        infl__parallel_for(ctx, nv, 1 << 16, infl__chol_zero_range, &job);
+        infl__parallel_for(ctx, c->nnz_a, 1 << 15, infl__chol_scatter_range, &job);
+        if (shift != 0.0)
+            for (s = 0; s < n; s++) c->values[c->diag_pos[s]] += shift;
+    }
     run.ctx = c->num_threads > 1 && infl__num_threads(ctx) > 1 ? ctx : NULL;
     nworkers = c->ntasks > 0 ? infl__num_threads(ctx) : 1;
     if (nworkers < 1) nworkers = 1;

@@ -2,9 +2,11 @@
      panel potrf: Cholesky of the leading n columns of an m x n panel
                   [L11; L21] (L11 := chol, L21 := L21 L11^-T), blocked left-looking;
      syrk (lower) and gemm (A B^T) updates.
-   Register-blocked 8x4 / 4x4 micro-kernels with AVX2+FMA intrinsics chosen at run
-   time (__builtin_cpu_supports; the rest of the library is built for the baseline
-   ISA), portable C otherwise. With INFL_USE_BLAS large blocks go to BLAS/LAPACK. */
+   Register-blocked 8x4 / 4x4 micro-kernels with AVX2+FMA intrinsics, and 8x8 ones
+   with AVX-512 for the gemm and syrk updates, chosen at run time
+   (__builtin_cpu_supports; the rest of the library is built for the baseline ISA),
+   portable C otherwise. Every vector path sums each entry the same way (the same
+   results bit for bit). With INFL_USE_BLAS large blocks go to BLAS/LAPACK. */
 #include "sparse.h"
 #include <math.h>
 
@@ -329,6 +331,113 @@ INFL__DK_AVX2 static void infl__dk_gemv_t_avx2(int m, int n, const double *a, in
 static int infl__dk_have_avx2(void) {
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
+
+/* ---- AVX-512: 8 x 8 tiles (one register per column, eight accumulators), rows by a
+   mask when mb < 8. Every entry is summed as in the 8 x 4 tiles (FMA over p in order,
+   then subtracted from C), so the results are the same bit for bit. */
+#define INFL__DK_AVX512 __attribute__((target("avx512f,avx2,fma")))
+INFL__DK_AVX512 static void infl__dk_tile8x8_avx512(int mb, int k, const double *a, int lda, const double *b, int ldb,
+                                                    double *const *cp) {
+    __mmask8 m = (__mmask8)(mb >= 8 ? 0xff : (1u << mb) - 1u);
+    __m512d c0 = _mm512_setzero_pd(), c1 = c0, c2 = c0, c3 = c0, c4 = c0, c5 = c0, c6 = c0, c7 = c0;
+    int p;
+    for (p = 0; p < k; p++) {
+        const double *bp = b + (size_t)p * ldb;
+        __m512d a0 = _mm512_maskz_loadu_pd(m, a + (size_t)p * lda);
+        c0 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[0]), c0);
+        c1 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[1]), c1);
+        c2 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[2]), c2);
+        c3 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[3]), c3);
+        c4 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[4]), c4);
+        c5 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[5]), c5);
+        c6 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[6]), c6);
+        c7 = _mm512_fmadd_pd(a0, _mm512_set1_pd(bp[7]), c7);
+    }
+#define INFL__DK_STORE8(col, acc) \
+    _mm512_mask_storeu_pd(cp[col], m, _mm512_sub_pd(_mm512_maskz_loadu_pd(m, cp[col]), acc))
+    INFL__DK_STORE8(0, c0);
+    INFL__DK_STORE8(1, c1);
+    INFL__DK_STORE8(2, c2);
+    INFL__DK_STORE8(3, c3);
+    INFL__DK_STORE8(4, c4);
+    INFL__DK_STORE8(5, c5);
+    INFL__DK_STORE8(6, c6);
+    INFL__DK_STORE8(7, c7);
+#undef INFL__DK_STORE8
+}
+
+/* C (m x n) -= A B^T: the gemm of infl__dk_gemm_avx2 with 8-column tiles (a last block
+   of fewer columns by the 4-column tiles) */
+INFL__DK_AVX512 static void infl__dk_gemm_avx512(int m, int n, int k, const double *a, int lda, const double *b,
+                                                 int ldb, double *c, int ldc) {
+    int i0, j0, j, jc, pc;
+    for (jc = 0; jc < n; jc += INFL__DK_NC) {
+        int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
+        for (pc = 0; pc < k; pc += INFL__DK_KC) {
+            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
+            const double *ap = a + (size_t)pc * lda, *bp = b + (size_t)pc * ldb;
+            for (i0 = 0; i0 < m; i0 += 8) {
+                int mb = m - i0 < 8 ? m - i0 : 8;
+                for (j0 = jc; j0 < jc + jn;) {
+                    int nb = jc + jn - j0 < 8 ? jc + jn - j0 : 8;
+                    double *cp[8];
+                    if (nb == 8) {
+                        for (j = 0; j < 8; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
+                        infl__dk_tile8x8_avx512(mb, kb, ap + i0, lda, bp + j0, ldb, cp);
+                        j0 += 8;
+                    } else {
+                        nb = nb < 4 ? nb : 4;
+                        for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
+                        infl__dk_tile_avx2(mb, nb, kb, ap + i0, lda, bp + j0, ldb, cp);
+                        j0 += nb;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/* lower C -= A A^T, columns [jlo, jhi): infl__dk_syrk_avx2 with 8-column tiles; a tile
+   on the diagonal goes through a scratch tile of which only i >= j is added */
+INFL__DK_AVX512 static void infl__dk_syrk_avx512(int n, int k, const double *a, int lda, double *c, int ldc, int jlo,
+                                                 int jhi) {
+    int i0, j0, i, j, jc, pc;
+    for (jc = jlo; jc < jhi; jc += INFL__DK_NC) {
+        int jn = jhi - jc < INFL__DK_NC ? jhi - jc : INFL__DK_NC;
+        for (pc = 0; pc < k; pc += INFL__DK_KC) {
+            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
+            const double *ap = a + (size_t)pc * lda;
+            for (i0 = (jc / 8) * 8; i0 < n; i0 += 8) {
+                int mb = n - i0 < 8 ? n - i0 : 8;
+                for (j0 = jc; j0 < jc + jn && j0 < i0 + mb;) {
+                    int nb = jc + jn - j0 < 8 ? jc + jn - j0 : 8;
+                    const double *ai = ap + i0, *bj = ap + j0;
+                    double *cp[8];
+                    if (nb < 8) nb = nb < 4 ? nb : 4;
+                    for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
+                    if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
+                        if (nb == 8) infl__dk_tile8x8_avx512(mb, kb, ai, lda, bj, lda, cp);
+                        else infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, cp);
+                    } else {
+                        double t[64], *tp[8];
+                        for (i = 0; i < 64; i++) t[i] = 0.0;
+                        for (j = 0; j < 8; j++) tp[j] = t + 8 * j;
+                        if (nb == 8) infl__dk_tile8x8_avx512(mb, kb, ai, lda, bj, lda, tp);
+                        else infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, tp);
+                        for (j = 0; j < nb; j++)
+                            for (i = 0; i < mb; i++)
+                                if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
+                    }
+                    j0 += nb;
+                }
+            }
+        }
+    }
+}
+
+static int infl__dk_have_avx512(void) {
+    return __builtin_cpu_supports("avx512f") && infl__dk_have_avx2();
+}
 #endif /* INFL__DK_X86 */
 
 /* ---- portable versions */
@@ -386,6 +495,10 @@ void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const do
     }
 #endif
 #if INFL__DK_X86
+    if (infl__dk_have_avx512()) {
+        infl__dk_gemm_avx512(m, n, k, a, lda, b, ldb, c, ldc);
+        return;
+    }
     if (infl__dk_have_avx2()) {
         infl__dk_gemm_avx2(m, n, k, a, lda, b, ldb, c, ldc);
         return;
@@ -404,6 +517,10 @@ void infl__dense_syrk_ln(int n, int k, const double *a, int lda, double *c, int 
     }
 #endif
 #if INFL__DK_X86
+    if (infl__dk_have_avx512()) {
+        infl__dk_syrk_avx512(n, k, a, lda, c, ldc, 0, n);
+        return;
+    }
     if (infl__dk_have_avx2()) {
         infl__dk_syrk_avx2(n, k, a, lda, c, ldc, 0, n);
         return;
@@ -416,6 +533,10 @@ int infl__dense_syrk_ln_cols(int n, int k, const double *a, int lda, double *c, 
     if (jlo % INFL__DENSE_SYRK_CHUNK != 0 || jlo < 0 || jhi > n || jlo >= jhi) return 0;
     if (k <= 0) return 1;
 #if INFL__DK_X86
+    if (infl__dk_have_avx512()) {
+        infl__dk_syrk_avx512(n, k, a, lda, c, ldc, jlo, jhi);
+        return 1;
+    }
     if (infl__dk_have_avx2()) {
         infl__dk_syrk_avx2(n, k, a, lda, c, ldc, jlo, jhi);
         return 1;
@@ -549,4 +670,29 @@ void infl__dense_trsm_rlt(int m, int n, const double *l, int lda, double *b, int
         inv = 1.0 / l[(size_t)j * lda + j];
         for (i = 0; i < m; i++) bj[i] *= inv;
     }
+}
+
+/* One instruction set's gemm / syrk, for the tests (0 portable C, 1 AVX2+FMA, 2 AVX-512);
+   0 when this processor or build lacks it */
+int infl__dense_gemm_nt_isa(int isa, int m, int n, int k, const double *a, int lda, const double *b, int ldb,
+                            double *c, int ldc) {
+    if (m <= 0 || n <= 0 || k <= 0) return isa >= 0 && isa <= 2;
+    if (isa == 0) infl__dk_gemm_c(m, n, k, a, lda, b, ldb, c, ldc);
+#if INFL__DK_X86
+    else if (isa == 1 && infl__dk_have_avx2()) infl__dk_gemm_avx2(m, n, k, a, lda, b, ldb, c, ldc);
+    else if (isa == 2 && infl__dk_have_avx512()) infl__dk_gemm_avx512(m, n, k, a, lda, b, ldb, c, ldc);
+#endif
+    else return 0;
+    return 1;
+}
+
+int infl__dense_syrk_ln_isa(int isa, int n, int k, const double *a, int lda, double *c, int ldc) {
+    if (n <= 0 || k <= 0) return isa >= 0 && isa <= 2;
+    if (isa == 0) infl__dk_syrk_c(n, k, a, lda, c, ldc, 0, n);
+#if INFL__DK_X86
+    else if (isa == 1 && infl__dk_have_avx2()) infl__dk_syrk_avx2(n, k, a, lda, c, ldc, 0, n);
+    else if (isa == 2 && infl__dk_have_avx512()) infl__dk_syrk_avx512(n, k, a, lda, c, ldc, 0, n);
+#endif
+    else return 0;
+    return 1;
 }

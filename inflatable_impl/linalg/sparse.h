@@ -74,6 +74,12 @@ void infl__dense_trsv_lt(int n, const double *l, int lda, double *x);
 /* c (m x n, ldc) -= a b^T, a m x k (lda), b n x k (ldb). */
 void infl__dense_gemm_nt(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
                          double *c, int ldc);
+/* The same gemm and syrk by one instruction set's kernels, for the tests: isa 0 portable
+   C, 1 AVX2+FMA, 2 AVX-512 (8x8 tiles); return 0 when this processor or build lacks it.
+   The vector paths give the same results bit for bit. */
+int infl__dense_gemm_nt_isa(int isa, int m, int n, int k, const double *a, int lda, const double *b, int ldb,
+                            double *c, int ldc);
+int infl__dense_syrk_ln_isa(int isa, int n, int k, const double *a, int lda, double *c, int ldc);
 
 /* Assembly map of A's entries into the factor's storage (analysis; wide = 1:
    64-bit positions even when 32 bits would do, for the tests). */
@@ -109,6 +115,11 @@ struct infl_cholesky {
     int32_t *amap32;
     int64_t *amap;
     int64_t *diag_pos;      /* position of L(k,k) in values */
+    /* A's stored lower entries grouped by the supernode they land in: aent[aent_ptr[s] ..)
+       (indices into A's values), so that each front zeroes and fills its own block when it
+       starts; NULL (then one pass over all of values) when A has 2^31 entries or more */
+    int64_t *aent_ptr;
+    int32_t *aent;
     int32_t max_nu;         /* largest update (nrows - ncols) */
     /* parallel plan: task_of[s] = subtree index or -1 for the serial top */
     int32_t ntasks;

@@ -737,6 +737,21 @@ static void test_update_stack_plan(void) {
     CHECK(f->amap != NULL && f->amap32 == NULL);
     CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.0));
     CHECK(memcmp(v1, f->values, sizeof(double) * (size_t)nv) == 0);
+    /* each front filling its own block from A (the entry lists) and one pass over the whole
+       factor first (what matrices with 2^31 entries get) give the same factor, shifted too */
+    {
+        double *v2 = malloc(sizeof(double) * (size_t)nv);
+        CHECK(f->aent != NULL && f->aent_ptr != NULL);
+        CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.25));
+        memcpy(v2, f->values, sizeof(double) * (size_t)nv);
+        infl__free(c1, f->aent);
+        f->aent = NULL;
+        CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.25));
+        CHECK(memcmp(v2, f->values, sizeof(double) * (size_t)nv) == 0);
+        CHECK_OK(infl_cholesky_factor(c1, f, &a, 0.0));
+        CHECK(memcmp(v1, f->values, sizeof(double) * (size_t)nv) == 0);
+        free(v2);
+    }
     /* threads: a valid plan, eager only inside one task, same factor */
     CHECK_OK(infl_cholesky_analyze(c3, &a, &o, &f3));
     REQUIRE(f3);
@@ -813,6 +828,65 @@ static void test_general_storage_and_given_permutation(void) {
 
 /* dense kernels against naive loops, sizes across the register and cache
    blocks (8 x 4 tiles, KC = 256, NC = 192), square and packed syrk, panel potrf */
+/* The AVX2 and AVX-512 kernels sum every entry the same way: the same gemm and syrk
+   results bit for bit (all tile shapes: rows and columns not multiples of 8 or 4,
+   k across the 256-step cache block); both agree with the portable kernels to rounding */
+static void test_dense_kernel_isas_agree(void) {
+    static const int ms[] = {1, 5, 8, 11, 16, 37, 200}, ns[] = {1, 3, 4, 7, 8, 9, 21, 200}, ks[] = {1, 6, 257};
+    infl__rng rng;
+    int have[3], mi, ni, ki, isa, compared = 0;
+    infl__rng_seed(&rng, 11);
+    for (isa = 0; isa < 3; isa++) {
+        double c1 = 1.0, a1 = 1.0;
+        have[isa] = infl__dense_gemm_nt_isa(isa, 1, 1, 1, &a1, 1, &a1, 1, &c1, 1);
+        CHECK(have[isa] == infl__dense_syrk_ln_isa(isa, 1, 1, &a1, 1, &c1, 1));
+    }
+    CHECK(have[0]);
+    for (mi = 0; mi < 7; mi++)
+        for (ni = 0; ni < 8; ni++)
+            for (ki = 0; ki < 3; ki++) {
+                int m = ms[mi], n = ns[ni], k = ks[ki], i, lda = m + 5, ldb = n + 2, ldc = m + 1;
+                size_t csz = (size_t)ldc * (size_t)n;
+                double *a = malloc(sizeof(double) * (size_t)lda * (size_t)k);
+                double *b = malloc(sizeof(double) * (size_t)ldb * (size_t)k);
+                double *c[3], *s[3], err = 0.0;
+                for (i = 0; i < lda * k; i++) a[i] = infl__rng_uniform(&rng) - 0.5;
+                for (i = 0; i < ldb * k; i++) b[i] = infl__rng_uniform(&rng) - 0.5;
+                for (isa = 0; isa < 3; isa++) {
+                    c[isa] = malloc(sizeof(double) * csz);
+                    s[isa] = malloc(sizeof(double) * (size_t)ldc * (size_t)m);
+                }
+                for (i = 0; i < (int)csz; i++) c[0][i] = infl__rng_uniform(&rng);
+                for (i = 0; i < ldc * m; i++) s[0][i] = infl__rng_uniform(&rng);
+                for (isa = 1; isa < 3; isa++) {
+                    memcpy(c[isa], c[0], sizeof(double) * csz);
+                    memcpy(s[isa], s[0], sizeof(double) * (size_t)ldc * (size_t)m);
+                }
+                for (isa = 0; isa < 3; isa++)
+                    if (have[isa]) {
+                        CHECK(infl__dense_gemm_nt_isa(isa, m, n, k, a, lda, b, ldb, c[isa], ldc));
+                        CHECK(infl__dense_syrk_ln_isa(isa, m, k, a, lda, s[isa], ldc));
+                    }
+                if (have[1] && have[2]) {
+                    CHECK_MSG(memcmp(c[1], c[2], sizeof(double) * csz) == 0, "gemm %d x %d x %d: AVX2 and AVX-512 differ", m, n, k);
+                    CHECK_MSG(memcmp(s[1], s[2], sizeof(double) * (size_t)ldc * (size_t)m) == 0,
+                              "syrk %d x %d: AVX2 and AVX-512 differ", m, k);
+                    compared++;
+                }
+                for (isa = 1; isa < 3; isa++)
+                    if (have[isa])
+                        for (i = 0; i < (int)csz; i++) err = fmax(err, fabs(c[isa][i] - c[0][i]));
+                CHECK_MSG(err < 1e-13 * (k + 1), "gemm %d x %d x %d: vector and portable kernels differ by %g", m, n, k, err);
+                free(a);
+                free(b);
+                for (isa = 0; isa < 3; isa++) {
+                    free(c[isa]);
+                    free(s[isa]);
+                }
+            }
+    if (have[1] && have[2]) CHECK(compared == 7 * 8 * 3);
+}
+
 static void test_dense_kernels(void) {
     static const int sizes[] = {1, 3, 8, 13, 200, 300, 530};
     infl__rng rng;
@@ -895,6 +969,7 @@ static void test_dense_kernels(void) {
 
 static const infl_test TESTS[] = {
     TEST(test_dense_kernels),
+    TEST(test_dense_kernel_isas_agree),
     TEST(test_general_storage_and_given_permutation),
     TEST(test_threads_match_serial),
     TEST(test_large_fronts_threads_match_serial),
