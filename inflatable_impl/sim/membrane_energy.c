@@ -86,10 +86,11 @@ void infl__sim_psi_hessian_apply(const infl__sim_psi *p, const double c[3], cons
 }
 
 /* One membrane triangle: energy area * psi(F^T F) with F = X G^T (3x2), and its
-   gradient (9, vertex-major xyz) and Hessian (9x9, row-major; NULL to skip). */
-double infl__sim_membrane_triangle(const double x[9], const double g[6], double area, double k, double eps,
-                                   int tension_field, double grad[9], double *hess, int *state,
-                                   double *strain) {
+   gradient (9, vertex-major xyz) and Hessian (9x9, row-major; NULL to skip; lower:
+   only the entries with row >= column, the others are left as they were). */
+static inline double infl__sim_membrane_core(const double x[9], const double g[6], double area, double k, double eps,
+                                             int tension_field, double grad[9], double *hess, int *state,
+                                             double *strain, int lower) {
     double f[6];
     for (int r = 0; r < 3; r++)
         for (int col = 0; col < 2; col++)
@@ -132,7 +133,7 @@ double infl__sim_membrane_triangle(const double x[9], const double g[6], double 
                         double dp0 = f[2 * r] * ds[0] + f[2 * r + 1] * ds[1];
                         double dp1 = f[2 * r] * ds[1] + f[2 * r + 1] * ds[2];
                         if (r == d) { dp0 += gs0; dp1 += gs1; }
-                        for (int a = 0; a < 3; a++)
+                        for (int a = lower ? (r >= d ? b : b + 1) : 0; a < 3; a++)
                             hess[(3 * a + r) * 9 + column] = area * (dp0 * g[a] + dp1 * g[3 + a]);
                     }
                 }
@@ -140,6 +141,17 @@ double infl__sim_membrane_triangle(const double x[9], const double g[6], double 
         }
     }
     return area * p.psi;
+}
+
+double infl__sim_membrane_triangle(const double x[9], const double g[6], double area, double k, double eps,
+                                   int tension_field, double grad[9], double *hess, int *state, double *strain) {
+    return infl__sim_membrane_core(x, g, area, k, eps, tension_field, grad, hess, state, strain, 0);
+}
+
+double infl__sim_membrane_triangle_lower(const double x[9], const double g[6], double area, double k, double eps,
+                                         int tension_field, double grad[9], double *hess, int *state,
+                                         double *strain) {
+    return infl__sim_membrane_core(x, g, area, k, eps, tension_field, grad, hess, state, strain, 1);
 }
 
 /* Rest-shape data of a planar triangle: area and barycentric gradients G (2x3, row-major).

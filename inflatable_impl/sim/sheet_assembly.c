@@ -20,17 +20,31 @@
 static const int infl__simasm_block_offset[3][3] = { { 0, -1, -1 }, { 6, 15, -1 }, { 21, 30, 39 } };
 static inline int infl__simasm_block_id(int a, int b) { return a * (a + 1) / 2 + b; }
 
-/* the element's 9x9 Hessian (row-major, symmetric) scaled by mult into block order */
-static void infl__simasm_pack_hessian(const double *hess, double mult, double *h) {
+/* The element's Hessian into block order: mult (hm - ps vh) with hm the membrane's 9x9
+   (row-major, only row >= column read) and, for an air triangle (ps = pressure * sheet
+   sign), vh the signed tetrahedron's Hessian (volume.c), taken from x here: zero diagonal
+   blocks, and d^2 V / dx_p dx_q = -[x_r]_x / 6 for (p, q, r) cyclic (its transpose for
+   anticyclic). The same numbers as building vh in full and subtracting it entry by entry. */
+static void infl__simasm_pack_element(const double *hm, const double *x, int air, double ps, double mult, double *h) {
     for (int a = 0; a < 3; a++)
         for (int b = 0; b <= a; b++) {
-            const double *blk = hess + 9 * (3 * a) + 3 * b; /* H[3a][3b] */
-            if (a == b)
+            const double *blk = hm + 9 * (3 * a) + 3 * b; /* H[3a][3b] */
+            if (a == b) {
                 for (int c = 0; c < 3; c++)
-                    for (int d = 0; d <= c; d++) *h++ = mult * blk[9 * c + d];
-            else
-                for (int c = 0; c < 3; c++)
-                    for (int d = 0; d < 3; d++) *h++ = mult * blk[9 * c + d];
+                    for (int d = 0; d <= c; d++) *h++ = mult * (air ? blk[9 * c + d] - ps * 0.0 : blk[9 * c + d]);
+                continue;
+            }
+            /* lower block (a, b): (p, q) = (b, a) cyclic when a = b + 1, else (a, b) = (2, 0)
+               is cyclic itself; r is the third vertex */
+            const double *xr = x + 3 * (3 - a - b);
+            double m[9] = { 0, -xr[2], xr[1], xr[2], 0, -xr[0], -xr[1], xr[0], 0 }; /* [x_r]_x */
+            int transposed = a == b + 1;
+            for (int c = 0; c < 3; c++)
+                for (int d = 0; d < 3; d++) {
+                    double v = blk[9 * c + d];
+                    if (air) v -= ps * (-(transposed ? m[3 * d + c] : m[3 * c + d]) / 6.0);
+                    *h++ = mult * v;
+                }
         }
 }
 

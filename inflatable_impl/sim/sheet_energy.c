@@ -38,20 +38,20 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
         double xl[9];
         for (int a = 0; a < 3; a++)
             for (int c = 0; c < 3; c++) xl[3 * a + c] = job->x[3 * (int64_t)s->reduced[sheet][tri[a]] + c];
-        double grad[9], hess[81], vgrad[9], vhess[81];
+        double grad[9], hess[81], vgrad[9];
         int state;
         double strain;
         double area = s->area[t];
         int relaxed = par->tension_field && (par->wall_tension_field || !s->wall[t]);
-        double energy = infl__sim_membrane_triangle(xl, s->grad_lambda + 6 * t, area, par->k, par->eps,
-                                                    relaxed, job->want_grad ? grad : NULL,
-                                                    job->want_hess ? hess : NULL, &state, &strain);
+        double energy = infl__sim_membrane_triangle_lower(xl, s->grad_lambda + 6 * t, area, par->k, par->eps,
+                                                          relaxed, job->want_grad ? grad : NULL,
+                                                          job->want_hess ? hess : NULL, &state, &strain);
         e->elem_state[el] = (int8_t)state;
         e->elem_strain[el] = strain;
         double vol = 0;
         double sign = sheet == 0 ? 1.0 : -1.0;
         int air = !s->wall[t];
-        if (air) vol = sign * infl__sim_tet_volume(xl, job->want_grad ? vgrad : NULL, job->want_hess ? vhess : NULL);
+        if (air) vol = sign * infl__sim_tet_volume(xl, job->want_grad ? vgrad : NULL, NULL);
         double wscale = area / 6.0; /* A/3 per vertex, half per sheet */
         double gw = wscale * (par->gravity[0] * (xl[0] + xl[3] + xl[6]) + par->gravity[1] * (xl[1] + xl[4] + xl[7]) +
                               par->gravity[2] * (xl[2] + xl[5] + xl[8]));
@@ -65,12 +65,7 @@ static void infl__sim_elem_range(void *user, int64_t begin, int64_t end, int wor
                 g[i] *= mult;
             }
         }
-        if (job->want_hess) {
-            double *h = e->elem_hess + 45 * el;
-            if (air)
-                for (int p = 0; p < 81; p++) hess[p] -= par->pressure * sign * vhess[p];
-            infl__simasm_pack_hessian(hess, mult, h);
-        }
+        if (job->want_hess) infl__simasm_pack_element(hess, xl, air, par->pressure * sign, mult, e->elem_hess + 45 * el);
     }
 }
 

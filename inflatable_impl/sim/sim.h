@@ -26,6 +26,10 @@ void infl__sim_psi_hessian_apply(const infl__sim_psi *p, const double c[3], cons
 double infl__sim_membrane_triangle(const double x[9], const double g[6], double area, double k, double eps,
                                    int tension_field, double grad[9], double *hess, int *state,
                                    double *strain);
+/* The same with only the Hessian entries of row >= column written (the assembly's) */
+double infl__sim_membrane_triangle_lower(const double x[9], const double g[6], double area, double k, double eps,
+                                         int tension_field, double grad[9], double *hess, int *state,
+                                         double *strain);
 double infl__sim_rest_gradients(const double p0[2], const double p1[2], const double p2[2], double g[6]);
 
 /* ---- signed tetrahedron volume det(x0, x1, x2) / 6 with gradient and Hessian (volume.c) */
