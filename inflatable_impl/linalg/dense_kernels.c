@@ -174,9 +174,21 @@ INFL__DK_AVX2 static void infl__dk_tile_avx2(int mb, int nb, int k, const double
 #define INFL__DK_KC 256
 #define INFL__DK_NC INFL__DENSE_SYRK_CHUNK /* column blocks; also the syrk column-range unit */
 
+/* The tile loops of the gemm and syrk updates, for tiles of up to 8 rows and W = 4 (AVX2)
+   or 8 (AVX-512) columns; a last block of fewer than W columns goes by 4-column tiles.
+   Always inlined into each instruction set's wrapper below, so the loops are compiled for
+   the wrapper's instruction set and tile is called directly. */
+typedef void (*infl__dk_tile_fn)(int mb, int nb, int k, const double *a, int lda, const double *b, int ldb,
+                                 double *const *cp);
+static inline int infl__dk_tile_cols(int w, int left) {
+    int nb = left < w ? left : w;
+    return nb < w && nb > 4 ? 4 : nb;
+}
+
 /* C (m x n) -= A B^T by tiles */
-INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
-                                             double *c, int ldc) {
+static inline __attribute__((always_inline)) void infl__dk_gemm_tiles(int w, infl__dk_tile_fn tile, int m, int n,
+                                                                      int k, const double *a, int lda,
+                                                                      const double *b, int ldb, double *c, int ldc) {
     int i0, j0, j, jc, pc;
     for (jc = 0; jc < n; jc += INFL__DK_NC) {
         int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
@@ -185,11 +197,12 @@ INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *
             const double *ap = a + (size_t)pc * lda, *bp = b + (size_t)pc * ldb;
             for (i0 = 0; i0 < m; i0 += 8) {
                 int mb = m - i0 < 8 ? m - i0 : 8;
-                for (j0 = jc; j0 < jc + jn; j0 += 4) {
-                    int nb = jc + jn - j0 < 4 ? jc + jn - j0 : 4;
-                    double *cp[4];
+                for (j0 = jc; j0 < jc + jn;) {
+                    int nb = infl__dk_tile_cols(w, jc + jn - j0);
+                    double *cp[8];
                     for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
-                    infl__dk_tile_avx2(mb, nb, kb, ap + i0, lda, bp + j0, ldb, cp);
+                    tile(mb, nb, kb, ap + i0, lda, bp + j0, ldb, cp);
+                    j0 += nb;
                 }
             }
         }
@@ -199,8 +212,9 @@ INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *
 /* lower C (n x n) -= A A^T, columns [jlo, jhi) (jlo a multiple of INFL__DK_NC: the same
    tiles as the whole call): tiles below the diagonal as gemm, diagonal tiles through a
    scratch tile of which only i >= j is added */
-INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc, int jlo,
-                                             int jhi) {
+static inline __attribute__((always_inline)) void infl__dk_syrk_tiles(int w, infl__dk_tile_fn tile, int n, int k,
+                                                                      const double *a, int lda, double *c, int ldc,
+                                                                      int jlo, int jhi) {
     int i0, j0, i, j, jc, pc;
     for (jc = jlo; jc < jhi; jc += INFL__DK_NC) {
         int jn = jhi - jc < INFL__DK_NC ? jhi - jc : INFL__DK_NC;
@@ -209,26 +223,37 @@ INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int 
             const double *ap = a + (size_t)pc * lda;
             for (i0 = (jc / 8) * 8; i0 < n; i0 += 8) {
                 int mb = n - i0 < 8 ? n - i0 : 8;
-                for (j0 = jc; j0 < jc + jn && j0 < i0 + mb; j0 += 4) {
-                    int nb = jc + jn - j0 < 4 ? jc + jn - j0 : 4;
+                for (j0 = jc; j0 < jc + jn && j0 < i0 + mb;) {
+                    int nb = infl__dk_tile_cols(w, jc + jn - j0);
                     const double *ai = ap + i0, *bj = ap + j0;
-                    double *cp[4];
+                    double *cp[8];
                     for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
                     if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
-                        infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, cp);
+                        tile(mb, nb, kb, ai, lda, bj, lda, cp);
                     } else {
-                        double t[32], *tp[4];
-                        for (i = 0; i < 32; i++) t[i] = 0.0;
-                        for (j = 0; j < 4; j++) tp[j] = t + 8 * j;
-                        infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, tp);
+                        double t[64], *tp[8];
+                        for (i = 0; i < 8 * w; i++) t[i] = 0.0;
+                        for (j = 0; j < w; j++) tp[j] = t + 8 * j;
+                        tile(mb, nb, kb, ai, lda, bj, lda, tp);
                         for (j = 0; j < nb; j++)
                             for (i = 0; i < mb; i++)
                                 if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
                     }
+                    j0 += nb;
                 }
             }
         }
     }
+}
+
+INFL__DK_AVX2 static void infl__dk_gemm_avx2(int m, int n, int k, const double *a, int lda, const double *b, int ldb,
+                                             double *c, int ldc) {
+    infl__dk_gemm_tiles(4, infl__dk_tile_avx2, m, n, k, a, lda, b, ldb, c, ldc);
+}
+
+INFL__DK_AVX2 static void infl__dk_syrk_avx2(int n, int k, const double *a, int lda, double *c, int ldc, int jlo,
+                                             int jhi) {
+    infl__dk_syrk_tiles(4, infl__dk_tile_avx2, n, k, a, lda, c, ldc, jlo, jhi);
 }
 
 /* unblocked panel: columns j0 .. j0+jb-1 of the m-row panel, updated by the
@@ -366,73 +391,21 @@ INFL__DK_AVX512 static void infl__dk_tile8x8_avx512(int mb, int k, const double 
 #undef INFL__DK_STORE8
 }
 
-/* C (m x n) -= A B^T: the gemm of infl__dk_gemm_avx2 with 8-column tiles (a last block
-   of fewer columns by the 4-column tiles) */
-INFL__DK_AVX512 static void infl__dk_gemm_avx512(int m, int n, int k, const double *a, int lda, const double *b,
-                                                 int ldb, double *c, int ldc) {
-    int i0, j0, j, jc, pc;
-    for (jc = 0; jc < n; jc += INFL__DK_NC) {
-        int jn = n - jc < INFL__DK_NC ? n - jc : INFL__DK_NC;
-        for (pc = 0; pc < k; pc += INFL__DK_KC) {
-            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
-            const double *ap = a + (size_t)pc * lda, *bp = b + (size_t)pc * ldb;
-            for (i0 = 0; i0 < m; i0 += 8) {
-                int mb = m - i0 < 8 ? m - i0 : 8;
-                for (j0 = jc; j0 < jc + jn;) {
-                    int nb = jc + jn - j0 < 8 ? jc + jn - j0 : 8;
-                    double *cp[8];
-                    if (nb == 8) {
-                        for (j = 0; j < 8; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
-                        infl__dk_tile8x8_avx512(mb, kb, ap + i0, lda, bp + j0, ldb, cp);
-                        j0 += 8;
-                    } else {
-                        nb = nb < 4 ? nb : 4;
-                        for (j = 0; j < nb; j++) cp[j] = c + (size_t)(j0 + j) * ldc + i0;
-                        infl__dk_tile_avx2(mb, nb, kb, ap + i0, lda, bp + j0, ldb, cp);
-                        j0 += nb;
-                    }
-                }
-            }
-        }
-    }
+/* an AVX-512 tile: 8 x 8, or by the AVX2 tiles for fewer columns */
+INFL__DK_AVX512 static void infl__dk_tile_avx512(int mb, int nb, int k, const double *ai, int lda, const double *bj,
+                                                 int ldb, double *const *cp) {
+    if (nb == 8) infl__dk_tile8x8_avx512(mb, k, ai, lda, bj, ldb, cp);
+    else infl__dk_tile_avx2(mb, nb, k, ai, lda, bj, ldb, cp);
 }
 
-/* lower C -= A A^T, columns [jlo, jhi): infl__dk_syrk_avx2 with 8-column tiles; a tile
-   on the diagonal goes through a scratch tile of which only i >= j is added */
+INFL__DK_AVX512 static void infl__dk_gemm_avx512(int m, int n, int k, const double *a, int lda, const double *b,
+                                                 int ldb, double *c, int ldc) {
+    infl__dk_gemm_tiles(8, infl__dk_tile_avx512, m, n, k, a, lda, b, ldb, c, ldc);
+}
+
 INFL__DK_AVX512 static void infl__dk_syrk_avx512(int n, int k, const double *a, int lda, double *c, int ldc, int jlo,
                                                  int jhi) {
-    int i0, j0, i, j, jc, pc;
-    for (jc = jlo; jc < jhi; jc += INFL__DK_NC) {
-        int jn = jhi - jc < INFL__DK_NC ? jhi - jc : INFL__DK_NC;
-        for (pc = 0; pc < k; pc += INFL__DK_KC) {
-            int kb = k - pc < INFL__DK_KC ? k - pc : INFL__DK_KC;
-            const double *ap = a + (size_t)pc * lda;
-            for (i0 = (jc / 8) * 8; i0 < n; i0 += 8) {
-                int mb = n - i0 < 8 ? n - i0 : 8;
-                for (j0 = jc; j0 < jc + jn && j0 < i0 + mb;) {
-                    int nb = jc + jn - j0 < 8 ? jc + jn - j0 : 8;
-                    const double *ai = ap + i0, *bj = ap + j0;
-                    double *cp[8];
-                    if (nb < 8) nb = nb < 4 ? nb : 4;
-                    for (j = 0; j < nb; j++) cp[j] = infl__dk_col(c, n, ldc, j0 + j) + i0;
-                    if (j0 + nb - 1 <= i0) { /* tile entirely on or below the diagonal */
-                        if (nb == 8) infl__dk_tile8x8_avx512(mb, kb, ai, lda, bj, lda, cp);
-                        else infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, cp);
-                    } else {
-                        double t[64], *tp[8];
-                        for (i = 0; i < 64; i++) t[i] = 0.0;
-                        for (j = 0; j < 8; j++) tp[j] = t + 8 * j;
-                        if (nb == 8) infl__dk_tile8x8_avx512(mb, kb, ai, lda, bj, lda, tp);
-                        else infl__dk_tile_avx2(mb, nb, kb, ai, lda, bj, lda, tp);
-                        for (j = 0; j < nb; j++)
-                            for (i = 0; i < mb; i++)
-                                if (i0 + i >= j0 + j) cp[j][i] += t[j * 8 + i];
-                    }
-                    j0 += nb;
-                }
-            }
-        }
-    }
+    infl__dk_syrk_tiles(8, infl__dk_tile_avx512, n, k, a, lda, c, ldc, jlo, jhi);
 }
 
 static int infl__dk_have_avx512(void) {
