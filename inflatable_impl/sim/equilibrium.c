@@ -334,9 +334,8 @@ static void infl__sim_trace_step(const infl__sim_energy *e, const double *x, con
 /* ---- Newton */
 /* (the loops below visit the free variables only, in increasing order: a patch solve's
    driver works in the whole sheet's numbering, where most variables are held) */
-static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, const double *b, int64_t nvar) {
+static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, const double *b) {
     infl__sd_ksum s = { 0, 0 };
-    (void)nvar;
     for (int32_t j = 0; j < e->num_free; j++) {
         int64_t i = e->free_var[j];
         infl__sd_ksum_add(&s, a[i] * b[i]);
@@ -345,8 +344,8 @@ static double infl__sim_free_dot(const infl__sim_energy *e, const double *a, con
 }
 
 /* the convergence norm of a force vector (weighted in mirror mode: the full model's norm) */
-static double infl__sim_force_norm(const infl__sim_energy *e, const double *a, int64_t nvar) {
-    if (!e->norm_weight) return sqrt(infl__sim_free_dot(e, a, a, nvar));
+static double infl__sim_force_norm(const infl__sim_energy *e, const double *a) {
+    if (!e->norm_weight) return sqrt(infl__sim_free_dot(e, a, a));
     infl__sd_ksum s = { 0, 0 };
     for (int32_t j = 0; j < e->num_free; j++) {
         int64_t i = e->free_var[j];
@@ -393,7 +392,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         ext.params.k = 0;
         (void)infl__sim_energy_eval(&ext, x, gext);
     }
-    double force_scale = infl__sim_force_norm(e, gext, nvar);
+    double force_scale = infl__sim_force_norm(e, gext);
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
     int local_fail = 0, local_off = 0, hess_current = 0, patch_stall = 0;
@@ -409,7 +408,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double energy = infl__sim_energy_eval(e, x, g);
     if (!isfinite(energy)) { st = infl__error(ctx, INFL_ERR_INVALID_ARGUMENT, "simulate: energy at the start is not finite"); goto done; }
     for (int it = 0;; it++) {
-        double gnorm = infl__sim_force_norm(e, g, nvar);
+        double gnorm = infl__sim_force_norm(e, g);
         stats->gradient_rel = gnorm / force_scale;
         stats->energy = energy;
         stats->iterations = it;
@@ -450,7 +449,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 stats->solve_seconds += ps.solve_seconds;
                 energy = infl__sim_energy_eval(e, x, g);
                 hess_current = 0;
-                double gn = infl__sim_force_norm(e, g, nvar);
+                double gn = infl__sim_force_norm(e, g);
                 if (opts->verbose)
                     fprintf(stderr, "   patch %d vertices: %d its, %d factorizations, |g|/F %.3e -> %.3e, E %.12e, %.3f s\n", (int)pv,
                             ps.iterations, ps.factorizations, gnorm / force_scale, gn / force_scale, energy, infl__seconds() - tp);
@@ -605,17 +604,17 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 }
                 if (opts->verbose) fprintf(stderr, "   curvature v^T H v / D = %.3e\n", curv / dscale);
                 if (curv < 0) {
-                    double len = sqrt(infl__sim_free_dot(e, step, step, nvar)), sign = gv > 0 ? -1.0 : 1.0;
+                    double len = sqrt(infl__sim_free_dot(e, step, step)), sign = gv > 0 ? -1.0 : 1.0;
                     for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] += sign * len * v[e->free_var[j]];
                     stats->curvature_steps++;
                 }
                 infl__free(ctx, w);
             }
         }
-        double slope = infl__sim_free_dot(e, g, step, nvar);
+        double slope = infl__sim_free_dot(e, g, step);
         if (!(slope < 0)) {
             /* not a descent direction: steepest descent scaled like the Newton step */
-            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar)), gu = sqrt(infl__sim_free_dot(e, g, g, nvar));
+            double sn = sqrt(infl__sim_free_dot(e, step, step)), gu = sqrt(infl__sim_free_dot(e, g, g));
             for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = -g[e->free_var[j]] * (sn / gu);
             slope = -sn * gu;
         }
@@ -627,7 +626,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 double m2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
                 if (m2 > big) { big = m2; bv = v; }
             }
-            fprintf(stderr, "   full step: |d| %.3e, max vertex move %.3e at (%.1f, %.1f)%s\n", sqrt(infl__sim_free_dot(e, step, step, nvar)),
+            fprintf(stderr, "   full step: |d| %.3e, max vertex move %.3e at (%.1f, %.1f)%s\n", sqrt(infl__sim_free_dot(e, step, step)),
                     sqrt(big), e->sheet->rest[2 * bv], e->sheet->rest[2 * bv + 1], e->sheet->fused[bv] ? " fused" : "");
         }
         /* backtracking Armijo */
@@ -646,8 +645,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
         if (!accepted) {
             if (++gd_fallbacks > 3) break;
             /* gradient step with the length of the Newton step */
-            double sn = sqrt(infl__sim_free_dot(e, step, step, nvar));
-            alpha = sn / sqrt(infl__sim_free_dot(e, g, g, nvar));
+            double sn = sqrt(infl__sim_free_dot(e, step, step));
+            alpha = sn / sqrt(infl__sim_free_dot(e, g, g));
             for (int bt = 0; bt < 40 && !accepted; bt++, alpha *= 0.5) {
                 for (int32_t j = 0; j < nf; j++) xt[e->free_var[j]] = x[e->free_var[j]] - alpha * g[e->free_var[j]];
                 new_energy = infl__sim_energy_eval(e, xt, NULL);
