@@ -34,6 +34,9 @@ static void infl_cmd_simulate_help(FILE *out) {
             "                      the edge length and its state carried over (coarse-to-fine)\n"
             "  --coarse-start      SVG input: that coarse-to-fine start for any sheet\n"
             "  --no-coarse-start   never\n"
+            "  --no-continuation   from the automatic start at a low load (p w / (E t) < 0.01, w the mean\n"
+            "                      channel width), Newton first solves at twice that threshold and then\n"
+            "                      lowers the pressure; this turns that off\n"
             "  --max-iter N        Newton iterations (default 200)\n"
             "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
             "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
@@ -161,6 +164,8 @@ int infl_cmd_simulate(int argc, char **argv) {
             o.planar_fused = 1;
         } else if (!strcmp(argv[i], "--no-coarse-start")) {
             coarse_start = 0;
+        } else if (!strcmp(argv[i], "--no-continuation")) {
+            o.load_continuation = 0;
         } else if (!strcmp(argv[i], "--coarse-start")) {
             coarse_start = 1;
         } else if (!strcmp(argv[i], "--json")) {
@@ -265,6 +270,10 @@ int infl_cmd_simulate(int argc, char **argv) {
         if (coarse_used) {
             infl_cli_json_int(&j, "coarse_vertices", coarse.num_vertices);
             infl_cli_json_int(&j, "coarse_iterations", coarse_iterations);
+        }
+        if (res.continuation_pressure_kpa > 0) {
+            infl_cli_json_number(&j, "continuation_pressure_kpa", res.continuation_pressure_kpa);
+            infl_cli_json_int(&j, "continuation_iterations", res.continuation_iterations);
         }
         infl_cli_json_number(&j, "energy", res.energy);
         infl_cli_json_number(&j, "elastic_energy", res.elastic_energy);

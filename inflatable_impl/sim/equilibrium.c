@@ -122,7 +122,8 @@ done:
     return st;
 }
 
-infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x) {
+infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x,
+                                   double *mean_width) {
     int32_t nv = s->num_vertices, nt = s->num_triangles;
     int64_t *adj_ptr = INFL__NEW(ctx, int64_t, (size_t)nv + 1);
     int32_t *adj = INFL__NEW(ctx, int32_t, 6 * (size_t)nt);
@@ -209,6 +210,13 @@ infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, doub
             if (dist[adj[k]] > best) { best = dist[adj[k]]; up = adj[k]; }
         half[v] = up >= 0 ? half[up] : dist[v];
         if (!isfinite(half[v])) half[v] = 0;
+    }
+    if (mean_width) {
+        double sum = 0;
+        int32_t cnt = 0;
+        for (int32_t v = 0; v < nv; v++)
+            if (!s->fused[v] && half[v] > 0) { sum += half[v]; cnt++; }
+        *mean_width = cnt > 0 ? 2 * sum / cnt : 0;
     }
     double *plane = NULL;
     if (contract) {

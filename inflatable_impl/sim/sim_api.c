@@ -23,6 +23,7 @@ void infl_sim_defaults(infl_sim_opts *o) {
     o->newton_cg_iter = -1;
     o->factor_reuse_iter = 0;
     o->patch_solves = -1;
+    o->load_continuation = -1;
 }
 
 void infl_sim_result_free(infl_ctx *ctx, infl_sim_result *r) {
@@ -96,6 +97,35 @@ static infl_status infl__sim_sheet_from_mesh(infl_ctx *ctx, const infl_mesh *res
     return st;
 }
 
+/* The load continuation's first pressure (load_continuation), 0 for none: Pi = p w / (E t)
+   below 0.01 starts at Pi = 0.02. w = 0 (a given start) or no pressure: none. */
+#define INFL__SIM_CONTINUATION_BELOW 0.01
+#define INFL__SIM_CONTINUATION_FIRST 0.02
+static double infl__sim_continuation_pressure(const infl_sim_opts *o, double mean_width) {
+    if (o->load_continuation == 0 || o->start_top || o->fit_weight > 0 || !(mean_width > 0) || !(o->pressure_kpa > 0))
+        return 0;
+    double et = o->young_mpa * o->thickness_mm; /* N/mm */
+    double load = o->pressure_kpa * 1e-3 * mean_width / et;
+    if (!(load < INFL__SIM_CONTINUATION_BELOW)) return 0;
+    return INFL__SIM_CONTINUATION_FIRST * et / mean_width * 1e3;
+}
+
+/* the Newton work of a continuation's first level added to the final one's */
+static void infl__sim_stats_add(infl__sim_newton_stats *s, const infl__sim_newton_stats *a) {
+    s->iterations += a->iterations;
+    s->failed_factorizations += a->failed_factorizations;
+    s->curvature_steps += a->curvature_steps;
+    s->factorizations += a->factorizations;
+    s->assembly_seconds += a->assembly_seconds;
+    s->factor_seconds += a->factor_seconds;
+    s->solve_seconds += a->solve_seconds;
+    s->cg_iterations += a->cg_iterations;
+    s->reused_factors += a->reused_factors;
+    s->patch_solves += a->patch_solves;
+    s->patch_iterations += a->patch_iterations;
+    s->patch_factorizations += a->patch_factorizations;
+}
+
 infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl_sim_opts *opts_in,
                                 infl_sim_result *result) {
     double t_start = infl__seconds();
@@ -117,6 +147,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     memset(&energy, 0, sizeof energy);
     infl_sim_result r;
     memset(&r, 0, sizeof r);
+    double mean_width = 0; /* of the automatic start (0: a given start) */
     if (!x || !fixed) { st = infl__no_memory(ctx, "simulate"); goto done; }
     if (opts.start_top) {
         infl__sim_sheet_gather(&sheet, opts.start_top, opts.start_bottom, x);
@@ -125,7 +156,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     } else {
         /* held vertices stay at rest: no in-plane contraction of the start then */
         int holds = opts.fix_outline || opts.fixed_vertices;
-        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, opts.start_contract && !holds, x);
+        st = infl__sim_initial_bump(ctx, &sheet, opts.start_bump, opts.start_contract && !holds, x, &mean_width);
         if (st != INFL_OK) goto done;
         for (int32_t v = 0; v < sheet.num_vertices; v++) {
             if (!((opts.fix_outline && sheet.boundary[v]) || (opts.fixed_vertices && opts.fixed_vertices[v]))) continue;
@@ -211,9 +242,28 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif
-    infl__sim_newton_stats stats;
+    infl__sim_newton_stats stats, cstats;
+    memset(&cstats, 0, sizeof cstats);
+    double p_first = infl__sim_continuation_pressure(&opts, mean_width);
+    if (p_first > 0) {
+        /* load continuation (see load_continuation): the equilibrium at the higher load first */
+        double p0 = energy.params.pressure, g0[3], scale = p_first / opts.pressure_kpa;
+        infl__sim_newton_opts first = nopts;
+        first.tolerance = fmax(opts.tolerance, 1e-6);
+        for (int c = 0; c < 3; c++) g0[c] = energy.params.gravity[c];
+        energy.params.pressure = p0 * scale;
+        for (int c = 0; c < 3; c++) energy.params.gravity[c] = g0[c] * scale;
+        st = infl__sim_newton_cg(&energy, x, &first, &cgopts, &cstats);
+        energy.params.pressure = p0;
+        for (int c = 0; c < 3; c++) energy.params.gravity[c] = g0[c];
+        if (st != INFL_OK) goto done;
+        cgopts.ordering = cstats.ordering_used; /* the same pattern: no second AUTO trial */
+        r.continuation_pressure_kpa = p_first;
+        r.continuation_iterations = cstats.iterations;
+    }
     st = infl__sim_newton_cg(&energy, x, &nopts, &cgopts, &stats);
     if (st != INFL_OK) goto done;
+    infl__sim_stats_add(&stats, &cstats);
     if (par.mirror) {
         /* back to the two-sheet model for the result (states and strains of both sheets) */
         infl__sim_mirror_bottom(&sheet, x);

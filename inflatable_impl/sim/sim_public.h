@@ -76,6 +76,14 @@ typedef struct infl_sim_opts {
                                    (infl_ordering: AMD or NESTED_DISSECTION); default AUTO (the one
                                    with fewer predicted flops; both are computed). A coarse-to-fine
                                    solve passes the coarse level's ordering_used to the fine one. */
+    int load_continuation;      /* automatic start only (no start_top, no target springs): when the
+                                   load Pi = p w / (E t) is below 0.01 (w: the sheet's mean channel
+                                   width, twice the start model's mean half-width), first the
+                                   equilibrium at Pi = 0.02 (pressure and weight scaled together,
+                                   tolerance 1e-6), then p from there. At low loads the tube start's
+                                   misfit, which does not scale with p, swamps the pressure forces
+                                   (doc/simulation.md: a 26k channel sheet at 10 kPa did not converge
+                                   in 200 steps). -1 (default): that rule; 0: off */
 } infl_sim_opts;
 
 typedef struct infl_sim_result {
@@ -85,7 +93,7 @@ typedef struct infl_sim_result {
                                    (+ the target springs' energy when fit_weight > 0) */
     double elastic_energy;      /* N mm */
     double volume;              /* enclosed volume, mm^3 */
-    int iterations;             /* Newton iterations */
+    int iterations;             /* Newton iterations (both levels of a load continuation) */
     int converged;              /* 1: gradient test held */
     double gradient_rel;        /* ||g_free|| / ||pressure + weight forces|| at the end */
     double max_strain;          /* max over triangles and sheets of sqrt(lambda1) - 1 */
@@ -101,6 +109,8 @@ typedef struct infl_sim_result {
     int reused_factors;         /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch_solves: solves, their Newton work */
     int ordering_used;          /* infl_ordering of the Newton Hessian's factor (AMD or NESTED_DISSECTION) */
+    double continuation_pressure_kpa; /* the load continuation's first pressure (0: none) */
+    int continuation_iterations;      /* its Newton iterations (included in iterations) */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);

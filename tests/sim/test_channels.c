@@ -166,10 +166,63 @@ static void test_fused_strips_contraction(void) {
     CHECK_NEAR(r.spacing, expect, 0.006 * expect);
 }
 
+/* Load continuation: 19 fusing lines 10 mm apart on a 200 x 125 mm sheet (11k vertices) at
+   3 kPa (Pi = 1.3e-3). From the tube start Newton stalled there (|g|/F 3.7e-2 after 200
+   steps, doc/simulation.md); the rule first solves at Pi = 0.02 for the mean channel width
+   (about 10 mm here) and then converges at 3 kPa. A given start is never continued. */
+static void test_load_continuation_low_pressure_sheet(void) {
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    char svg[4096];
+    int n = snprintf(svg, sizeof svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 125\">"
+                                      "<polygon class=\"outline\" points=\"0,0 200,0 200,125 0,125\"/>");
+    for (int k = 1; k <= 19; k++)
+        n += snprintf(svg + n, sizeof svg - (size_t)n, "<polyline class=\"fuse\" points=\"%d,10 %d,115\"/>", 10 * k, 10 * k);
+    n += snprintf(svg + n, sizeof svg - (size_t)n, "</svg>");
+    infl_curve_set cs;
+    REQUIRE(infl_sheet_svg_parse(ctx, svg, (size_t)n, &cs) == INFL_OK);
+    infl_sheet_mesh_opts mo;
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = 2.4;
+    infl_mesh m;
+    REQUIRE(infl_sheet_mesh(ctx, &cs, &mo, &m) == INFL_OK);
+    infl_curve_set_free(ctx, &cs);
+    infl_sim_opts o;
+    infl_sim_defaults(&o);
+    o.pressure_kpa = 3;
+    o.planar_fused = 1;
+    o.max_iter = 150;
+    infl_sim_result r;
+    infl_status st = infl_sheet_simulate(ctx, &m, &o, &r);
+    CHECK_MSG(st == INFL_OK, "%s", infl_ctx_message(ctx));
+    if (r.top) {
+        double et = 300 * 0.075, w = 0.02 * et / (r.continuation_pressure_kpa * 1e-3);
+        printf("    %d vertices: continued from %.1f kPa (mean width %.2f mm, %d iterations), %d in all, gradient %.2e\n",
+               (int)m.num_vertices, r.continuation_pressure_kpa, w, r.continuation_iterations, r.iterations,
+               r.gradient_rel);
+        CHECK(r.converged && r.gradient_rel <= 1e-9);
+        CHECK_MSG(w > 8 && w < 13, "mean channel width %g mm", w);
+        CHECK(r.continuation_iterations > 0 && r.continuation_iterations < r.iterations);
+        /* from that equilibrium as a given start: no continuation, already converged */
+        infl_sim_opts o2 = o;
+        o2.start_top = r.top;
+        o2.start_bottom = r.bottom;
+        infl_sim_result r2;
+        CHECK_OK(infl_sheet_simulate(ctx, &m, &o2, &r2));
+        CHECK(r2.continuation_pressure_kpa == 0 && r2.continuation_iterations == 0 && r2.iterations <= 1);
+        CHECK_REL(r2.energy, r.energy, 1e-12);
+        infl_sim_result_free(ctx, &r2);
+        infl_sim_result_free(ctx, &r);
+    }
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 static const infl_test TESTS[] = {
     TEST(test_exact_relations_reference),
     TEST(test_channels_low_pressure_limit),
     TEST(test_channels_finite_pressure_second_order),
     TEST(test_fused_strips_contraction),
+    TEST(test_load_continuation_low_pressure_sheet),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }

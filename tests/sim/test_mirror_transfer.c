@@ -26,7 +26,7 @@ static void test_mirror_energy_chain_rule(void) {
     uint8_t *fixed = calloc((size_t)n, 1);
     REQUIRE(x && gf && gm && xp && gp && gq && fixed);
     /* a symmetric bumpy state with all three tension states */
-    REQUIRE(infl__sim_initial_bump(ctx, &s, 1.0, 1, x) == INFL_OK);
+    REQUIRE(infl__sim_initial_bump(ctx, &s, 1.0, 1, x, NULL) == INFL_OK);
     infl__rng rng;
     infl__rng_seed(&rng, 7);
     for (int32_t v = 0; v < s.num_vertices; v++) {

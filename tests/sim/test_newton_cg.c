@@ -169,7 +169,7 @@ static void test_patch_returns_to_equilibrium(void) {
     double *gr = calloc((size_t)n, sizeof(double));
     uint8_t *fixed = calloc((size_t)n, 1);
     REQUIRE(x && xs && gr && fixed);
-    REQUIRE(infl__sim_initial_bump(ctx, &s, 1.0, 1, x) == INFL_OK);
+    REQUIRE(infl__sim_initial_bump(ctx, &s, 1.0, 1, x, NULL) == INFL_OK);
     for (int32_t v = 0; v < s.num_vertices; v++)
         if (s.fused[v]) fixed[3 * (int64_t)s.reduced[0][v] + 2] = 1;
     uint8_t *pins = calloc((size_t)n, 1);

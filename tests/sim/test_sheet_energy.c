@@ -148,7 +148,7 @@ static int test_se_setup(test_se_problem *p, double pressure, const double gravi
     if (infl__sim_energy_init(p->ctx, &p->e, &p->s, &par, NULL) != INFL_OK) return 0;
     int64_t n = 3 * (int64_t)p->s.num_reduced;
     p->x = calloc((size_t)n, sizeof(double));
-    if (infl__sim_initial_bump(p->ctx, &p->s, 0.7, 0, p->x) != INFL_OK) return 0;
+    if (infl__sim_initial_bump(p->ctx, &p->s, 0.7, 0, p->x, NULL) != INFL_OK) return 0;
     infl__rng rng;
     infl__rng_seed(&rng, seed);
     /* random in-plane squeeze / stretch so that all three states occur */
