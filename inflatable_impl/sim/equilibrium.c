@@ -403,6 +403,17 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
     double force_scale = infl__sim_force_norm(e, gext);
     if (!(force_scale > 0)) force_scale = 1;
     double gtol = cgo.abs_tolerance > 0 ? cgo.abs_tolerance : opts->tolerance * force_scale;
+    /* A volume above that of a sphere whose surface is both sheets stretched tenfold each way
+       (isoperimetric: V <= S^1.5 / (6 sqrt(pi)), S = 2 * 100 * rest area) means the sheet
+       inflates without bound: the pressure is above the neo-Hookean membrane's limit pressure
+       (p w / (E t) between 0.56 and 0.67 on a sheet of 10 mm channels, doc/simulation.md) and
+       the potential falls to -infinity. Newton stops there instead of running on. */
+    double volume_bound;
+    {
+        double area = 0;
+        for (int32_t t = 0; t < e->sheet->num_triangles; t++) area += e->sheet->area[t];
+        volume_bound = pow(200 * area, 1.5) / (6 * sqrt(INFL__SIM_PI));
+    }
     int local_fail = 0, local_off = 0, hess_current = 0, patch_stall = 0;
     infl__sim_local_opts local_cur;
     memset(&local_cur, 0, sizeof local_cur);
@@ -425,6 +436,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                     gnorm / force_scale, tau, lm, last_alpha, stats->failed_factorizations, infl__seconds() - t_start);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
         if (gnorm <= gtol) { stats->converged = 1; break; }
+        if (fabs(e->volume) > volume_bound) { stats->unbounded = 1; break; }
         if (it >= opts->max_iter) break;
         int patch_window = cgo.local && it > 0 && gnorm / force_scale < cgo.local->trigger &&
                            gnorm / force_scale >= cgo.local->trigger_low;

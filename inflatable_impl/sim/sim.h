@@ -176,6 +176,8 @@ typedef struct infl__sim_newton_stats {
     int reused_factors;        /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch solves and their Newton work */
     int ordering_used;         /* the Hessian factor's infl_ordering */
+    int unbounded;             /* 1: stopped because the volume passed the bound no equilibrium
+                                  reaches (the sheet inflates without bound) */
 } infl__sim_newton_stats;
 infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *g, const infl__sim_local_opts *lo,
                                   double tol_abs, infl__sim_newton_stats *patch_stats, int32_t *patch_vertices,

@@ -327,7 +327,13 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.patch_factorizations = stats.patch_factorizations;
     r.ordering_used = stats.ordering_used;
     r.seconds = infl__seconds() - t_start;
-    if (!r.converged)
+    if (stats.unbounded)
+        st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,
+                         "simulate: the sheet inflates without bound (volume %.3g mm^3 after %d iterations, more than a "
+                         "sphere of 100 times the sheets' area): no equilibrium at %g kPa, which is above the membrane's "
+                         "limit pressure (channels of width w: about p w / (E t) = 0.6)",
+                         r.volume, r.iterations, opts.pressure_kpa);
+    else if (!r.converged)
         st = infl__error(ctx, INFL_ERR_NOT_CONVERGED,
                          "simulate: Newton stopped after %d iterations with relative gradient %.3g (tolerance %.3g)",
                          r.iterations, r.gradient_rel, opts.tolerance);

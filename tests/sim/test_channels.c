@@ -218,11 +218,57 @@ static void test_load_continuation_low_pressure_sheet(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* Above the limit pressure (Pi = 1.5; the 10 mm channel sheet still has an equilibrium at
+   Pi = 0.56, none at 0.67) the potential is unbounded below: Newton stops once the volume
+   passes the bound, with a message that says so, long before its step budget. */
+static void test_unbounded_above_limit_pressure(void) {
+    test_grid g = test_grid_make_pattern(0, 0, 2 * TEST_CH_W, 6 * TEST_CH_W, 12, 24, 0);
+    double *fv = calloc((size_t)g.nv, sizeof(double));
+    for (int j = 0; j <= 24; j++)
+        for (int i = 0; i <= 12; i++) fv[j * 13 + i] = (i % 6 == 0 || j == 0 || j == 24) ? 1 : 0;
+    infl_mesh_attribute at;
+    memset(&at, 0, sizeof at);
+    strcpy(at.name, "fused");
+    at.domain = INFL_ATTR_VERTEX;
+    at.components = 1;
+    at.values = fv;
+    infl_mesh m;
+    memset(&m, 0, sizeof m);
+    m.num_vertices = g.nv;
+    m.num_triangles = g.nt;
+    m.vertices = g.xyz;
+    m.triangles = g.tris;
+    m.num_attributes = 1;
+    m.attributes = &at;
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    infl_sim_opts o;
+    infl_sim_defaults(&o);
+    o.pressure_kpa = 1.5 * TEST_CH_ET / TEST_CH_W * 1e3;
+    o.planar_fused = 1;
+    o.max_iter = 400;
+    infl_sim_result r;
+    CHECK_STATUS(infl_sheet_simulate(ctx, &m, &o, &r), INFL_ERR_NOT_CONVERGED);
+    CHECK(strstr(infl_ctx_message(ctx), "without bound") != NULL);
+    CHECK(r.top != NULL && !r.converged && r.iterations < 100);
+    printf("    Pi 1.5: stopped after %d iterations, volume %.3g mm^3\n", r.iterations, r.volume);
+    infl_sim_result_free(ctx, &r);
+    o.pressure_kpa = 0.5 * TEST_CH_ET / TEST_CH_W * 1e3; /* below the limit: an equilibrium */
+    CHECK_OK(infl_sheet_simulate(ctx, &m, &o, &r));
+    printf("    Pi 0.5: %d iterations, converged %d, max strain %.3f\n", r.iterations, r.converged, r.max_strain);
+    CHECK(r.converged && r.max_strain > 0.1 && r.max_strain < 3);
+    infl_sim_result_free(ctx, &r);
+    infl_ctx_destroy(ctx);
+    free(fv);
+    test_grid_free(&g);
+}
+
 static const infl_test TESTS[] = {
     TEST(test_exact_relations_reference),
     TEST(test_channels_low_pressure_limit),
     TEST(test_channels_finite_pressure_second_order),
     TEST(test_fused_strips_contraction),
     TEST(test_load_continuation_low_pressure_sheet),
+    TEST(test_unbounded_above_limit_pressure),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }
