@@ -255,7 +255,14 @@ int infl_cmd_simulate(int argc, char **argv) {
         infl_ctx_destroy(ctx);
         return code;
     }
-    if (st == INFL_ERR_NOT_CONVERGED) code = infl_cli_fail("simulate", ctx, st);
+    if (st == INFL_ERR_NOT_CONVERGED) {
+        int unbounded = strstr(infl_ctx_message(ctx), "without bound") != NULL;
+        code = infl_cli_fail("simulate", ctx, st);
+        if (!unbounded && !o.planar_fused && !o.fix_outline && o.gravity == 0)
+            fprintf(stderr, "inflatable simulate: if the sheet is meant to stay flat (e.g. parallel channels): its fusing "
+                            "lines are free hinges in the two-sheet model, which keeps folding; --planar-fused solves "
+                            "its mirror-symmetric equilibrium\n");
+    }
     infl_status wst = infl_sim_write_obj(ctx, outp, &rest, &res);
     if (wst) code = infl_cli_fail("simulate", ctx, wst);
     if (json) {
