@@ -108,12 +108,13 @@ int main(int argc, char **argv) {
         o.planar_fused = mirror;
         o.max_iter = 400; /* the library default is 200; the 100k sheet needs more */
         if (level > 0) o.tolerance = coarse_tol;
-        /* solver experiments: INFL_BENCH_CG / _REUSE / _PATCH / _NC override newton_cg_iter / factor_reuse_iter /
-           patch_solves / negative_curvature */
+        /* solver experiments: INFL_BENCH_CG / _REUSE / _PATCH / _NC / _EPS override newton_cg_iter /
+           factor_reuse_iter / patch_solves / negative_curvature / relaxed_stiffness_eps */
         if (getenv("INFL_BENCH_CG")) o.newton_cg_iter = atoi(getenv("INFL_BENCH_CG"));
         if (getenv("INFL_BENCH_REUSE")) o.factor_reuse_iter = atoi(getenv("INFL_BENCH_REUSE"));
         if (getenv("INFL_BENCH_PATCH")) o.patch_solves = atoi(getenv("INFL_BENCH_PATCH"));
         if (getenv("INFL_BENCH_NC")) o.negative_curvature = atoi(getenv("INFL_BENCH_NC"));
+        if (getenv("INFL_BENCH_EPS")) o.relaxed_stiffness_eps = atof(getenv("INFL_BENCH_EPS"));
         double *start = NULL;
         if (prev.top) {
             o.ordering = prev.ordering_used; /* the coarse level's choice (no second AUTO trial) */

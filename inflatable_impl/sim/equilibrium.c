@@ -649,6 +649,20 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             fprintf(stderr, "   full step: |d| %.3e, max vertex move %.3e at (%.1f, %.1f)%s\n", sqrt(infl__sim_free_dot(e, step, step)),
                     sqrt(big), e->sheet->rest[2 * bv], e->sheet->rest[2 * bv + 1], e->sheet->fused[bv] ? " fused" : "");
         }
+#ifdef INFL__SIM_TRACE
+        double trace_dhd = 0, trace_slope = slope;
+        if (opts->verbose) {
+            double *dv = INFL__NEW(ctx, double, (size_t)nf), *hd = INFL__NEW(ctx, double, (size_t)nf);
+            if (dv && hd) {
+                for (int32_t j = 0; j < nf; j++) dv[j] = step[e->free_var[j]];
+                infl_sparse_matvec(&e->hessian, dv, hd);
+                for (int32_t j = 0; j < nf; j++) trace_dhd += dv[j] * hd[j];
+            }
+            infl__free(ctx, dv);
+            infl__free(ctx, hd);
+        }
+        double trace_e0 = energy;
+#endif
         /* backtracking Armijo */
         double alpha = 1, new_energy = energy;
         int accepted = 0;
@@ -706,6 +720,12 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             energy = infl__sim_energy_eval(e, x, g);
         }
 #ifdef INFL__SIM_TRACE
+        if (opts->verbose) {
+            double gd_new = infl__sim_free_dot(e, g, step);
+            fprintf(stderr, "   secant: dHd %.4e  (g1-g0).d/alpha %.4e  ratio %.3f  dE %.4e predicted %.4e\n", trace_dhd,
+                    (gd_new - trace_slope) / alpha, (gd_new - trace_slope) / alpha / trace_dhd, energy - trace_e0,
+                    alpha * trace_slope + 0.5 * alpha * alpha * trace_dhd);
+        }
         if (opts->verbose) {
             if (!trace_state) trace_state = INFL__NEW(ctx, int8_t, (size_t)e->num_elements);
             if (trace_state) infl__sim_trace_step(e, x, step, alpha, trace_state, it == 0);
