@@ -27,6 +27,8 @@ int infl_cmd_gcode(int argc, char **argv);
 /* Context with a progress bar on stderr when it is a terminal (unless quiet). */
 infl_ctx *infl_cli_context(int quiet, int threads);
 void infl_cli_progress_done(void);
+/* monotonic wall clock, seconds */
+double infl_cli_now(void);
 /* Report a library failure: "inflatable CMD: <status>: <message>" on stderr; returns INFL_CLI_ERROR. */
 int infl_cli_fail(const char *cmd, infl_ctx *ctx, infl_status status);
 /* Report bad usage and return INFL_CLI_USAGE. */

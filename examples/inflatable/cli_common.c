@@ -3,6 +3,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 typedef struct infl_cli_bar {
@@ -163,4 +164,10 @@ void infl_cli_json_object_begin(infl_cli_json *j, const char *key) {
 void infl_cli_json_object_end(infl_cli_json *j) {
     fputc('}', j->out);
     if (j->depth > 0) j->depth--;
+}
+
+double infl_cli_now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }

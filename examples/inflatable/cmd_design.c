@@ -79,12 +79,6 @@ static void infl_cli_path(char *buf, size_t cap, const char *dir, const char *na
     snprintf(buf, cap, "%s/%s", dir, name);
 }
 
-static double infl_cli_now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Width and height (mm) of the sheet: the bounding box of its outline curves. */
 static void infl_cli_sheet_size(const infl_curve_set *curves, double size[2]) {
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};

@@ -230,6 +230,7 @@ int infl_cmd_simulate(int argc, char **argv) {
     }
     double *coarse_state = NULL;
     int coarse_iterations = 0, coarse_used = 0;
+    double t_solve = infl_cli_now(), coarse_seconds = 0; /* JSON seconds: coarse level + fine solve */
     if (coarse.num_vertices > 0) {
         coarse_state = malloc(6 * sizeof(double) * (size_t)rest.num_vertices);
         int ordering = INFL_ORDER_AUTO;
@@ -240,9 +241,11 @@ int infl_cmd_simulate(int argc, char **argv) {
             o.start_bottom = coarse_state + 3 * (size_t)rest.num_vertices;
             coarse_used = 1;
         }
+        coarse_seconds = infl_cli_now() - t_solve;
     }
     infl_sim_result res;
     st = infl_sheet_simulate(ctx, &rest, &o, &res);
+    double seconds = infl_cli_now() - t_solve;
     o.start_top = o.start_bottom = NULL;
     free(coarse_state);
     infl_mesh_free(ctx, &start);
@@ -277,6 +280,7 @@ int infl_cmd_simulate(int argc, char **argv) {
         if (coarse_used) {
             infl_cli_json_int(&j, "coarse_vertices", coarse.num_vertices);
             infl_cli_json_int(&j, "coarse_iterations", coarse_iterations);
+            infl_cli_json_number(&j, "coarse_seconds", coarse_seconds);
         }
         if (res.continuation_pressure_kpa > 0) {
             infl_cli_json_number(&j, "continuation_pressure_kpa", res.continuation_pressure_kpa);
@@ -289,14 +293,14 @@ int infl_cmd_simulate(int argc, char **argv) {
         infl_cli_json_bool(&j, "converged", res.converged);
         infl_cli_json_number(&j, "gradient_rel", res.gradient_rel);
         infl_cli_json_number(&j, "max_strain", res.max_strain);
-        infl_cli_json_number(&j, "seconds", res.seconds);
+        infl_cli_json_number(&j, "seconds", seconds);
         infl_cli_json_number(&j, "assembly_seconds", res.assembly_seconds);
         infl_cli_json_number(&j, "factor_seconds", res.factor_seconds);
         infl_cli_json_end(&j);
     } else if (!wst) {
         printf("%s: %d vertices, volume %.6g mm^3, max strain %.4f, %d Newton iterations%s, %.2f s\n", outp,
                (int)rest.num_vertices, res.volume, res.max_strain, res.iterations,
-               res.converged ? "" : " (not converged)", res.seconds);
+               res.converged ? "" : " (not converged)", seconds);
     }
     infl_sim_result_free(ctx, &res);
     infl_mesh_free(ctx, &rest);
