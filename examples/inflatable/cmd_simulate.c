@@ -11,6 +11,8 @@
 #include <string.h>
 
 #define INFL_CMD_SIMULATE_COARSE_MIN_VERTICES 60000
+#define INFL_CMD_SIMULATE_MAX_ITER 1000
+#define INFL_CMD_SIMULATE_COARSE_MAX_ITER 300
 
 static void infl_cmd_simulate_help(FILE *out) {
     fprintf(out,
@@ -37,7 +39,8 @@ static void infl_cmd_simulate_help(FILE *out) {
             "  --no-continuation   from the automatic start at a low load (p w / (E t) < 0.01, w the mean\n"
             "                      channel width), Newton first solves at twice that threshold and then\n"
             "                      lowers the pressure; this turns that off\n"
-            "  --max-iter N        Newton iterations (default 200)\n"
+            "  --max-iter N        Newton iterations (default 1000; a design's curves.svg re-meshed\n"
+            "                      and inflated from flat takes 200-400)\n"
             "  --tolerance T       relative gradient tolerance (default 1e-9)\n"
             "  --max-edge MM       SVG input: longest mesh edge (default: the SVG's data-max-edge-mm,\n"
             "                      which a design's curves.svg carries, else bounding box / 60)\n"
@@ -105,6 +108,9 @@ static int infl_cmd_simulate_coarse_start(infl_ctx *ctx, const infl_mesh *coarse
                                           int *ordering) {
     infl_sim_opts co = *fine_opts;
     co.tolerance = fmax(fine_opts->tolerance, 1e-6);
+    /* a coarse level that does not converge only drops the coarse start: it gets a smaller budget
+       (the channel sheets' coarse levels took 51-107 steps) */
+    if (co.max_iter > INFL_CMD_SIMULATE_COARSE_MAX_ITER) co.max_iter = INFL_CMD_SIMULATE_COARSE_MAX_ITER;
     infl_sim_result cr;
     infl_status st = infl_sheet_simulate(ctx, coarse, &co, &cr);
     if (st != INFL_OK) {
@@ -124,6 +130,9 @@ int infl_cmd_simulate(int argc, char **argv) {
     double max_edge = 0;
     infl_sim_opts o;
     infl_sim_defaults(&o);
+    /* the command's budget is larger than the library's 200: a design's curves.svg inflated
+       from flat needs 215 (demo canopy) to 376 (saddle) steps (doc/design.md) */
+    o.max_iter = INFL_CMD_SIMULATE_MAX_ITER;
     double default_pressure = o.pressure_kpa;
     o.pressure_kpa = -1; /* not given */
     for (int i = 1; i < argc; i++) {
