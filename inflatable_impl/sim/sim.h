@@ -194,9 +194,9 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                                 const infl__sim_newton_cg_opts *cg, infl__sim_newton_stats *stats);
 /* A start: top +z, bottom -z bump shaped like circular tubes of the local channel width
    (scale 1: the circular cross-section); contract = 1 also moves the sheet in-plane as the
-   tubes would (least-squares fit of the tube model's in-plane contraction). */
-/* mean_width (may be NULL): twice the mean half-width D over the vertices with air, the sheet's
-   typical channel width (the load continuation's length scale) */
+   tubes would (least-squares fit of the tube model's in-plane contraction). mean_width (may
+   be NULL): twice the mean half-width D over the vertices with air, the sheet's typical
+   channel width (the load continuation's length scale). */
 infl_status infl__sim_initial_bump(infl_ctx *ctx, const infl__sim_sheet *s, double scale, int contract, double *x,
                                    double *mean_width);
 /* Target springs of the public fit_weight / fit_targets options (sim_api.c):
