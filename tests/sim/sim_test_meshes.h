@@ -92,28 +92,38 @@ static inline test_grid test_disc_make(double r, int nr) {
     return g;
 }
 
+/* the grid as a rest mesh; with fused_vals (one per vertex) also the "fused" vertex attribute,
+   stored in at (NULL: no attribute) */
+static inline infl_mesh test_grid_mesh(const test_grid *g, double *fused_vals, infl_mesh_attribute *at) {
+    infl_mesh m;
+    memset(&m, 0, sizeof m);
+    m.num_vertices = g->nv;
+    m.num_triangles = g->nt;
+    m.vertices = g->xyz;
+    m.triangles = g->tris;
+    if (fused_vals && at) {
+        memset(at, 0, sizeof *at);
+        strcpy(at->name, "fused");
+        at->domain = INFL_ATTR_VERTEX;
+        at->components = 1;
+        at->values = fused_vals;
+        m.num_attributes = 1;
+        m.attributes = at;
+    }
+    return m;
+}
+
 /* a 2-channel pillow: a 30 x 20 mm grid of nx x ny cells, the middle column fused from row 2
    to ny - 2 (the channels connect at both ends); fused_vals (one per vertex) backs the
    "fused" attribute at */
 static inline void test_center_line_grid(test_grid *g, infl_mesh *m, infl_mesh_attribute *at, double *fused_vals, int nx, int ny) {
     *g = test_grid_make(0, 0, 30, 20, nx, ny);
-    memset(m, 0, sizeof *m);
-    m->num_vertices = g->nv;
-    m->num_triangles = g->nt;
-    m->vertices = g->xyz;
-    m->triangles = g->tris;
     for (int v = 0; v < g->nv; v++) {
         int i = v % (nx + 1), j = v / (nx + 1);
         fused_vals[v] = (i == nx / 2 && j >= 2 && j <= ny - 2) ? 1 : 0;
         g->fused[v] = (uint8_t)fused_vals[v];
     }
-    memset(at, 0, sizeof *at);
-    strcpy(at->name, "fused");
-    at->domain = INFL_ATTR_VERTEX;
-    at->components = 1;
-    at->values = fused_vals;
-    m->num_attributes = 1;
-    m->attributes = at;
+    *m = test_grid_mesh(g, fused_vals, at);
 }
 
 #endif

@@ -43,24 +43,6 @@ static double test_ch_dist(const double *a, const double *b) {
     return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-/* the grid as a mesh with the "fused" vertex attribute fv (at: its storage) */
-static infl_mesh test_ch_mesh(const test_grid *g, double *fv, infl_mesh_attribute *at) {
-    memset(at, 0, sizeof *at);
-    strcpy(at->name, "fused");
-    at->domain = INFL_ATTR_VERTEX;
-    at->components = 1;
-    at->values = fv;
-    infl_mesh m;
-    memset(&m, 0, sizeof m);
-    m.num_vertices = g->nv;
-    m.num_triangles = g->nt;
-    m.vertices = g->xyz;
-    m.triangles = g->tris;
-    m.num_attributes = 1;
-    m.attributes = at;
-    return m;
-}
-
 /* two channels of flat width w (plus fused strips of width f w centred on the lines),
    length len * w, per cells across one period; measure at mid-length. */
 static test_ch_run test_ch_simulate(int per, int per_y, double len, double pressure_kpa, double f, int wall_tft) {
@@ -76,7 +58,7 @@ static test_ch_run test_ch_simulate(int per, int per_y, double len, double press
             if (dist <= strip_cells) fv[j * (nx + 1) + i] = 1;
         }
     infl_mesh_attribute at;
-    infl_mesh m = test_ch_mesh(&g, fv, &at);
+    infl_mesh m = test_grid_mesh(&g, fv, &at);
     infl_ctx *ctx = NULL;
     infl_ctx_create(&ctx, NULL);
     infl_sim_opts o;
@@ -233,7 +215,7 @@ static void test_unbounded_above_limit_pressure(void) {
     for (int j = 0; j <= 24; j++)
         for (int i = 0; i <= 12; i++) fv[j * 13 + i] = (i % 6 == 0 || j == 0 || j == 24) ? 1 : 0;
     infl_mesh_attribute at;
-    infl_mesh m = test_ch_mesh(&g, fv, &at);
+    infl_mesh m = test_grid_mesh(&g, fv, &at);
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     infl_sim_opts o;

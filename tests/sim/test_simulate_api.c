@@ -6,21 +6,11 @@
 #include "sim/sim.h"
 #include "sim_test_meshes.h"
 
-static infl_mesh test_api_mesh(test_grid *g) {
-    infl_mesh m;
-    memset(&m, 0, sizeof m);
-    m.num_vertices = g->nv;
-    m.num_triangles = g->nt;
-    m.vertices = g->xyz;
-    m.triangles = g->tris;
-    return m;
-}
-
 static void test_bad_input(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     test_grid g = test_grid_make(0, 0, 10, 10, 4, 4);
-    infl_mesh m = test_api_mesh(&g);
+    infl_mesh m = test_grid_mesh(&g, NULL, NULL);
     infl_sim_opts o;
     infl_sim_result r;
     infl_sim_defaults(&o);
@@ -71,7 +61,7 @@ static void test_gravity_fixed_outline_balance(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     test_grid g = test_grid_make(0, 0, 30, 20, 15, 10);
-    infl_mesh m = test_api_mesh(&g);
+    infl_mesh m = test_grid_mesh(&g, NULL, NULL);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 20;
@@ -131,7 +121,7 @@ static void test_volume_api_and_obj(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
     test_grid g = test_grid_make(0, 0, 20, 20, 10, 10);
-    infl_mesh m = test_api_mesh(&g);
+    infl_mesh m = test_grid_mesh(&g, NULL, NULL);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 30;
@@ -194,7 +184,7 @@ static void test_triangle_results_order(void) {
             g.tris[3 * u + a] = tmp;
         }
     }
-    infl_mesh m = test_api_mesh(&g);
+    infl_mesh m = test_grid_mesh(&g, NULL, NULL);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 20;
