@@ -31,7 +31,7 @@ static void infl__simasm_pack_element(const double *hm, const double *x, int air
             const double *blk = hm + 9 * (3 * a) + 3 * b; /* H[3a][3b] */
             if (a == b) {
                 for (int c = 0; c < 3; c++)
-                    for (int d = 0; d <= c; d++) *h++ = mult * (air ? blk[9 * c + d] - ps * 0.0 : blk[9 * c + d]);
+                    for (int d = 0; d <= c; d++) *h++ = mult * blk[9 * c + d]; /* (vh's diagonal blocks are 0) */
                 continue;
             }
             /* lower block (a, b): (p, q) = (b, a) cyclic when a = b + 1, else (a, b) = (2, 0)
