@@ -96,11 +96,30 @@ static void infl_cli_sheet_size(const infl_curve_set *curves, double size[2]) {
     size[1] = hi[1] > lo[1] ? hi[1] - lo[1] : 0;
 }
 
+/* The design's shape warning ("" when none): the free equilibrium more than 4 times the
+   issue's tolerances (mean 0.25%, max 1% of the diagonal) away from the target. With a
+   large release shift it says why: the springs held a shape the curves do not. */
+static const char *infl_cli_shape_warning(const infl_design_result *r, char *buf, size_t size) {
+    buf[0] = 0;
+    if (!r->released || (r->shape_error_mean_rel <= 0.01 && r->shape_error_max_rel <= 0.04)) return buf;
+    snprintf(buf, size,
+             "the free equilibrium misses the target: mean %.2f%%, max %.2f%% of the diagonal (held by the target "
+             "springs %.2f%%, %.2f%%)%s",
+             100 * r->shape_error_mean_rel, 100 * r->shape_error_max_rel, 100 * r->shape_error_mean_rel_attracted,
+             100 * r->shape_error_max_rel_attracted,
+             r->release_shift_mean_rel > 2 * r->shape_error_mean_rel_attracted
+                 ? "; releasing the springs moved the fusing curves far, so the curve layout does not hold this shape "
+                   "on its own (weakly curved targets do this: doc/design.md)"
+                 : "");
+    return buf;
+}
+
 static infl_status infl_cli_write_report(const char *path, const infl_cli_design_args *a, const infl_mesh *target,
                                          const infl_design_result *r, const infl_toolpath *tp, double total) {
     FILE *f = fopen(path, "w");
     infl_cli_json j;
     double size[2];
+    char warning[512];
     if (!f) return INFL_ERR_IO;
     infl_cli_sheet_size(&r->curves, size);
     infl_cli_json_begin(&j, f);
@@ -124,6 +143,8 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
     infl_cli_json_int(&j, "released", r->released);
     infl_cli_json_number(&j, "shape_error_mean_rel_attracted", r->shape_error_mean_rel_attracted);
     infl_cli_json_number(&j, "shape_error_max_rel_attracted", r->shape_error_max_rel_attracted);
+    infl_cli_json_number(&j, "release_shift_mean_rel", r->release_shift_mean_rel);
+    infl_cli_json_string(&j, "shape_warning", infl_cli_shape_warning(r, warning, sizeof warning));
     if (r->remeshed) {
         /* stage (vi): what re-simulating curves.svg gives (its mesh, from the design's state) */
         infl_cli_json_object_begin(&j, "remesh_check");
@@ -205,7 +226,7 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
     infl_toolpath tp;
     infl_toolpath_opts topts;
     infl_status st;
-    char path[4096];
+    char path[4096], warning[512];
     struct stat sb;
     double t0;
     if (parsed < 0) return INFL_CLI_OK;
@@ -329,6 +350,8 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
                r.seconds.simulate, r.seconds.shape_opt, r.shape_opt_iterations, r.seconds.release,
                r.sim.converged ? "converged" : "not converged", r.sim.iterations, r.sim.gradient_rel);
     }
+    if (!a.json && infl_cli_shape_warning(&r, warning, sizeof warning)[0])
+        fprintf(stderr, "inflatable %s: warning: %s\n", cmd, warning);
 done:
     infl_toolpath_free(ctx, &tp);
     infl_design_result_free(ctx, &r);

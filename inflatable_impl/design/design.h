@@ -154,7 +154,7 @@ infl_status infl__curves_follow(infl_ctx *ctx, const infl_mesh *old_sheet, const
                                 double cell, double tol, infl_curve_set *curves);
 /* rigid alignment to the target (flow_fit.c): Kabsch fit p -> q; x -> R x + t; the fit to
    seeds refined by `rounds` closest-point steps; fused vertices' mean / max distance to the
-   target over the diagonal */
+   target over the diagonal; the mean shift of fused vertices between two states */
 void infl__flow_rigid_fit(int32_t n, const double *p, const double *q, double r[9], double t[3]);
 void infl__flow_apply(const double r[9], const double t[3], int32_t n, const double *in, double *out);
 infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int32_t n, const double *p, const double *q,
@@ -162,6 +162,7 @@ infl_status infl__flow_align(infl_ctx *ctx, const infl_mesh_bvh *target_bvh, int
 void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double *fused, const double *top, double diagonal,
                       double *mean_rel, double *max_rel);
 int32_t infl__flow_gather_fused(int32_t nv, const double *fused, const double *pos, double *out);
+double infl__flow_shift(int32_t nv, const double *fused, const double *held, const double *pos);
 /* the flow's equilibrium options (flow_shape_opt.c): opts->sim with the design's material and
    pressure, this start, springs of this weight toward targets (0: free), max_iter > 0
    replacing opts->sim's */

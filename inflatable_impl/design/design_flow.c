@@ -102,6 +102,7 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     infl_sheet_mesh_opts mopts;
     infl_sim_opts sopts;
     double *start_top = NULL, *start_bottom = NULL, *fused_sim = NULL, *fused_target = NULL, *anchors = NULL;
+    double *fused_held = NULL;
     double lo[3], hi[3], t0;
     int32_t v, nfused = 0;
     const double *fused;
@@ -183,7 +184,8 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
     fused_sim = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     fused_target = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
     anchors = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
-    if (!start_top || !start_bottom || !fused_sim || !fused_target || !anchors) {
+    fused_held = INFL__NEW(ctx, double, 3 * (size_t)out->sheet.num_vertices);
+    if (!start_top || !start_bottom || !fused_sim || !fused_target || !anchors || !fused_held) {
         st = infl__no_memory(ctx, "design");
         goto done;
     }
@@ -261,11 +263,15 @@ infl_status infl_design(infl_ctx *ctx, const infl_mesh *target, const infl_desig
         t0 = infl__seconds();
         out->attracted_iterations = out->sim.iterations;
         out->attracted_gradient_rel = out->sim.gradient_rel;
+        /* the attracted fused positions (target frame), to measure how far the release moves them */
+        (void)infl__flow_gather_fused(out->sheet.num_vertices, fused, out->inflated_top, fused_held);
         st = infl__flow_equilibrium(ctx, &out->sheet, opts, out, 0, NULL, opts->release_max_iter, 0);
         if (st != INFL_OK) goto done;
         out->released = 1;
         st = infl__flow_measure(ctx, target_bvh, fused, nfused, fused_target, 0, fused_sim, out);
         if (st != INFL_OK) goto done;
+        out->release_shift_mean_rel = infl__flow_shift(out->sheet.num_vertices, fused, fused_held, out->inflated_top) /
+                                      out->bbox_diagonal_mm;
         out->seconds.release = infl__seconds() - t0;
     }
     infl__flow_place_sheet(out);
@@ -290,5 +296,6 @@ done:
     infl__free(ctx, fused_sim);
     infl__free(ctx, fused_target);
     infl__free(ctx, anchors);
+    infl__free(ctx, fused_held);
     return st;
 }

@@ -116,3 +116,18 @@ void infl__flow_error(const infl_mesh_bvh *target_bvh, int32_t nv, const double 
     *mean_rel = n ? sum / n / diagonal : 0;
     *max_rel = mx / diagonal;
 }
+
+/* mean distance between the fused vertices packed in `held` (infl__flow_gather_fused's
+   order) and the same vertices of `pos` (3 per vertex) */
+double infl__flow_shift(int32_t nv, const double *fused, const double *held, const double *pos) {
+    double sum = 0;
+    int32_t n = 0;
+    for (int32_t v = 0; v < nv; v++) {
+        const double *a, *b;
+        if (!(fused && fused[v] != 0)) continue;
+        a = held + 3 * (size_t)n++;
+        b = pos + 3 * (size_t)v;
+        sum += sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    }
+    return n ? sum / n : 0;
+}

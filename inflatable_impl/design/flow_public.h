@@ -66,6 +66,8 @@ typedef struct infl_design_result {
     /* stage (v): with released = 1, sim and shape_error_* are the free equilibrium's */
     int released;
     double shape_error_mean_rel_attracted, shape_error_max_rel_attracted; /* the target-attracted equilibrium */
+    double release_shift_mean_rel;   /* mean distance the fused vertices moved in the release (attracted to free
+                                        state, both in the target's frame) / bbox diagonal */
     int attracted_iterations;        /* Newton iterations of the attracted equilibrium (all solves) */
     double attracted_gradient_rel;
     /* stage (vi), the re-simulation check (remeshed = 1 when it ran; 0 also when the curves could

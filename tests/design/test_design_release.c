@@ -30,6 +30,10 @@ static void test_release_reports_the_free_equilibrium(void) {
     CHECK(r.released == 1);
     CHECK(r.sim.fit_energy == 0);
     CHECK(isfinite(r.shape_error_mean_rel_attracted) && r.shape_error_max_rel_attracted >= r.shape_error_mean_rel_attracted);
+    /* the release shift bounds the change of the mean error (triangle inequality per
+       fused vertex: |d(x_free, T) - d(x_held, T)| <= |x_free - x_held|); a released sheet moves */
+    CHECK(r.release_shift_mean_rel > 0 && r.release_shift_mean_rel < 0.1);
+    CHECK(fabs(r.shape_error_mean_rel - r.shape_error_mean_rel_attracted) <= r.release_shift_mean_rel * (1 + 1e-12));
     const double *fused = test_rel_fused(&r.sheet);
     REQUIRE(fused);
     /* inflated_top = R sim.top + t: pairwise distances kept */
