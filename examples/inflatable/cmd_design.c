@@ -96,21 +96,32 @@ static void infl_cli_sheet_size(const infl_curve_set *curves, double size[2]) {
     size[1] = hi[1] > lo[1] ? hi[1] - lo[1] : 0;
 }
 
-/* The design's shape warning ("" when none): the free equilibrium more than 4 times the
-   issue's tolerances (mean 0.25%, max 1% of the diagonal) away from the target. With a
-   large release shift it says why: the springs held a shape the curves do not. */
+/* The design's shape warning ("" when none): the free equilibrium, or the re-meshed
+   curves.svg's (the re-simulation check), more than 4 times the issue's tolerances (mean
+   0.25%, max 1% of the diagonal) away from the target. It says why when the release moved
+   far (the springs held a shape the curves do not) or only the re-mesh misses (the design's
+   shape is one of several equilibria of its curves). */
 static const char *infl_cli_shape_warning(const infl_design_result *r, char *buf, size_t size) {
     buf[0] = 0;
-    if (!r->released || (r->shape_error_mean_rel <= 0.01 && r->shape_error_max_rel <= 0.04)) return buf;
-    snprintf(buf, size,
-             "the free equilibrium misses the target: mean %.2f%%, max %.2f%% of the diagonal (held by the target "
-             "springs %.2f%%, %.2f%%)%s",
-             100 * r->shape_error_mean_rel, 100 * r->shape_error_max_rel, 100 * r->shape_error_mean_rel_attracted,
-             100 * r->shape_error_max_rel_attracted,
-             r->release_shift_mean_rel > 2 * r->shape_error_mean_rel_attracted
-                 ? "; releasing the springs moved the fusing curves far, so the curve layout does not hold this shape "
-                   "on its own (weakly curved targets do this: doc/design.md)"
-                 : "");
+    if (!r->released) return buf;
+    if (r->shape_error_mean_rel > 0.01 || r->shape_error_max_rel > 0.04) {
+        snprintf(buf, size,
+                 "the free equilibrium misses the target: mean %.2f%%, max %.2f%% of the diagonal (held by the "
+                 "target springs %.2f%%, %.2f%%)%s",
+                 100 * r->shape_error_mean_rel, 100 * r->shape_error_max_rel, 100 * r->shape_error_mean_rel_attracted,
+                 100 * r->shape_error_max_rel_attracted,
+                 r->release_shift_mean_rel > 2 * r->shape_error_mean_rel_attracted
+                     ? "; releasing the springs moved the fusing curves far, so the curve layout does not hold this "
+                       "shape on its own (weakly curved targets do this: doc/design.md)"
+                     : "");
+    } else if (r->remeshed && (r->shape_error_mean_rel_remeshed > 0.01 || r->shape_error_max_rel_remeshed > 0.04)) {
+        snprintf(buf, size,
+                 "curves.svg re-meshed inflates far from the target: mean %.2f%%, max %.2f%% of the diagonal (the "
+                 "design's own mesh %.2f%%, %.2f%%); the designed shape is one of several equilibria of these curves "
+                 "and a fabricated sheet may inflate to another (weakly curved targets do this: doc/design.md)",
+                 100 * r->shape_error_mean_rel_remeshed, 100 * r->shape_error_max_rel_remeshed,
+                 100 * r->shape_error_mean_rel, 100 * r->shape_error_max_rel);
+    }
     return buf;
 }
 

@@ -295,6 +295,7 @@ int infl_cmd_simulate(int argc, char **argv) {
             infl_cli_json_number(&j, "continuation_pressure_kpa", res.continuation_pressure_kpa);
             infl_cli_json_int(&j, "continuation_iterations", res.continuation_iterations);
         }
+        if (res.saddle_escapes > 0) infl_cli_json_int(&j, "saddle_escapes", res.saddle_escapes);
         infl_cli_json_number(&j, "energy", res.energy);
         infl_cli_json_number(&j, "elastic_energy", res.elastic_energy);
         infl_cli_json_number(&j, "volume", res.volume);

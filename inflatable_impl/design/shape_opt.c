@@ -281,7 +281,7 @@ double infl__sopt_evaluate(infl__sopt *o, const double *z, double *grad) {
     if (!infl__sopt_set_rest(o, o->work_rest)) goto done;
     /* equilibrium of this design, from the best one's */
     memcpy(o->x, o->x_best, sizeof(double) * (size_t)nvar);
-    infl__sim_newton_opts nopts = { o->newton_max_iter, o->newton_tol, 0, 1 };
+    infl__sim_newton_opts nopts = { o->newton_max_iter, o->newton_tol, 0, 1, 0 };
 #ifdef INFL__SIM_TRACE
     nopts.verbose = 1;
 #endif

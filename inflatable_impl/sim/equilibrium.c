@@ -408,13 +408,18 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
        inflates without bound: the pressure is above the neo-Hookean membrane's limit pressure
        (p w / (E t) between 0.56 and 0.67 on a sheet of 10 mm channels, doc/simulation.md) and
        the potential falls to -infinity. Newton stops there instead of running on. */
-    double volume_bound;
+    double volume_bound, edge_scale;
     {
         double area = 0;
         for (int32_t t = 0; t < e->sheet->num_triangles; t++) area += e->sheet->area[t];
         volume_bound = pow(200 * area, 1.5) / (6 * sqrt(INFL__SIM_PI));
+        /* the edge of an equilateral triangle of the mean area: a saddle escape's first move */
+        edge_scale = e->sheet->num_triangles > 0 ? sqrt(4 * area / e->sheet->num_triangles / sqrt(3.0)) : 1;
     }
     int local_fail = 0, local_off = 0, hess_current = 0, patch_stall = 0;
+    /* saddle check: last_pd = the last factorization succeeded unshifted (at the damping level
+       <= 1e-8); verify = this iterate passed the gradient test and is being checked */
+    int last_pd = 0, verify = 0;
     infl__sim_local_opts local_cur;
     memset(&local_cur, 0, sizeof local_cur);
     if (cgo.local) local_cur = *cgo.local;
@@ -435,9 +440,16 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             fprintf(stderr, "newton %3d  E %.12e  |g|/F %.3e  tau %.2e lm %.2e alpha %.3g  failed %d  %.2f s\n", it, energy,
                     gnorm / force_scale, tau, lm, last_alpha, stats->failed_factorizations, infl__seconds() - t_start);
         if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
-        if (gnorm <= gtol) { stats->converged = 1; break; }
+        verify = 0;
+        if (gnorm <= gtol) {
+            if (!opts->saddle_check || last_pd) { stats->converged = 1; break; }
+            verify = 1; /* one more factorization at this point decides */
+        }
         if (fabs(e->volume) > volume_bound) { stats->unbounded = 1; break; }
-        if (it >= opts->max_iter) break;
+        if (it >= opts->max_iter) {
+            stats->converged = verify; /* (the gradient test holds; stability unknown) */
+            break;
+        }
         int patch_window = cgo.local && it > 0 && gnorm / force_scale < cgo.local->trigger &&
                            gnorm / force_scale >= cgo.local->trigger_low;
         if (patch_window && !local_off) {
@@ -490,7 +502,10 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 stats->gradient_rel = gnorm / force_scale;
                 stats->energy = energy;
                 if (!(gnorm == gnorm)) { st = infl__error(ctx, INFL_ERR_NOT_CONVERGED, "simulate: NaN gradient"); goto done; }
-                if (gnorm <= gtol) { stats->converged = 1; break; }
+                if (gnorm <= gtol) {
+                    if (!opts->saddle_check) { stats->converged = 1; break; }
+                    verify = 1; /* the patch moved x: its Hessian is unknown */
+                }
             } else if (opts->verbose) {
                 fprintf(stderr, "   no patch (%d vertices)\n", (int)pv);
             }
@@ -529,7 +544,7 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
            new factorization only when it does not converge in reuse_max_iter iterations
            (or meets non-positive curvature) */
         int reused = 0;
-        if (cgo.reuse_max_iter > 0 && have_factor) {
+        if (cgo.reuse_max_iter > 0 && have_factor && !verify) {
             int cg_it = 0, cg_st = 0;
             double cg_rel = 1;
             t0 = infl__seconds();
@@ -554,15 +569,25 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             /* warm shift: when the previous Hessian needed a shift above its damping level, start
                from half that shift instead of retrying lm (saves the failed factorization that
                retrying usually costs; measured -16% factorizations on three channel sheets) */
-            if (prev_shift > lm) {
+            if (prev_shift > lm && !verify) {
                 tau = fmax(lm, prev_shift / 2);
                 beta = fmax(tau / 2, beta_min);
             }
+            if (verify) tau = fmin(fmax(lm, 1e-10), 1e-8);
             have_factor = 0;
+            int first_try = 1;
+            double tau_fail = 0;
+            last_pd = 0;
             for (;;) {
                 st = infl_cholesky_factor(ctx, chol, &e->hessian, tau * dscale);
                 stats->factorizations++;
-                if (st == INFL_OK) break;
+                if (st == INFL_OK) {
+                    last_pd = first_try && tau <= 1e-8;
+                    if (verify) stats->check_factorizations++; /* (one less if it becomes a step) */
+                    break;
+                }
+                first_try = 0;
+                tau_fail = tau;
                 if (st != INFL_ERR_NOT_POSITIVE_DEFINITE) goto done;
                 tau = fmax(4 * tau, beta);
                 beta = fmax(tau / 2, beta_min);
@@ -573,6 +598,30 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             if (tau == lm) beta = fmax(beta / 2, beta_min);
             prev_shift = tau;
             stats->factor_seconds += infl__seconds() - t0;
+            if (verify && last_pd) { stats->converged = 1; break; } /* a minimum */
+            if (verify && opts->negative_curvature) {
+                /* indefinite at a stationary point: narrow the shift to within 20% of the
+                   smallest eigenvalue's magnitude (bisection in log scale between the last
+                   failed and the successful shift), so that the inverse iteration below finds
+                   that eigenvector in a few steps; the ladder may have overshot by decades */
+                double lo = tau_fail, hi = tau;
+                while (hi > 1.2 * lo) {
+                    double mid = sqrt(lo * hi);
+                    st = infl_cholesky_factor(ctx, chol, &e->hessian, mid * dscale);
+                    stats->factorizations++;
+                    stats->check_factorizations++;
+                    if (st == INFL_OK) hi = mid;
+                    else if (st == INFL_ERR_NOT_POSITIVE_DEFINITE) lo = mid;
+                    else goto done;
+                }
+                if (st != INFL_OK) {
+                    st = infl_cholesky_factor(ctx, chol, &e->hessian, hi * dscale);
+                    stats->factorizations++;
+                    stats->check_factorizations++;
+                    if (st != INFL_OK) goto done;
+                }
+                tau = prev_shift = hi;
+            }
             t0 = infl__seconds();
             if (cgo.cg_max_iter > 0 && tau > lm) {
                 /* undo the shift on the soft modes: CG on (H + lm s I) d = -g with the shifted factor */
@@ -591,7 +640,8 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             stats->solve_seconds += infl__seconds() - t0;
         }
         for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = rhs[j]; /* (held variables stay 0) */
-        if (opts->negative_curvature && !reused && tau > 0 && tau > lm) {
+        int escape = 0; /* a saddle escape step (verify) */
+        if (opts->negative_curvature && !reused && tau > 0 && (tau > lm || verify)) {
             /* the Hessian was indefinite: a few inverse iterations with the shifted factor
                find the most negative curvature direction v (its eigenvalue dominates
                (H + tau D)^-1); when v^T H v < 0 the step also moves along v, oriented
@@ -601,11 +651,12 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             double vn = 0;
             for (int32_t j = 0; j < nf; j++) vn += rhs[j] * rhs[j];
             vn = sqrt(vn);
-            if (vn > 0) {
+            if (vn > 0 || verify) {
                 double *w = INFL__NEW(ctx, double, (size_t)nf);
                 if (!w) { st = infl__no_memory(ctx, "Newton"); goto done; }
-                for (int32_t j = 0; j < nf; j++) w[j] = rhs[j] / vn;
-                for (int rep = 0; rep < 4 && st == INFL_OK; rep++) {
+                /* (at an exactly stationary point a fixed scrambled start instead) */
+                for (int32_t j = 0; j < nf; j++) w[j] = vn > 0 ? rhs[j] / vn : sin(1.0 + 7.3 * j);
+                for (int rep = 0; rep < (verify ? 20 : 4) && st == INFL_OK; rep++) {
                     st = infl_cholesky_solve(ctx, chol, 1, w, w);
                     double n2 = 0;
                     for (int32_t j = 0; j < nf; j++) n2 += w[j] * w[j];
@@ -623,7 +674,14 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                     gv += g[i] * v[i];
                 }
                 if (opts->verbose) fprintf(stderr, "   curvature v^T H v / D = %.3e\n", curv / dscale);
-                if (curv < 0) {
+                if (verify && curv < -1e-9 * dscale) {
+                    /* a saddle: the Newton step is ~0 there; move along v alone, its largest
+                       component first one edge length (halved below until the energy falls) */
+                    double vmax = 0, sign = gv > 0 ? -1.0 : 1.0;
+                    for (int32_t j = 0; j < nf; j++) vmax = fmax(vmax, fabs(w[j]));
+                    for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = sign * edge_scale / vmax * w[j];
+                    escape = 1;
+                } else if (curv < 0) {
                     double len = sqrt(infl__sim_free_dot(e, step, step)), sign = gv > 0 ? -1.0 : 1.0;
                     for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] += sign * len * v[e->free_var[j]];
                     stats->curvature_steps++;
@@ -631,8 +689,9 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
                 infl__free(ctx, w);
             }
         }
+        if (verify && !escape) { stats->converged = 1; break; } /* no direction of negative curvature found */
         double slope = infl__sim_free_dot(e, g, step);
-        if (!(slope < 0)) {
+        if (!(slope < 0) && !escape) {
             /* not a descent direction: steepest descent scaled like the Newton step */
             double sn = sqrt(infl__sim_free_dot(e, step, step)), gu = sqrt(infl__sim_free_dot(e, g, g));
             for (int32_t j = 0; j < nf; j++) step[e->free_var[j]] = -g[e->free_var[j]] * (sn / gu);
@@ -670,11 +729,21 @@ infl_status infl__sim_newton_cg(infl__sim_energy *e, double *x, const infl__sim_
             for (int32_t j = 0; j < nf; j++) xt[e->free_var[j]] = x[e->free_var[j]] + alpha * step[e->free_var[j]];
             new_energy = infl__sim_energy_eval(e, xt, NULL);
             if (!isfinite(new_energy)) continue;
+            if (escape) { /* strictly downhill, or the saddle is taken as a minimum */
+                if (new_energy < energy - 1e-14 * fabs(energy)) { accepted = 1; break; }
+                continue;
+            }
             if (new_energy <= energy + 1e-2 * alpha * slope) { accepted = 1; break; }
             if (fabs(1e-2 * alpha * slope) < 1e-12 * fabs(energy) && new_energy - energy < 1e-11 * fabs(energy)) {
                 accepted = 1;
                 break;
             }
+        }
+        if (escape) {
+            if (!accepted) { stats->converged = 1; break; }
+            stats->saddle_escapes++;
+            stats->check_factorizations--; /* this check became a Newton step */
+            if (opts->verbose) fprintf(stderr, "   saddle: left along negative curvature, dE %.3e\n", new_energy - energy);
         }
         if (!accepted) {
             if (++gd_fallbacks > 3) break;

@@ -172,7 +172,7 @@ infl_status infl__sim_local_solve(infl__sim_energy *e, double *x, const double *
     st = infl__sim_energy_init(ctx, &pe, &patch, &e->params, fixed);
     if (st != INFL_OK) goto done;
     if (pe.num_free == 0) goto done;
-    infl__sim_newton_opts no = { lo->max_iter, 1, 0, lo->negative_curvature };
+    infl__sim_newton_opts no = { lo->max_iter, 1, 0, lo->negative_curvature, 0 };
     /* AMD alone: the patches are strips along the seam, where nested dissection (which AUTO
        also computes, serially) does not win (on the 128k channel sheet AUTO picked AMD
        for all but two patches) */

@@ -138,6 +138,9 @@ typedef struct infl__sim_newton_opts {
     double tolerance;          /* ||g_free|| <= tol * ||pressure + gravity force|| */
     int verbose;
     int negative_curvature;    /* 1: add the negative-curvature direction after a shifted factorization */
+    int saddle_check;          /* 1: a point passing the gradient test whose last Hessian needed a shift
+                                  (or was never factored) is checked: when the Hessian there has a negative
+                                  curvature direction, Newton leaves along it instead of stopping */
 } infl__sim_newton_opts;
 /* Patch solves (local_solve.c): Newton on the vertices carrying the bulk of the residual */
 typedef struct infl__sim_local_opts {
@@ -176,6 +179,9 @@ typedef struct infl__sim_newton_stats {
     int reused_factors;        /* Newton steps solved with an earlier factor (no factorization) */
     int patch_solves, patch_iterations, patch_factorizations; /* patch solves and their Newton work */
     int ordering_used;         /* the Hessian factor's infl_ordering */
+    int saddle_escapes;        /* steps that left a stationary point along negative curvature */
+    int check_factorizations;  /* factorizations of the saddle checks, failed ones excluded (they count in
+                                  failed_factorizations): factorizations = iterations + failed + these */
     int unbounded;             /* 1: stopped because the volume passed the bound no equilibrium
                                   reaches (the sheet inflates without bound) */
 } infl__sim_newton_stats;

@@ -115,6 +115,8 @@ static void infl__sim_stats_add(infl__sim_newton_stats *s, const infl__sim_newto
     s->iterations += a->iterations;
     s->failed_factorizations += a->failed_factorizations;
     s->curvature_steps += a->curvature_steps;
+    s->saddle_escapes += a->saddle_escapes;
+    s->check_factorizations += a->check_factorizations;
     s->factorizations += a->factorizations;
     s->assembly_seconds += a->assembly_seconds;
     s->factor_seconds += a->factor_seconds;
@@ -227,7 +229,7 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
         energy.fit_coef = fit_coef;
         energy.fit_target = fit_target;
     }
-    infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature };
+    infl__sim_newton_opts nopts = { opts.max_iter, opts.tolerance, 0, opts.negative_curvature, opts.negative_curvature };
     /* CG direction and patch solves: by default (-1) in mirror solves, where they were measured
        (doc/simulation.md: 28k channel sheet 80 -> 33 iterations); off elsewhere (the design flow's
        free sheets with target springs keep the plain shifted Newton) */
@@ -322,6 +324,8 @@ infl_status infl_sheet_simulate(infl_ctx *ctx, const infl_mesh *rest, const infl
     r.failed_factorizations = stats.failed_factorizations;
     r.cg_iterations = stats.cg_iterations;
     r.reused_factors = stats.reused_factors;
+    r.saddle_escapes = stats.saddle_escapes;
+    r.check_factorizations = stats.check_factorizations;
     r.patch_solves = stats.patch_solves;
     r.patch_iterations = stats.patch_iterations;
     r.patch_factorizations = stats.patch_factorizations;

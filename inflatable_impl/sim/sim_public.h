@@ -51,7 +51,10 @@ typedef struct infl_sim_opts {
     double fit_weight;          /* N/mm^3 */
     int negative_curvature;     /* 1 (default): when the Hessian is indefinite, the Newton step also
                                    follows the most negative curvature direction (a few inverse
-                                   iterations with the shifted factor); 0: shifted Newton only */
+                                   iterations with the shifted factor), and a point that passes the
+                                   gradient test but whose Hessian is indefinite (a saddle, such as the
+                                   mirror-symmetric state of a sheet that buckles) is left along that
+                                   direction instead of being returned; 0: shifted Newton only */
     const double *fit_targets;  /* 3 per rest vertex */
     int mirror_solve;           /* with planar_fused, no weight along z and no target springs:
                                    1 (default) solves for the top sheet only, the bottom being its
@@ -111,6 +114,11 @@ typedef struct infl_sim_result {
     int ordering_used;          /* infl_ordering of the Newton Hessian's factor (AMD or NESTED_DISSECTION) */
     double continuation_pressure_kpa; /* the load continuation's first pressure (0: none) */
     int continuation_iterations;      /* its Newton iterations (included in iterations) */
+    int saddle_escapes;         /* times Newton met the gradient test at a saddle and left it along
+                                   negative curvature (negative_curvature) */
+    int check_factorizations;   /* factorizations of those saddle checks (the gradient test held where the
+                                   last Hessian needed a shift): factorizations = iterations +
+                                   failed_factorizations + check_factorizations */
 } infl_sim_result;
 
 void infl_sim_defaults(infl_sim_opts *opts);

@@ -206,6 +206,74 @@ static void test_load_continuation_low_pressure_sheet(void) {
     infl_ctx_destroy(ctx);
 }
 
+/* The mirror-symmetric state of a free channel sheet is a saddle of the two-sheet model: its
+   gradient vanishes, so the gradient test alone accepts it (0 iterations without the
+   negative-curvature option), but the sheet rolls up about the channels' axis to a lower
+   potential. With the saddle check Newton leaves it along negative curvature and converges to
+   a rolled state, which a re-solve then confirms as a minimum (its Hessian factors unshifted). */
+static void test_free_sheet_leaves_the_mirror_saddle(void) {
+    infl_ctx *ctx = NULL;
+    REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
+    char svg[4096];
+    int n = snprintf(svg, sizeof svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 160 100\">"
+                                      "<polygon class=\"outline\" points=\"0,0 160,0 160,100 0,100\"/>");
+    for (int k = 1; k <= 15; k++)
+        n += snprintf(svg + n, sizeof svg - (size_t)n, "<polyline class=\"fuse\" points=\"%d,10 %d,90\"/>", 10 * k, 10 * k);
+    n += snprintf(svg + n, sizeof svg - (size_t)n, "</svg>");
+    infl_curve_set cs;
+    REQUIRE(infl_sheet_svg_parse(ctx, svg, (size_t)n, &cs) == INFL_OK);
+    infl_sheet_mesh_opts mo;
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = 5;
+    infl_mesh m;
+    REQUIRE(infl_sheet_mesh(ctx, &cs, &mo, &m) == INFL_OK);
+    infl_curve_set_free(ctx, &cs);
+    infl_sim_opts o;
+    infl_sim_defaults(&o);
+    o.pressure_kpa = 50;
+    o.planar_fused = 1;
+    infl_sim_result rm, rs, rf, rc;
+    CHECK_OK(infl_sheet_simulate(ctx, &m, &o, &rm));
+    REQUIRE(rm.top && rm.converged);
+    infl_sim_opts of = o;
+    of.planar_fused = 0;
+    of.start_top = rm.top;
+    of.start_bottom = rm.bottom;
+    of.max_iter = 600;
+    of.negative_curvature = 0; /* the gradient test alone: the saddle is returned */
+    CHECK_OK(infl_sheet_simulate(ctx, &m, &of, &rs));
+    CHECK(rs.converged && rs.iterations == 0 && rs.saddle_escapes == 0);
+    CHECK_REL(rs.energy, rm.energy, 1e-12);
+    of.negative_curvature = 1;
+    infl_status st = infl_sheet_simulate(ctx, &m, &of, &rf);
+    CHECK_MSG(st == INFL_OK, "%s", infl_ctx_message(ctx));
+    REQUIRE(rf.top);
+    double zlo = INFINITY, zhi = -INFINITY;
+    for (int32_t v = 0; v < m.num_vertices; v++) {
+        double mid = 0.5 * (rf.top[3 * v + 2] + rf.bottom[3 * v + 2]);
+        zlo = fmin(zlo, mid);
+        zhi = fmax(zhi, mid);
+    }
+    printf("    %d vertices: mirror state %.6f N mm; left it %d time(s), %d iterations: %.6f N mm, mid-surface z span "
+           "%.1f mm\n",
+           (int)m.num_vertices, rm.energy, rf.saddle_escapes, rf.iterations, rf.energy, zhi - zlo);
+    CHECK(rf.converged && rf.gradient_rel <= 1e-9 && rf.saddle_escapes >= 1);
+    CHECK(rf.energy < rm.energy - 0.005 * fabs(rm.energy));
+    CHECK_MSG(zhi - zlo > 10, "mid-surface z span %.3g mm: still flat", zhi - zlo);
+    CHECK(rf.factorizations == rf.iterations + rf.failed_factorizations + rf.check_factorizations);
+    /* the rolled state: a minimum */
+    of.start_top = rf.top;
+    of.start_bottom = rf.bottom;
+    CHECK_OK(infl_sheet_simulate(ctx, &m, &of, &rc));
+    CHECK(rc.converged && rc.iterations == 0 && rc.saddle_escapes == 0 && rc.check_factorizations == 1);
+    infl_sim_result_free(ctx, &rm);
+    infl_sim_result_free(ctx, &rs);
+    infl_sim_result_free(ctx, &rf);
+    infl_sim_result_free(ctx, &rc);
+    infl_mesh_free(ctx, &m);
+    infl_ctx_destroy(ctx);
+}
+
 /* Above the limit pressure (Pi = 1.5; the 10 mm channel sheet still has an equilibrium at
    Pi = 0.56, none at 0.67) the potential is unbounded below: Newton stops once the volume
    passes the bound, with a message that says so, long before its step budget. */
@@ -246,5 +314,6 @@ static const infl_test TESTS[] = {
     TEST(test_fused_strips_contraction),
     TEST(test_load_continuation_low_pressure_sheet),
     TEST(test_unbounded_above_limit_pressure),
+    TEST(test_free_sheet_leaves_the_mirror_saddle),
 };
 int main(int argc, char **argv) { return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS)); }

@@ -145,9 +145,11 @@ static void test_mirror_solve_is_two_sheet_equilibrium(void) {
     CHECK_REL(rf.energy, rm.energy, 1e-9);
     CHECK_REL(rf.volume, rm.volume, 1e-7);
     CHECK(rm.num_variables == rf.num_variables);
-    /* bookkeeping: one successful factorization per Newton step, plus the failed ones */
-    CHECK(rm.factorizations == rm.iterations + rm.failed_factorizations);
-    CHECK(rf.factorizations == rf.iterations + rf.failed_factorizations);
+    /* bookkeeping: one successful factorization per Newton step, plus the failed ones and
+       those of the saddle check at the end */
+    CHECK(rm.factorizations == rm.iterations + rm.failed_factorizations + rm.check_factorizations);
+    CHECK(rf.factorizations == rf.iterations + rf.failed_factorizations + rf.check_factorizations);
+    CHECK(rm.saddle_escapes == 0 && rf.saddle_escapes == 0);
     printf("    mirror %d iterations / %d factorizations, two-sheet %d / %d; energy %.12g vs %.12g\n",
                    rm.iterations, rm.factorizations, rf.iterations, rf.factorizations, rm.energy, rf.energy);
     infl_sim_result_free(ctx, &rm);

@@ -140,8 +140,9 @@ static void test_cg_and_patches_same_equilibrium(void) {
                                        fabs(fast.bottom[3 * v + c] - plain.bottom[3 * v + c])));
             CHECK_MSG(dx <= 1e-5, "positions differ by %.3e mm", dx);
             /* bookkeeping of the main driver: one factorization per step not solved with an
-               earlier factor, plus the failed ones */
-            CHECK(fast.factorizations == fast.iterations - fast.reused_factors + fast.failed_factorizations);
+               earlier factor, plus the failed ones and those of a saddle check */
+            CHECK(fast.factorizations ==
+                  fast.iterations - fast.reused_factors + fast.failed_factorizations + fast.check_factorizations);
             printf("    %s%s: plain %d iterations / %d factorizations; CG %d / %d, %d CG iterations, %d steps with the "
                    "previous factor, %d patch solves; energy %.12g vs %.12g\n", mirror ? "mirror" : "two-sheet",
                    variant ? " + reuse" : "", plain.iterations, plain.factorizations, fast.iterations, fast.factorizations,
@@ -184,7 +185,7 @@ static void test_patch_returns_to_equilibrium(void) {
     par.mirror = 1;
     infl__sim_energy e;
     REQUIRE(infl__sim_energy_init(ctx, &e, &s, &par, fixed) == INFL_OK);
-    infl__sim_newton_opts no = { 200, 1e-10, 0, 1 };
+    infl__sim_newton_opts no = { 200, 1e-10, 0, 1, 0 };
     infl__sim_newton_stats ns;
     CHECK_OK(infl__sim_newton(&e, x, &no, &ns));
     CHECK(ns.converged);
