@@ -4,31 +4,8 @@
    directory is left alone without --force. */
 #include "../harness.h"
 #include "../../inflatable.h"
+#include "cli_tool.h"
 #include <sys/stat.h>
-#include <sys/wait.h>
-
-static char tool[1024] = "build/inflatable";
-
-static int test_design_run(const char *args, const char *outfile) {
-    char cmd[4096];
-    snprintf(cmd, sizeof cmd, "%s design %s >%s 2>/dev/null", tool, args, outfile ? outfile : "/dev/null");
-    int rc = system(cmd);
-    if (rc == -1 || !WIFEXITED(rc)) return -1;
-    return WEXITSTATUS(rc);
-}
-
-static char *test_design_slurp(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (s) s[n] = 0;
-    fclose(f);
-    return s;
-}
 
 /* the number after "key": in a JSON text (NAN if absent) */
 static double test_design_json_number(const char *json, const char *key) {
@@ -50,7 +27,7 @@ static void test_design_writes_the_contract_files(void) {
     infl_test_path(stdout_path, sizeof stdout_path, "cli_design_stdout.json");
     snprintf(args, sizeof args, "%s --cell-size 100 --mesh-edge 0.1667 --shape-opt-iterations 1 --json --force -o %s",
              target_path, dir);
-    CHECK(test_design_run(args, stdout_path) == 0);
+    CHECK(cli_tool_run("design", args, stdout_path) == 0);
     const char *files[] = {"target.obj", "curves.svg", "design.gcode", "sheet.obj", "inflated.obj", "flat.obj",
                            "preview.png", "report.json"};
     for (int k = 0; k < 8; k++) {
@@ -59,7 +36,7 @@ static void test_design_writes_the_contract_files(void) {
         CHECK_MSG(stat(path, &sb) == 0 && sb.st_size > 0, "%s missing or empty", path);
     }
     snprintf(path, sizeof path, "%s/report.json", dir);
-    char *report = test_design_slurp(path), *printed = test_design_slurp(stdout_path);
+    char *report = cli_slurp(path), *printed = cli_slurp(stdout_path);
     REQUIRE(report && printed);
     CHECK_MSG(strcmp(report, printed) == 0, "--json prints report.json");
     const char *keys[] = {"shape_error_mean_rel", "shape_error_max_rel", "shape_error_mean_rel_before_shape_opt",
@@ -102,9 +79,9 @@ static void test_design_writes_the_contract_files(void) {
     infl_mesh_bvh_free(ctx, bvh);
     /* an existing directory without --force: an error, and report.json untouched */
     snprintf(args, sizeof args, "%s --cell-size 100 --shape-opt-iterations 1 -o %s", target_path, dir);
-    CHECK(test_design_run(args, NULL) == 1);
+    CHECK(cli_tool_run("design", args, NULL) == 1);
     snprintf(path, sizeof path, "%s/report.json", dir);
-    char *again = test_design_slurp(path);
+    char *again = cli_slurp(path);
     CHECK(again && strcmp(again, report) == 0);
     free(again);
     free(report);
@@ -118,12 +95,12 @@ static void test_design_writes_the_contract_files(void) {
 static void test_design_usage_errors(void) {
     char out[512], args[1024];
     infl_test_path(out, sizeof out, "cli_design_bad");
-    CHECK(test_design_run("--help", NULL) == 0);
-    CHECK(test_design_run("", NULL) == 2); /* no target */
+    CHECK(cli_tool_run("design", "--help", NULL) == 0);
+    CHECK(cli_tool_run("design", "", NULL) == 2); /* no target */
     snprintf(args, sizeof args, "tests/cli/data/does_not_exist.obj --force -o %s", out);
-    CHECK(test_design_run(args, NULL) == 1);
+    CHECK(cli_tool_run("design", args, NULL) == 1);
     snprintf(args, sizeof args, "tests/cli/data/does_not_exist.obj --cell-size -4 --force -o %s", out);
-    CHECK(test_design_run(args, NULL) == 2);
+    CHECK(cli_tool_run("design", args, NULL) == 2);
 }
 
 static const infl_test TESTS[] = {
@@ -131,7 +108,6 @@ static const infl_test TESTS[] = {
     TEST(test_design_usage_errors),
 };
 int main(int argc, char **argv) {
-    const char *p = strstr(argv[0], "/tests/cli/");
-    if (p) snprintf(tool, sizeof tool, "%.*s/inflatable", (int)(p - argv[0]), argv[0]);
+    cli_tool_locate(argv[0]);
     return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS));
 }

@@ -3,30 +3,7 @@
    rest mesh correspondence, the JSON report and the exit statuses. */
 #include "../harness.h"
 #include "../../inflatable.h"
-#include <sys/wait.h>
-
-static char tool[1024] = "build/inflatable";
-
-static int test_sim_run(const char *args, const char *outfile) {
-    char cmd[4096];
-    snprintf(cmd, sizeof cmd, "%s simulate %s >%s 2>/dev/null", tool, args, outfile ? outfile : "/dev/null");
-    int rc = system(cmd);
-    if (rc == -1 || !WIFEXITED(rc)) return -1;
-    return WEXITSTATUS(rc);
-}
-
-static char *test_sim_slurp(const char *path) {
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (s) s[n] = 0;
-    fclose(f);
-    return s;
-}
+#include "cli_tool.h"
 
 static void test_simulate_svg(void) {
     char out[512], rest[512], json[512], args[2048];
@@ -35,8 +12,8 @@ static void test_simulate_svg(void) {
     infl_test_path(json, sizeof json, "sim_report.json");
     snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --rest %s --json -o %s",
              rest, out);
-    CHECK(test_sim_run(args, json) == 0);
-    char *report = test_sim_slurp(json);
+    CHECK(cli_tool_run("simulate", args, json) == 0);
+    char *report = cli_slurp(json);
     REQUIRE(report);
     const char *keys[] = { "\"energy\"", "\"volume\"", "\"iterations\"", "\"max_strain\"", "\"seconds\"", "\"converged\":true" };
     for (int k = 0; k < 6; k++) CHECK_MSG(strstr(report, keys[k]) != NULL, "JSON lacks %s: %s", keys[k], report);
@@ -49,7 +26,7 @@ static void test_simulate_svg(void) {
     REQUIRE(infl_mesh_read(ctx, out, &im) == INFL_OK);
     CHECK(im.num_vertices == 2 * rm.num_vertices);
     CHECK(im.num_triangles == 2 * rm.num_triangles);
-    char *text = test_sim_slurp(out);
+    char *text = cli_slurp(out);
     REQUIRE(text);
     char *gt = strstr(text, "\ng top\n"), *gb = strstr(text, "\ng bottom\n");
     CHECK(gt && gb && gt < gb);
@@ -79,15 +56,15 @@ static void test_simulate_svg(void) {
         char out2[512];
         infl_test_path(out2, sizeof out2, "sim_restart.obj");
         snprintf(args, sizeof args, "%s --pressure 30 --start %s --json -o %s", rest, out, out2);
-        CHECK(test_sim_run(args, json) == 0);
-        report = test_sim_slurp(json);
+        CHECK(cli_tool_run("simulate", args, json) == 0);
+        report = cli_slurp(json);
         REQUIRE(report);
         const char *it = strstr(report, "\"iterations\":");
         CHECK_MSG(it && atoi(it + 13) <= 3, "%s", report);
         free(report);
         /* a start that is not an inflated file of this sheet is refused */
         snprintf(args, sizeof args, "%s --pressure 30 --start %s -q -o %s", rest, rest, out2);
-        CHECK(test_sim_run(args, NULL) == 1);
+        CHECK(cli_tool_run("simulate", args, NULL) == 1);
     }
     /* --planar-fused: every fused vertex stays at z = 0, the sheets mirror images (z -> -z),
        and the volume is close to the free two-sheet one (this pillow stays flat) */
@@ -95,7 +72,7 @@ static void test_simulate_svg(void) {
         char out3[512];
         infl_test_path(out3, sizeof out3, "sim_planar.obj");
         snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --planar-fused -q -o %s", out3);
-        CHECK(test_sim_run(args, NULL) == 0);
+        CHECK(cli_tool_run("simulate", args, NULL) == 0);
         infl_mesh pm, rm2;
         REQUIRE(infl_mesh_read(ctx, out3, &pm) == INFL_OK);
         REQUIRE(infl_mesh_read(ctx, rest, &rm2) == INFL_OK);
@@ -122,8 +99,8 @@ static void test_simulate_svg(void) {
         snprintf(args, sizeof args,
                  "tests/cli/data/simulate_pillow.svg --pressure 30 --max-edge 1.5 --planar-fused --coarse-start --json -o %s",
                  out3);
-        CHECK(test_sim_run(args, json) == 0);
-        report = test_sim_slurp(json);
+        CHECK(cli_tool_run("simulate", args, json) == 0);
+        report = cli_slurp(json);
         REQUIRE(report);
         CHECK_MSG(strstr(report, "\"coarse_vertices\":") && strstr(report, "\"converged\":true"), "%s", report);
         free(report);
@@ -137,7 +114,7 @@ static void test_simulate_svg(void) {
     }
     /* a rest mesh with fused marks is accepted as SHEET too */
     snprintf(args, sizeof args, "%s --pressure 30 -q -o %s", rest, out);
-    CHECK(test_sim_run(args, NULL) == 0);
+    CHECK(cli_tool_run("simulate", args, NULL) == 0);
     infl_ctx_destroy(ctx);
 }
 
@@ -155,14 +132,14 @@ static void test_simulate_svg_hints(void) {
           "<polygon class=\"fuse\" points=\"12,7 18,7 18,13 12,13\"/>\n</svg>\n", f);
     fclose(f);
     snprintf(args, sizeof args, "%s --json -o %s", svg, out);
-    CHECK(test_sim_run(args, json) == 0);
-    char *report = test_sim_slurp(json);
+    CHECK(cli_tool_run("simulate", args, json) == 0);
+    char *report = cli_slurp(json);
     REQUIRE(report);
     CHECK_MSG(strstr(report, "\"pressure_kpa\":20,") && strstr(report, "\"max_edge_mm\":2.5,"), "%s", report);
     free(report);
     snprintf(args, sizeof args, "%s --pressure 30 --max-edge 3 --json -o %s", svg, out);
-    CHECK(test_sim_run(args, json) == 0);
-    report = test_sim_slurp(json);
+    CHECK(cli_tool_run("simulate", args, json) == 0);
+    report = cli_slurp(json);
     REQUIRE(report);
     CHECK_MSG(strstr(report, "\"pressure_kpa\":30,") && strstr(report, "\"max_edge_mm\":3,"), "%s", report);
     free(report);
@@ -171,15 +148,15 @@ static void test_simulate_svg_hints(void) {
 static void test_simulate_usage_and_errors(void) {
     char out[512], args[1024];
     infl_test_path(out, sizeof out, "sim_bad.obj");
-    CHECK(test_sim_run("--help", NULL) == 0);
-    CHECK(test_sim_run("", NULL) == 2);                                        /* no input */
-    CHECK(test_sim_run("tests/cli/data/simulate_pillow.svg", NULL) == 2);      /* no -o */
+    CHECK(cli_tool_run("simulate", "--help", NULL) == 0);
+    CHECK(cli_tool_run("simulate", "", NULL) == 2);                                        /* no input */
+    CHECK(cli_tool_run("simulate", "tests/cli/data/simulate_pillow.svg", NULL) == 2);      /* no -o */
     snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --pressure -3 -o %s", out);
-    CHECK(test_sim_run(args, NULL) == 2);
+    CHECK(cli_tool_run("simulate", args, NULL) == 2);
     snprintf(args, sizeof args, "tests/cli/data/simulate_pillow.svg --bogus -o %s", out);
-    CHECK(test_sim_run(args, NULL) == 2);
+    CHECK(cli_tool_run("simulate", args, NULL) == 2);
     snprintf(args, sizeof args, "tests/cli/data/does_not_exist.svg -o %s", out);
-    CHECK(test_sim_run(args, NULL) == 1);
+    CHECK(cli_tool_run("simulate", args, NULL) == 1);
 }
 
 static const infl_test TESTS[] = {
@@ -187,7 +164,6 @@ static const infl_test TESTS[] = {
     TEST(test_simulate_usage_and_errors),
 };
 int main(int argc, char **argv) {
-    const char *p = strstr(argv[0], "/tests/cli/");
-    if (p) snprintf(tool, sizeof tool, "%.*s/inflatable", (int)(p - argv[0]), argv[0]);
+    cli_tool_locate(argv[0]);
     return infl_test_main(argc, argv, TESTS, TEST_COUNT(TESTS));
 }

@@ -158,23 +158,33 @@ static void test_fused_strips_contraction(void) {
    3 kPa (Pi = 1.3e-3). From the tube start Newton stalled there (|g|/F 3.7e-2 after 200
    steps, doc/simulation.md); the rule first solves at Pi = 0.02 for the mean channel width
    (about 10 mm here) and then converges at 3 kPa. A given start is never continued. */
+/* A width x height mm SVG sheet (read by the SVG parser, meshed by the sheet mesher with
+   this longest edge) with fusing lines every 10 mm across it, ending 10 mm short of the
+   outline so that the channels connect */
+static infl_status test_ch_svg_sheet(infl_ctx *ctx, int width, int height, double max_edge, infl_mesh *m) {
+    char svg[8192];
+    int n = snprintf(svg, sizeof svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 %d %d\">"
+                     "<polygon class=\"outline\" points=\"0,0 %d,0 %d,%d 0,%d\"/>", width, height, width, width, height, height);
+    for (int x = 10; x < width && n < (int)sizeof svg - 100; x += 10)
+        n += snprintf(svg + n, sizeof svg - (size_t)n, "<polyline class=\"fuse\" points=\"%d,10 %d,%d\"/>", x, x,
+                      height - 10);
+    n += snprintf(svg + n, sizeof svg - (size_t)n, "</svg>");
+    infl_curve_set cs;
+    infl_status st = infl_sheet_svg_parse(ctx, svg, (size_t)n, &cs);
+    if (st != INFL_OK) return st;
+    infl_sheet_mesh_opts mo;
+    infl_sheet_mesh_defaults(&mo);
+    mo.max_edge_length = max_edge;
+    st = infl_sheet_mesh(ctx, &cs, &mo, m);
+    infl_curve_set_free(ctx, &cs);
+    return st;
+}
+
 static void test_load_continuation_low_pressure_sheet(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
-    char svg[4096];
-    int n = snprintf(svg, sizeof svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 125\">"
-                                      "<polygon class=\"outline\" points=\"0,0 200,0 200,125 0,125\"/>");
-    for (int k = 1; k <= 19; k++)
-        n += snprintf(svg + n, sizeof svg - (size_t)n, "<polyline class=\"fuse\" points=\"%d,10 %d,115\"/>", 10 * k, 10 * k);
-    n += snprintf(svg + n, sizeof svg - (size_t)n, "</svg>");
-    infl_curve_set cs;
-    REQUIRE(infl_sheet_svg_parse(ctx, svg, (size_t)n, &cs) == INFL_OK);
-    infl_sheet_mesh_opts mo;
-    infl_sheet_mesh_defaults(&mo);
-    mo.max_edge_length = 2.4;
     infl_mesh m;
-    REQUIRE(infl_sheet_mesh(ctx, &cs, &mo, &m) == INFL_OK);
-    infl_curve_set_free(ctx, &cs);
+    REQUIRE(test_ch_svg_sheet(ctx, 200, 125, 2.4, &m) == INFL_OK);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 3;
@@ -214,20 +224,8 @@ static void test_load_continuation_low_pressure_sheet(void) {
 static void test_free_sheet_leaves_the_mirror_saddle(void) {
     infl_ctx *ctx = NULL;
     REQUIRE(infl_ctx_create(&ctx, NULL) == INFL_OK);
-    char svg[4096];
-    int n = snprintf(svg, sizeof svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 160 100\">"
-                                      "<polygon class=\"outline\" points=\"0,0 160,0 160,100 0,100\"/>");
-    for (int k = 1; k <= 15; k++)
-        n += snprintf(svg + n, sizeof svg - (size_t)n, "<polyline class=\"fuse\" points=\"%d,10 %d,90\"/>", 10 * k, 10 * k);
-    n += snprintf(svg + n, sizeof svg - (size_t)n, "</svg>");
-    infl_curve_set cs;
-    REQUIRE(infl_sheet_svg_parse(ctx, svg, (size_t)n, &cs) == INFL_OK);
-    infl_sheet_mesh_opts mo;
-    infl_sheet_mesh_defaults(&mo);
-    mo.max_edge_length = 5;
     infl_mesh m;
-    REQUIRE(infl_sheet_mesh(ctx, &cs, &mo, &m) == INFL_OK);
-    infl_curve_set_free(ctx, &cs);
+    REQUIRE(test_ch_svg_sheet(ctx, 160, 100, 5, &m) == INFL_OK);
     infl_sim_opts o;
     infl_sim_defaults(&o);
     o.pressure_kpa = 50;
