@@ -66,8 +66,6 @@ typedef struct infl_design_result {
     /* stage (v): with released = 1, sim and shape_error_* are the free equilibrium's */
     int released;
     double shape_error_mean_rel_attracted, shape_error_max_rel_attracted; /* the target-attracted equilibrium */
-    double release_shift_mean_rel;   /* mean distance the fused vertices moved in the release (attracted to free
-                                        state, both in the target's frame) / bbox diagonal */
     int attracted_iterations;        /* Newton iterations of the attracted equilibrium (all solves) */
     double attracted_gradient_rel;
     /* stage (vi), the re-simulation check (remeshed = 1 when it ran; 0 also when the curves could
@@ -79,6 +77,8 @@ typedef struct infl_design_result {
     int32_t remeshed_vertices;
     int remeshed_iterations, remeshed_converged;
     infl_design_seconds seconds;
+    double release_shift_mean_rel;   /* stage (v): mean distance the fused vertices moved in the release (attracted
+                                        to free state, both in the target's frame) / bbox diagonal */
 } infl_design_result;
 void infl_design_result_free(infl_ctx *ctx, infl_design_result *r);
 
