@@ -21,7 +21,8 @@ static const char *infl_cli_design_usage =
     "cosine with its built-in database, cell size = bounding-box diagonal / 24, pressure from\n"
     "the database's dimensionless pressure at that cell size, sheet mesh edges h/10\n"
     "(--mesh-edge). report.json's remesh_check is the shape error of curves.svg re-meshed\n"
-    "and re-inflated as `inflatable simulate` does it. DIR (default inflatable-design/,\n"
+    "as `inflatable simulate` meshes it and inflated from the design's state, its\n"
+    "flat_start_check the same inflated from flat. DIR (default inflatable-design/,\n"
     "for demo inflatable-demo/) must not exist unless --force.\n"
     "Writes: target.obj curves.svg design.gcode sheet.obj inflated.obj flat.obj preview.png\n"
     "report.json\n";
@@ -121,6 +122,14 @@ static const char *infl_cli_shape_warning(const infl_design_result *r, char *buf
                  "and a fabricated sheet may inflate to another (weakly curved targets do this: doc/design.md)",
                  100 * r->shape_error_mean_rel_remeshed, 100 * r->shape_error_max_rel_remeshed,
                  100 * r->shape_error_mean_rel, 100 * r->shape_error_max_rel);
+    } else if (r->flat_started &&
+               (r->shape_error_mean_rel_flat_start > 0.01 || r->shape_error_max_rel_flat_start > 0.04)) {
+        snprintf(buf, size,
+                 "curves.svg inflated from flat reaches another shape: mean %.2f%%, max %.2f%% of the diagonal (from "
+                 "the design's state %.2f%%, %.2f%%); a fabricated sheet inflates from flat (weakly curved targets do "
+                 "this: doc/design.md)",
+                 100 * r->shape_error_mean_rel_flat_start, 100 * r->shape_error_max_rel_flat_start,
+                 100 * r->shape_error_mean_rel_remeshed, 100 * r->shape_error_max_rel_remeshed);
     }
     return buf;
 }
@@ -164,6 +173,16 @@ static infl_status infl_cli_write_report(const char *path, const infl_cli_design
         infl_cli_json_int(&j, "vertices", r->remeshed_vertices);
         infl_cli_json_int(&j, "iterations", r->remeshed_iterations);
         infl_cli_json_bool(&j, "converged", r->remeshed_converged);
+        infl_cli_json_object_end(&j);
+    }
+    if (r->flat_started) {
+        /* the same mesh inflated from flat, as `inflatable simulate curves.svg` does */
+        infl_cli_json_object_begin(&j, "flat_start_check");
+        infl_cli_json_number(&j, "shape_error_mean_rel", r->shape_error_mean_rel_flat_start);
+        infl_cli_json_number(&j, "shape_error_max_rel", r->shape_error_max_rel_flat_start);
+        infl_cli_json_int(&j, "iterations", r->flat_start_iterations);
+        infl_cli_json_bool(&j, "converged", r->flat_start_converged);
+        infl_cli_json_bool(&j, "mirrored", r->flat_start_mirrored);
         infl_cli_json_object_end(&j);
     }
     infl_cli_json_number(&j, "bbox_diagonal_mm", r->bbox_diagonal_mm);
@@ -355,6 +374,12 @@ static int infl_cli_design_run(int argc, char **argv, int demo) {
                    "steps)\n",
                    (int)r.remeshed_vertices, 100 * r.shape_error_mean_rel_remeshed, 100 * r.shape_error_max_rel_remeshed,
                    r.remeshed_converged ? "converged" : "not converged", r.remeshed_iterations);
+        if (r.flat_started)
+            printf("  the same from flat (as `inflatable simulate curves.svg`): mean %.3f%%, max %.3f%%%s (%s after %d "
+                   "Newton steps)\n",
+                   100 * r.shape_error_mean_rel_flat_start, 100 * r.shape_error_max_rel_flat_start,
+                   r.flat_start_mirrored ? ", mirror image" : "", r.flat_start_converged ? "converged" : "not converged",
+                   r.flat_start_iterations);
         printf("  time: coarsened %.1f s, extraction %.1f s, meshing %.1f s, inflation %.1f s, shape optimization %.1f s "
                "(%d iterations), free equilibrium %.1f s; equilibrium %s after %d Newton steps (relative gradient %.1e)\n",
                r.seconds.flatten + r.seconds.coarsened, r.seconds.stripes + r.seconds.extract, r.seconds.mesh,

@@ -20,6 +20,8 @@ void infl_design_defaults(infl_design_opts *opts) {
     opts->release_springs = 1;
     opts->release_max_iter = 400;
     opts->remesh_check = 1;
+    opts->flat_start_check = 1;
+    opts->flat_start_max_iter = 600;
     infl_coarsened_defaults(&opts->coarsened);
     infl_dehom_defaults(&opts->dehom);
     infl_sim_defaults(&opts->sim);

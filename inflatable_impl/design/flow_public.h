@@ -36,6 +36,11 @@ typedef struct infl_design_opts {
                                         `inflatable simulate curves.svg` meshes them (same mesher, edge length and merge
                                         tolerance), the design's state transferred as start, the free equilibrium
                                         solved (at most release_max_iter steps) and measured: shape_error_*_remeshed */
+    int flat_start_check;            /* 1 (default): with remesh_check, the re-meshed curves also inflated from the
+                                        automatic (flat) start, as `inflatable simulate curves.svg` does by default
+                                        and as a fabricated sheet inflates: shape_error_*_flat_start (at most
+                                        flat_start_max_iter Newton steps, default 600) */
+    int flat_start_max_iter;
 } infl_design_opts;
 void infl_design_defaults(infl_design_opts *opts);
 
@@ -43,7 +48,7 @@ void infl_design_defaults(infl_design_opts *opts);
 typedef struct infl_design_seconds {
     double flatten, coarsened, stripes, extract, mesh, simulate, shape_opt, toolpath;
     double release;                  /* the free equilibrium of stage (v) */
-    double remesh_check;             /* stage (vi) */
+    double remesh_check;             /* stage (vi), the flat-start check included */
 } infl_design_seconds;
 
 typedef struct infl_design_result {
@@ -77,6 +82,11 @@ typedef struct infl_design_result {
     int32_t remeshed_vertices;
     int remeshed_iterations, remeshed_converged;
     infl_design_seconds seconds;
+    /* the flat-start check (flat_start_check; flat_started = 1 when it ran): the re-meshed curves'
+       equilibrium from the automatic start, aligned like the re-mesh check or as its mirror image
+       (top and bottom swapped), whichever fits better */
+    int flat_started, flat_start_iterations, flat_start_converged, flat_start_mirrored;
+    double shape_error_mean_rel_flat_start, shape_error_max_rel_flat_start;
     double release_shift_mean_rel;   /* stage (v): mean distance the fused vertices moved in the release (attracted
                                         to free state, both in the target's frame) / bbox diagonal */
 } infl_design_result;

@@ -48,6 +48,7 @@ static void test_design_writes_the_contract_files(void) {
     }
     CHECK(strstr(report, "\"shape_warning\":\"") != NULL);
     CHECK(strstr(report, "\"remesh_check\":{") != NULL);
+    CHECK(strstr(report, "\"flat_start_check\":{") != NULL);
     CHECK(strstr(report, "\"seconds\":{") != NULL);
     /* inflated.obj: both sheets, sheet.obj's vertex count each; the reported mean error is
        that of its top sheet's fused vertices */

@@ -111,6 +111,25 @@ static void test_release_reports_the_free_equilibrium(void) {
         mo.merge_tol = back.merge_tol_mm;
         CHECK_OK(infl_sheet_mesh(ctx, &cs, &mo, &m));
         CHECK(m.num_vertices == r.remeshed_vertices);
+        /* the flat-start check is that mesh inflated from the automatic start, with the
+           design's simulation options: an independent solve takes the same steps */
+        REQUIRE(r.flat_started == 1);
+        infl_sim_opts so = o.sim;
+        so.pressure_kpa = r.pressure_kpa;
+        so.young_mpa = o.young_mpa;
+        so.thickness_mm = o.thickness_mm;
+        so.max_iter = o.flat_start_max_iter;
+        infl_sim_result fr;
+        infl_status fst = infl_sheet_simulate(ctx, &m, &so, &fr);
+        CHECK(fst == INFL_OK || fst == INFL_ERR_NOT_CONVERGED);
+        CHECK(fr.iterations == r.flat_start_iterations && fr.converged == r.flat_start_converged);
+        printf("    flat-start check: %d steps, converged %d, %.3f%% / %.3f%%%s\n", r.flat_start_iterations,
+               r.flat_start_converged, 100 * r.shape_error_mean_rel_flat_start, 100 * r.shape_error_max_rel_flat_start,
+               r.flat_start_mirrored ? " (mirror image)" : "");
+        CHECK(isfinite(r.shape_error_mean_rel_flat_start) && r.shape_error_mean_rel_flat_start > 0);
+        CHECK(r.shape_error_max_rel_flat_start >= r.shape_error_mean_rel_flat_start &&
+              r.shape_error_max_rel_flat_start < 0.2);
+        infl_sim_result_free(ctx, &fr);
         infl_mesh_free(ctx, &m);
         infl_curve_set_free(ctx, &cs);
     }
