@@ -7,14 +7,6 @@
 #include "cli_tool.h"
 #include <sys/stat.h>
 
-/* the number after "key": in a JSON text (NAN if absent) */
-static double test_design_json_number(const char *json, const char *key) {
-    char pattern[128];
-    snprintf(pattern, sizeof pattern, "\"%s\":", key);
-    const char *p = strstr(json, pattern);
-    return p ? strtod(p + strlen(pattern), NULL) : NAN;
-}
-
 static void test_design_writes_the_contract_files(void) {
     char target_path[512], dir[512], path[1024], args[2048], stdout_path[512];
     infl_ctx *ctx = NULL;
@@ -43,7 +35,7 @@ static void test_design_writes_the_contract_files(void) {
                           "shape_error_max_rel_before_shape_opt", "shape_error_mean_rel_attracted",
                           "release_shift_mean_rel"};
     for (int k = 0; k < 6; k++) {
-        double v = test_design_json_number(report, keys[k]);
+        double v = cli_json_number(report, keys[k], 0);
         CHECK_MSG(isfinite(v) && v >= 0 && v < 0.2, "%s = %g", keys[k], v);
     }
     CHECK(strstr(report, "\"shape_warning\":\"") != NULL);
@@ -64,7 +56,7 @@ static void test_design_writes_the_contract_files(void) {
     REQUIRE(fused >= 0);
     infl_mesh_bvh *bvh = NULL;
     CHECK_OK(infl_mesh_bvh_build(ctx, &target, &bvh));
-    double sum = 0, diag = test_design_json_number(report, "bbox_diagonal_mm");
+    double sum = 0, diag = cli_json_number(report, "bbox_diagonal_mm", 0);
     int32_t n = 0;
     for (int32_t v = 0; v < sheet.num_vertices; v++) {
         if (sheet.attributes[fused].values[v] == 0) continue;
@@ -75,8 +67,8 @@ static void test_design_writes_the_contract_files(void) {
     }
     REQUIRE(n > 0 && diag > 0);
     /* OBJ decimals round the positions: agreement to 1e-6 of the diagonal */
-    CHECK_MSG(fabs(sum / n / diag - test_design_json_number(report, "shape_error_mean_rel")) < 1e-6, "%g vs %g",
-              sum / n / diag, test_design_json_number(report, "shape_error_mean_rel"));
+    CHECK_MSG(fabs(sum / n / diag - cli_json_number(report, "shape_error_mean_rel", 0)) < 1e-6, "%g vs %g",
+              sum / n / diag, cli_json_number(report, "shape_error_mean_rel", 0));
     infl_mesh_bvh_free(ctx, bvh);
     /* an existing directory without --force: an error, and report.json untouched */
     snprintf(args, sizeof args, "%s --cell-size 100 --shape-opt-iterations 1 -o %s", target_path, dir);
